@@ -1,0 +1,7 @@
+//! One module per command.
+
+pub mod coiflet;
+pub mod figure;
+pub mod green;
+pub mod ml;
+pub mod response;

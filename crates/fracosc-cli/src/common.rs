@@ -1,0 +1,330 @@
+//! Flags shared by several commands (oscillator parameters, time grids, digits) and the
+//! CSV/JSON output.
+
+use crate::error::{CliError, CliResult};
+use crate::numexpr;
+use clap::{Args, ValueEnum};
+use rug::Float;
+
+/// Output format of every command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// A header line, then one row per point.
+    Csv,
+    /// One JSON object.
+    Json,
+}
+
+/// Largest number of digits the CLI accepts.
+pub const MAX_DIGITS: u32 = 1000;
+
+/// Reads `--digits`.
+pub fn check_digits(d: u32) -> CliResult<u32> {
+    if (1..=MAX_DIGITS).contains(&d) {
+        Ok(d)
+    } else {
+        Err(CliError::flag(
+            "--digits",
+            &d.to_string(),
+            format!("digits must lie in 1..={MAX_DIGITS}"),
+        ))
+    }
+}
+
+/// Working precision in bits used to read numeric flags exactly when `digits > 15`.
+pub fn flag_precision(digits: u32) -> u32 {
+    ((f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32) + 128
+}
+
+/// Parses a numeric flag value in f64.
+pub fn num_f64(flag: &str, src: &str) -> CliResult<f64> {
+    numexpr::parse(src)
+        .and_then(|e| e.eval_f64())
+        .map_err(|why| CliError::flag(flag, src, why))
+}
+
+/// Parses a numeric flag value at `prec` bits.
+pub fn num_mp(flag: &str, src: &str, prec: u32) -> CliResult<Float> {
+    numexpr::parse(src)
+        .and_then(|e| e.eval_mp(prec))
+        .map_err(|why| CliError::flag(flag, src, why))
+}
+
+/// A numeric flag that is read in f64 and, when needed, exactly at working precision.
+#[derive(Debug, Clone)]
+pub struct Num {
+    /// The flag's name (for messages).
+    pub flag: &'static str,
+    /// The value as written.
+    pub src: String,
+    /// The value in f64.
+    pub f: f64,
+}
+
+impl Num {
+    /// Reads `src` given to `flag`.
+    pub fn new(flag: &'static str, src: &str) -> CliResult<Self> {
+        Ok(Num {
+            flag,
+            src: src.to_string(),
+            f: num_f64(flag, src)?,
+        })
+    }
+    /// The value at `prec` bits.
+    pub fn mp(&self, prec: u32) -> CliResult<Float> {
+        num_mp(self.flag, &self.src, prec)
+    }
+}
+
+/// The oscillator `m y'' + c D^α y + k y`.
+#[derive(Debug, Clone, Args)]
+pub struct OscArgs {
+    /// Mass m > 0.
+    #[arg(long = "m", value_name = "M", allow_hyphen_values = true)]
+    pub m: String,
+    /// Damping coefficient c ≥ 0.
+    #[arg(long = "c", value_name = "C", allow_hyphen_values = true)]
+    pub c: String,
+    /// Stiffness k ≥ 0.
+    #[arg(long = "k", value_name = "K", allow_hyphen_values = true)]
+    pub k: String,
+    /// Order of the fractional derivative, 0 < α < 1 (e.g. `pi/4`).
+    #[arg(long = "alpha", value_name = "A", allow_hyphen_values = true)]
+    pub alpha: String,
+}
+
+/// Validated oscillator flags.
+#[derive(Debug, Clone)]
+pub struct Osc {
+    /// Mass.
+    pub m: Num,
+    /// Damping.
+    pub c: Num,
+    /// Stiffness.
+    pub k: Num,
+    /// Order.
+    pub alpha: Num,
+}
+
+impl OscArgs {
+    /// Parses and range-checks the four parameters, naming the flag on failure.
+    pub fn read(&self) -> CliResult<Osc> {
+        let m = Num::new("--m", &self.m)?;
+        let c = Num::new("--c", &self.c)?;
+        let k = Num::new("--k", &self.k)?;
+        let alpha = Num::new("--alpha", &self.alpha)?;
+        if m.f <= 0.0 {
+            return Err(CliError::flag(
+                "--m",
+                &self.m,
+                "the mass must be positive (m > 0)",
+            ));
+        }
+        if c.f < 0.0 {
+            return Err(CliError::flag(
+                "--c",
+                &self.c,
+                "the damping must be non-negative (c >= 0)",
+            ));
+        }
+        if k.f < 0.0 {
+            return Err(CliError::flag(
+                "--k",
+                &self.k,
+                "the stiffness must be non-negative (k >= 0)",
+            ));
+        }
+        if !(alpha.f > 0.0 && alpha.f < 1.0) {
+            return Err(CliError::flag(
+                "--alpha",
+                &self.alpha,
+                "the order must satisfy 0 < alpha < 1",
+            ));
+        }
+        Ok(Osc { m, c, k, alpha })
+    }
+}
+
+/// Time points: an explicit list or an equally spaced range.
+#[derive(Debug, Clone, Args)]
+#[group(required = true, multiple = false)]
+pub struct TimeArgs {
+    /// Explicit time points T1,T2,... (t ≥ 0).
+    #[arg(long = "t", value_name = "T1,T2,...", allow_hyphen_values = true)]
+    pub t: Option<String>,
+    /// N ≥ 2 equally spaced points from T0 to T1 inclusive, written T0:T1:N.
+    #[arg(long = "t-range", value_name = "T0:T1:N", allow_hyphen_values = true)]
+    pub t_range: Option<String>,
+}
+
+/// Largest number of time points accepted.
+pub const MAX_POINTS: usize = 10_000_000;
+
+/// Time points as written (for exact reading) and in f64.
+#[derive(Debug, Clone)]
+pub struct Times {
+    /// f64 values.
+    pub f: Vec<f64>,
+    /// Each point at `prec` bits is produced by this description.
+    exact: TimesExact,
+}
+
+#[derive(Debug, Clone)]
+enum TimesExact {
+    List(Vec<String>),
+    Range { t0: String, t1: String, n: usize },
+}
+
+impl TimeArgs {
+    /// Parses `--t` or `--t-range`; every point must be finite and ≥ 0.
+    pub fn read(&self) -> CliResult<Times> {
+        if let Some(list) = &self.t {
+            let mut f = Vec::new();
+            let mut srcs = Vec::new();
+            for item in list.split(',') {
+                let v = num_f64("--t", item.trim())?;
+                if v < 0.0 {
+                    return Err(CliError::flag("--t", item.trim(), "times must be >= 0"));
+                }
+                f.push(v);
+                srcs.push(item.trim().to_string());
+            }
+            return Ok(Times {
+                f,
+                exact: TimesExact::List(srcs),
+            });
+        }
+        let src = self.t_range.as_deref().unwrap_or_default();
+        let parts: Vec<&str> = src.split(':').collect();
+        if parts.len() != 3 {
+            return Err(CliError::flag("--t-range", src, "expected T0:T1:N"));
+        }
+        let t0 = num_f64("--t-range", parts[0].trim())?;
+        let t1 = num_f64("--t-range", parts[1].trim())?;
+        let n: usize = parts[2]
+            .trim()
+            .parse()
+            .map_err(|_| CliError::flag("--t-range", src, "N must be an integer >= 2"))?;
+        if n < 2 {
+            return Err(CliError::flag(
+                "--t-range",
+                src,
+                "N must be an integer >= 2",
+            ));
+        }
+        if n > MAX_POINTS {
+            return Err(CliError::flag(
+                "--t-range",
+                src,
+                format!("at most {MAX_POINTS} points are allowed"),
+            ));
+        }
+        if t0 < 0.0 || t1 < 0.0 {
+            return Err(CliError::flag("--t-range", src, "times must be >= 0"));
+        }
+        if t1 < t0 {
+            return Err(CliError::flag("--t-range", src, "T1 must not be below T0"));
+        }
+        let f = (0..n)
+            .map(|i| {
+                if i + 1 == n {
+                    t1
+                } else {
+                    t0 + (t1 - t0) * (i as f64) / ((n - 1) as f64)
+                }
+            })
+            .collect();
+        Ok(Times {
+            f,
+            exact: TimesExact::Range {
+                t0: parts[0].trim().to_string(),
+                t1: parts[1].trim().to_string(),
+                n,
+            },
+        })
+    }
+}
+
+impl Times {
+    /// The points at `prec` bits, read exactly from the flag.
+    pub fn mp(&self, prec: u32) -> CliResult<Vec<Float>> {
+        match &self.exact {
+            TimesExact::List(srcs) => srcs.iter().map(|s| num_mp("--t", s, prec)).collect(),
+            TimesExact::Range { t0, t1, n } => {
+                let a = num_mp("--t-range", t0, prec)?;
+                let b = num_mp("--t-range", t1, prec)?;
+                let step = Float::with_val(prec, &b - &a) / ((*n - 1) as u32);
+                Ok((0..*n)
+                    .map(|i| {
+                        if i + 1 == *n {
+                            b.clone()
+                        } else {
+                            Float::with_val(prec, &a + Float::with_val(prec, &step * (i as u32)))
+                        }
+                    })
+                    .collect())
+            }
+        }
+    }
+}
+
+/// A decimal string for an f64: shortest round-trip form.
+pub fn fmt_f64(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf".into() } else { "-inf".into() }
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// A decimal string for a rug Float with `digits` significant digits.
+pub fn fmt_mp(x: &Float, digits: u32) -> String {
+    if x.is_zero() {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return if x.is_nan() {
+            "NaN".into()
+        } else if x.is_sign_positive() {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
+    }
+    x.to_string_radix(10, Some(digits as usize))
+}
+
+/// A table for CSV output: a header and rows of already formatted cells.
+#[derive(Debug, Clone, Default)]
+pub struct Table {
+    /// Column names.
+    pub header: Vec<String>,
+    /// Rows of cells.
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    /// Renders as CSV text.
+    pub fn to_csv(&self) -> CliResult<String> {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        let err = |e: csv::Error| CliError::Compute(format!("cannot write csv: {e}"));
+        w.write_record(&self.header).map_err(err)?;
+        for r in &self.rows {
+            w.write_record(r).map_err(err)?;
+        }
+        let bytes = w
+            .into_inner()
+            .map_err(|e| CliError::Compute(format!("cannot write csv: {e}")))?;
+        String::from_utf8(bytes).map_err(|e| CliError::Compute(format!("cannot write csv: {e}")))
+    }
+}
+
+/// Renders the command's result in the chosen format.
+pub fn render(format: Format, table: &Table, json: &serde_json::Value) -> CliResult<String> {
+    match format {
+        Format::Csv => table.to_csv(),
+        Format::Json => Ok(format!("{json}\n")),
+    }
+}

@@ -1,0 +1,108 @@
+//! The `fracosc` command line: Mittag-Leffler values, Green's functions, responses, Coiflet
+//! filters and tables, and the paper's figures. The contract for commands, flags and JSON
+//! keys is in `docs/cli.md`.
+//!
+//! Exit codes: 0 success; 2 bad input; 1 a computation that could not meet its target.
+//! Nothing is printed on stdout on failure.
+
+mod cmd;
+mod common;
+mod error;
+mod numexpr;
+mod plot;
+
+use clap::{Parser, Subcommand};
+use common::Format;
+use error::CliError;
+use std::io::Write;
+use std::process::ExitCode;
+
+/// Motion of the fractional oscillator m y'' + c D^α y + k y = f(t).
+#[derive(Debug, Parser)]
+#[command(name = "fracosc", version, about, long_about = None)]
+struct Cli {
+    /// Output format.
+    #[arg(long, global = true, value_enum, default_value = "csv")]
+    format: Format,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Mittag-Leffler function E_{α,β}(z), its derivatives and the Prabhakar function.
+    Ml(cmd::ml::MlArgs),
+    /// Green's function G, G' or G'' of 1/(m s² + c s^α + k).
+    Green(cmd::green::GreenArgs),
+    /// Coiflet filters and tables of the scaling function and its integral.
+    Coiflet(cmd::coiflet::CoifletArgs),
+    /// Response y(t), y'(t) to initial conditions and a force.
+    Response(Box<cmd::response::ResponseArgs>),
+    /// Recompute the paper's Figures 1–4 (SVG, PNG and CSV).
+    Figure(cmd::figure::FigureArgs),
+}
+
+fn run(cli: Cli) -> Result<String, CliError> {
+    match cli.command {
+        Command::Ml(a) => cmd::ml::run(&a, cli.format),
+        Command::Green(a) => cmd::green::run(&a, cli.format),
+        Command::Coiflet(a) => cmd::coiflet::run(&a, cli.format),
+        Command::Response(a) => cmd::response::run(&a, cli.format),
+        Command::Figure(a) => cmd::figure::run(&a, cli.format),
+    }
+}
+
+/// Condenses clap's multi-line error into one line without the usage block.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let mut parts = Vec::new();
+    for line in text.lines() {
+        let l = line.trim();
+        if l.is_empty() || l.starts_with("Usage:") || l.starts_with("For more information") {
+            continue;
+        }
+        if l.starts_with("tip:") {
+            continue;
+        }
+        parts.push(l.trim_start_matches("error: ").to_string());
+    }
+    parts.join(" ")
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    print!("{}", e.render());
+                    ExitCode::SUCCESS
+                }
+                _ => {
+                    eprintln!("fracosc: error: {}", one_line(&e));
+                    ExitCode::from(2)
+                }
+            };
+        }
+    };
+    // Panics are bugs; if one happens, report it in one line instead of a backtrace.
+    std::panic::set_hook(Box::new(|_| {}));
+    let out = std::panic::catch_unwind(|| run(cli));
+    match out {
+        Ok(Ok(text)) => {
+            let mut stdout = std::io::stdout().lock();
+            // A closed pipe (e.g. `| head`) is not an error of the computation.
+            let _ = stdout.write_all(text.as_bytes());
+            ExitCode::SUCCESS
+        }
+        Ok(Err(e)) => {
+            eprintln!("fracosc: error: {e}");
+            ExitCode::from(e.exit_code())
+        }
+        Err(_) => {
+            eprintln!("fracosc: error: internal failure (please report with the command line)");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,10 @@
+//! End-to-end tests of the `fracosc` binary: outputs against the references and every
+//! bad-input path (exit code 2, one line on stderr, nothing on stdout).
+
+mod bad_input;
+mod coiflet;
+mod green;
+mod ml;
+mod reference;
+mod response;
+mod support;

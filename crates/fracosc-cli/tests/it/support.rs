@@ -1,0 +1,68 @@
+//! A small helper to run the `fracosc` binary and inspect its output.
+
+use std::process::Command;
+
+/// What one run of the binary produced.
+pub struct Run {
+    pub code: i32,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+/// Runs `fracosc` with `args`.
+pub fn fracosc(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_fracosc"))
+        .args(args)
+        .output()
+        .expect("the fracosc binary runs");
+    Run {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// Runs and requires success; returns stdout.
+pub fn ok(args: &[&str]) -> String {
+    let r = fracosc(args);
+    assert_eq!(r.code, 0, "fracosc {args:?} failed: {}", r.stderr);
+    r.stdout
+}
+
+/// Runs and parses stdout as JSON (adds `--format json`).
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let mut a = args.to_vec();
+    a.extend(["--format", "json"]);
+    let out = ok(&a);
+    serde_json::from_str(&out).expect("valid JSON on stdout")
+}
+
+/// Requires the bad-input contract: exit 2, nothing on stdout, one line on stderr that
+/// contains every one of `needles`.
+pub fn bad(args: &[&str], needles: &[&str]) {
+    let r = fracosc(args);
+    assert_eq!(
+        r.code, 2,
+        "fracosc {args:?}: expected exit 2, got {} ({})",
+        r.code, r.stderr
+    );
+    assert!(
+        r.stdout.is_empty(),
+        "fracosc {args:?} printed on stdout: {}",
+        r.stdout
+    );
+    assert_eq!(
+        r.stderr.trim_end().lines().count(),
+        1,
+        "not one line: {}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("panicked"), "panic: {}", r.stderr);
+    for n in needles {
+        assert!(
+            r.stderr.contains(n),
+            "fracosc {args:?}: '{}' does not mention '{n}'",
+            r.stderr.trim()
+        );
+    }
+}

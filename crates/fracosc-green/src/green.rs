@@ -1,0 +1,353 @@
+//! The f64 evaluator [`Green`]: residues at the principal-sheet zeros plus the branch-cut
+//! integral, the double series for small `t`, and closed forms for `c = 0`.
+
+use crate::cut::{CutRule, Shape};
+use crate::roots::{self, Zeros};
+use crate::series::SeriesF64;
+use crate::{Error, Kernel, Parallelism, Params};
+use num_complex::Complex64;
+use rayon::prelude::*;
+use rug::Float;
+use std::f64::consts::PI;
+
+/// Largest number of nodes of the f64 cut rule (memory ≈ 100 bytes per node and kernel).
+const MAX_NODES: usize = 400_000;
+
+/// Fast f64 evaluator of `L⁻¹[s^d / (m s² + c s^α + k)]` for the five [`Kernel`]s.
+///
+/// `G^{(d)}(t) = 2 Re[s₁^d e^{s₁t}/P'(s₁)] + ∫_0^∞ e^{−rt} W_d(r) dr` (plus `1/k` for ∫G), with
+/// the cut integral by a precomputed trapezoid rule in `ln r`; for `t < 1/s₊` the double series
+/// (no cancellation there); closed forms when `c = 0`. Construction precomputes the zeros,
+/// residues, quadrature weights and series coefficients; evaluation allocates nothing.
+///
+/// # Accuracy
+/// Measured against `tests/reference/green.json` (mpmath, 40 digits) and against the
+/// arbitrary-precision path: see `docs/green.md` and the tolerance table in
+/// `tests/it/tolerance.rs`.
+///
+/// # Examples
+/// ```
+/// use fracosc_green::{Green, Kernel, Params};
+/// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+/// let v = g.eval(1.0, Kernel::G)?;
+/// assert!((v - 1.728289669297621424832378321792344423806e-4).abs() < 1e-17);
+/// assert_eq!(g.eval(0.0, Kernel::DG)?, 1.0);
+/// # Ok::<(), fracosc_green::Error>(())
+/// ```
+///
+/// # References
+/// Hong, Kim & Wang (2006), Eqs. (10), (17)–(20); docs/green.md for the cut representation.
+#[derive(Debug, Clone)]
+pub struct Green {
+    params: Params,
+    shape: Shape,
+    /// Principal-sheet zeros `s` in the upper half-plane.
+    zeros: Vec<Complex64>,
+    /// `s^d / P'(s)` per kernel and zero.
+    residues: Vec<Vec<Complex64>>,
+    /// Contribution of a pole at `s = 0` per kernel.
+    zero_pole: [f64; 5],
+    cut: Option<CutRule>,
+    /// Series rows, built on first use (their Γ values cost more than the rest of `new`).
+    series: std::sync::OnceLock<Vec<SeriesF64>>,
+    t_switch: f64,
+    s_plus: f64,
+    /// Distance of the nearest zero of `Q` from the real `ln r` axis.
+    strip: f64,
+}
+
+impl Green {
+    /// Precomputes zeros, residues, cut-quadrature weights and series coefficients.
+    ///
+    /// # Errors
+    /// [`Error::RootFinding`] if the zeros of `P` cannot be located (the count is checked by
+    /// the argument principle).
+    ///
+    /// # Accuracy
+    /// See [`Green`].
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{Green, Params};
+    /// let g = Green::new(Params::new(1.0, 1.0, 1.0, 0.5)?)?;
+    /// assert_eq!(g.params().k(), 1.0);
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
+    ///
+    /// # References
+    /// Hong, Kim & Wang (2006), Eq. (10).
+    pub fn new(p: Params) -> Result<Green, Error> {
+        let (m, c, k, alpha) = (p.m(), p.c(), p.k(), p.alpha());
+        let shape = Shape::new(m, c, k, alpha);
+        let series = std::sync::OnceLock::new();
+        let mut zero_pole = [0.0; 5];
+        if k > 0.0 {
+            zero_pole[Kernel::IntegralG.index()] = 1.0 / k;
+        } else if c > 0.0 {
+            zero_pole[Kernel::CaputoH.index()] = 1.0 / c;
+        }
+        let s_plus = if c == 0.0 {
+            (k / m).sqrt()
+        } else {
+            roots::s_plus(&p)
+        };
+        let t_switch = if s_plus > 0.0 {
+            1.0 / s_plus
+        } else {
+            f64::INFINITY
+        };
+        if c == 0.0 && k == 0.0 {
+            return Ok(Green {
+                params: p,
+                shape,
+                zeros: Vec::new(),
+                residues: vec![Vec::new(); 5],
+                zero_pole,
+                cut: None,
+                series,
+                t_switch,
+                s_plus,
+                strip: PI / 2.0,
+            });
+        }
+        let z = if c == 0.0 {
+            Zeros {
+                principal: vec![Complex64::new(0.5 * (k / m).ln(), PI / 2.0)],
+                next_sheet: Vec::new(),
+            }
+        } else {
+            roots::find_zeros(&p)?
+        };
+        if z.principal.len() != 1 {
+            return Err(Error::RootFinding(format!(
+                "expected one zero in the upper half of the principal sheet, found {}",
+                z.principal.len()
+            )));
+        }
+        let mut strip = PI / 2.0;
+        for zz in &z.principal {
+            strip = strip.min(PI - zz.im);
+        }
+        for zz in &z.next_sheet {
+            strip = strip.min(zz.im - PI);
+        }
+        let zeros: Vec<Complex64> = z.principal.iter().map(|zz| zz.exp()).collect();
+        let residues = Kernel::ALL
+            .iter()
+            .map(|&kern| {
+                let d = kern.exponent(alpha);
+                z.principal
+                    .iter()
+                    .map(|&zz| {
+                        let s = zz.exp();
+                        let dp = 2.0 * m * s + c * alpha * ((alpha - 1.0) * zz).exp();
+                        (d * zz).exp() / dp
+                    })
+                    .collect()
+            })
+            .collect();
+        let kernels: Vec<Kernel> = if c == 0.0 {
+            vec![Kernel::CaputoH]
+        } else {
+            Kernel::ALL.to_vec()
+        };
+        let scale = zeros.iter().map(|s| s.norm()).fold(0.0, f64::max);
+        if CutRule::node_count(&shape, t_switch, scale, strip) > MAX_NODES {
+            return Err(Error::NotConverged {
+                what: "branch-cut quadrature",
+                detail: format!(
+                    "the f64 rule would need more than {MAX_NODES} nodes (nearest zero {strip:.1e} from the cut in arg s, alpha = {alpha}); use the arbitrary-precision path"
+                ),
+            });
+        }
+        let cut = CutRule::new(&shape, t_switch, scale, strip, &kernels, &gamma_f64);
+        Ok(Green {
+            params: p,
+            shape,
+            zeros,
+            residues,
+            zero_pole,
+            cut: Some(cut),
+            series,
+            t_switch,
+            s_plus,
+            strip,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The principal-sheet zeros of `P` in the upper half-plane (one for `c > 0` or `k > 0`).
+    ///
+    /// # Accuracy
+    /// Newton-polished f64 (within 4 ulps of the reference zero in the tests).
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{Green, Params};
+    /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+    /// assert!((g.zeros()[0].im - 21.4769412321771).abs() < 1e-12);
+    /// assert!(g.t_max() > 1e10 && g.series_threshold() < 0.04 && g.cut_strip() > 1.3);
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
+    ///
+    /// # References
+    /// docs/green.md, "Zeros".
+    pub fn zeros(&self) -> &[Complex64] {
+        &self.zeros
+    }
+
+    /// `s₊`, the positive root of `m s² = c s^α + k`: the series loses about `0.4343 s₊ t` digits.
+    pub fn s_plus(&self) -> f64 {
+        self.s_plus
+    }
+
+    /// Below this `t` the f64 evaluator sums the double series; above it, poles + cut.
+    pub fn series_threshold(&self) -> f64 {
+        self.t_switch
+    }
+
+    /// Distance of the nearest singularity of the cut integrand from the real `ln r` axis
+    /// (`π − arg s₁` or less); small values mean a zero close to the cut and a finer rule.
+    pub fn cut_strip(&self) -> f64 {
+        self.strip
+    }
+
+    /// Largest `t` the f64 evaluator covers (about 10¹² / |s₁|).
+    pub fn t_max(&self) -> f64 {
+        self.cut.as_ref().map_or(f64::INFINITY, |c| c.t_max)
+    }
+
+    /// Evaluates `kernel` at `t`.
+    ///
+    /// `G(0) = 0`, `G'(0) = 1/m`, `G''(0) = 0`, `∫G(0) = 0`, `H(0) = 0`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidTime`] for `t < 0` or non-finite `t`; [`Error::TimeTooLarge`] beyond
+    /// [`Green::t_max`].
+    ///
+    /// # Accuracy
+    /// Paper case (m=1, c=20, k=400, α=π/4), t ∈ [0, 50]: `|G − G_ref| ≤ 1e-16·max|G|` while G
+    /// oscillates and ≤ 1e-15 relative in the tail (measured, docs/green.md).
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{Green, Kernel, Params};
+    /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+    /// let tail = g.eval(50.0, Kernel::G)?;
+    /// assert!((tail / 2.145439264048592103295226846752260234421e-8 - 1.0).abs() < 1e-14);
+    /// assert!(g.eval(-1.0, Kernel::G).is_err());
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
+    ///
+    /// # References
+    /// Hong, Kim & Wang (2006), Eqs. (17)–(20).
+    pub fn eval(&self, t: f64, kernel: Kernel) -> Result<f64, Error> {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(Error::InvalidTime(format!("{t}")));
+        }
+        let (m, c, k, alpha) = (self.shape.m, self.shape.c, self.shape.k, self.shape.alpha);
+        if t == 0.0 {
+            return Ok(if kernel == Kernel::DG { 1.0 / m } else { 0.0 });
+        }
+        if c == 0.0 && kernel != Kernel::CaputoH {
+            return Ok(classical(m, k, t, kernel));
+        }
+        if c == 0.0 && k == 0.0 {
+            return Ok(t.powf(2.0 - alpha) / (m * gamma_f64(3.0 - alpha)));
+        }
+        if t < self.t_switch {
+            return self.series.get_or_init(|| SeriesF64::all(&self.params))[kernel.index()]
+                .eval(t);
+        }
+        let cut = self
+            .cut
+            .as_ref()
+            .ok_or_else(|| Error::RootFinding("no cut rule".into()))?;
+        if t > cut.t_max {
+            return Err(Error::TimeTooLarge { t, max: cut.t_max });
+        }
+        let zp = self.zero_pole[kernel.index()];
+        let mut v = zp;
+        for (s, a) in self.zeros.iter().zip(&self.residues[kernel.index()]) {
+            v += 2.0 * (a * (s * t).exp()).re;
+        }
+        let v = v + cut.eval(kernel, t);
+        if zp.abs() > 100.0 * v.abs() {
+            // ∫G with a small k: 1/k cancels against the cut; redo at raised precision
+            let pm = crate::mp::ParamsMp::from_f64(&self.params);
+            let tt = Float::with_val(53, t);
+            return Ok(
+                crate::mp::eval(&pm, &tt, kernel, 17, crate::mp::Method::PolesCut)?
+                    .value
+                    .to_f64(),
+            );
+        }
+        Ok(v)
+    }
+
+    /// Evaluates `kernel` at every `t` of `ts`.
+    ///
+    /// # Errors
+    /// As [`Green::eval`], for the first failing `t`.
+    ///
+    /// # Accuracy
+    /// Identical, bit for bit, to calling [`Green::eval`] on each `t`, whatever the thread count.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{Green, Kernel, Parallelism, Params};
+    /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+    /// let ts = [0.0, 0.5, 1.0, 2.0];
+    /// let a = g.eval_batch(&ts, Kernel::G, Parallelism::Sequential)?;
+    /// let b = g.eval_batch(&ts, Kernel::G, Parallelism::Rayon)?;
+    /// assert_eq!(a, b);
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
+    ///
+    /// # References
+    /// See [`Green::eval`].
+    pub fn eval_batch(
+        &self,
+        ts: &[f64],
+        kernel: Kernel,
+        par: Parallelism,
+    ) -> Result<Vec<f64>, Error> {
+        match par {
+            Parallelism::Sequential => ts.iter().map(|&t| self.eval(t, kernel)).collect(),
+            Parallelism::Rayon => ts
+                .par_iter()
+                .with_min_len(64)
+                .map(|&t| self.eval(t, kernel))
+                .collect(),
+        }
+    }
+}
+
+/// Classical oscillator (`c = 0`) in closed form.
+fn classical(m: f64, k: f64, t: f64, kernel: Kernel) -> f64 {
+    if k == 0.0 {
+        return match kernel {
+            Kernel::IntegralG => t * t / (2.0 * m),
+            Kernel::G => t / m,
+            Kernel::DG => 1.0 / m,
+            _ => 0.0,
+        };
+    }
+    let w = (k / m).sqrt();
+    let (sn, cs) = (w * t).sin_cos();
+    match kernel {
+        Kernel::IntegralG => 2.0 * (0.5 * w * t).sin().powi(2) / k,
+        Kernel::G => sn / (m * w),
+        Kernel::DG => cs / m,
+        _ => -w * sn / m,
+    }
+}
+
+/// Γ(x) for x > 0 to full f64 accuracy (through MPFR).
+pub(crate) fn gamma_f64(x: f64) -> f64 {
+    Float::with_val(64, x).gamma().to_f64()
+}

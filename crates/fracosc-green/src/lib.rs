@@ -1,0 +1,46 @@
+//! Green's function `G = L⁻¹[1/(m s² + c s^α + k)]` of the fractional oscillator and its first
+//! two derivatives: the paper's double series in arbitrary precision and the poles + branch-cut
+//! representation in f64 and arbitrary precision.
+//!
+//! Five kernels `L⁻¹[s^d / P(s)]`, `P(s) = m s² + c s^α + k` ([`Kernel`]): `∫_0^t G` (d = −1),
+//! `G` (0), `G'` (1), `G''` (2, without the δ term) and the Caputo kernel `H` (d = α − 1).
+//! Two exact representations are used:
+//!
+//! - the double series (Eqs. 17–19)
+//!   `Σ_{n,j} (−1)^{n+j} C(n+j,j) kⁿ c^j / m^{n+j+1} · t^{β−1}/Γ(β)`, `β = 2n + (2−α)j + 2 − d`,
+//!   which cancels about `0.4343 s₊ t` digits (`m s₊² = c s₊^α + k`);
+//! - residues at the one pair of principal-sheet zeros `s₁, s̄₁` of `P` plus the cut integral
+//!   `2 Re[s₁^d e^{s₁t}/P'(s₁)] + ∫_0^∞ e^{−rt} W_d(r) dr` (+ `1/k` for `∫G`, `1/c` for `H` when
+//!   `k = 0`), with `W_0 = c r^α sin(απ) / (π |m r² + c r^α e^{iαπ} + k|²)`.
+//!
+//! [`Green`] is the f64 evaluator (series for `t < 1/s₊`, poles + cut beyond, closed forms for
+//! `c = 0`); [`mp::eval`] gives any number of digits with either representation and an error
+//! estimate. docs/green.md has the derivations and the measured accuracy and speed.
+//!
+//! # Accuracy
+//! f64, paper's case, t ∈ [0, 50]: ≤ 6e-16·max|G| while G oscillates, ≤ 1e-15 relative in the
+//! tail (against `tests/reference/green.json`); arbitrary precision: the requested digits, with
+//! the two representations agreeing to 50 digits in the tests.
+//!
+//! ```
+//! use fracosc_green::{Green, Kernel, Params};
+//! let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+//! assert!((g.eval(0.5, Kernel::G)? + 3.356663747061116638681166661803651833404e-3).abs() < 1e-17);
+//! # Ok::<(), fracosc_green::Error>(())
+//! ```
+//!
+//! # References
+//! Hong, Kim & Wang (2006), Eqs. (10), (16)–(20); the errata in the project's docs.
+
+mod cut;
+mod error;
+mod green;
+pub mod mp;
+mod params;
+mod roots;
+mod series;
+
+pub use error::Error;
+pub use green::Green;
+pub use params::{Kernel, Parallelism, Params};
+pub use roots::{principal_zero_count, principal_zeros};

@@ -1,0 +1,21 @@
+//! The one table of allowed errors of this crate's tests.
+
+/// f64 vs reference while G oscillates (t ≤ 2): `|v − ref| / max|ref|`.
+pub const F64_OSC_ABS_OVER_MAX: f64 = 1e-15;
+/// f64 vs reference in the tail (t ≥ 3): relative.
+pub const F64_TAIL_REL: f64 = 1e-14;
+/// f64 vs the arbitrary-precision path on a parameter grid: `min(relative, |v − r|/max|r|)`.
+/// Includes the conditioning of an undamped oscillation at t = 300 (`ω t ε ≈ 4e-14`).
+pub const F64_VS_MP_GRID: f64 = 1e-13;
+/// Arbitrary precision at D digits: relative error allowed (estimate target is 10^{−D}/10).
+pub fn mp_rel(digits: u32) -> f64 {
+    10f64.powi(-(digits as i32))
+}
+/// The reference values carry 40 verified digits.
+pub const REFERENCE_REL: f64 = 1e-39;
+/// Identity `m G' + c H + k ∫G = 1` in f64, relative to `|m G'| + |c H| + |k ∫G|`.
+pub const F64_IDENTITY: f64 = 1e-13;
+/// Small-t asymptotics at `s₊ t = 1e-3`: relative deviation of G (next term ~ (s₊t)^{2(2−α)}).
+pub const SMALL_T_G: f64 = 1e-5;
+/// Small-t asymptotics of G'' at `s₊ t = 1e-3` (next term ~ (s₊t)^{2−α}).
+pub const SMALL_T_D2G: f64 = 1e-2;

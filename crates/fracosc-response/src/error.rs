@@ -1,0 +1,126 @@
+//! The error type of `fracosc-response`.
+
+/// Everything that can go wrong when computing a response.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An oscillator parameter is out of its allowed range.
+    #[error("parameter {name} = {value} is not allowed: {allowed}")]
+    Parameter {
+        /// the parameter's name (`m`, `c`, `k`, `alpha`, ...)
+        name: &'static str,
+        /// the value given
+        value: f64,
+        /// what is allowed
+        allowed: &'static str,
+    },
+    /// A time point is negative, not finite, or beyond the range a method was prepared for.
+    #[error("time t = {value} is not allowed: {allowed}")]
+    Time {
+        /// the time given
+        value: f64,
+        /// what is allowed
+        allowed: &'static str,
+    },
+    /// A force formula could not be parsed.
+    #[error("cannot parse force formula '{formula}': {reason}")]
+    FormulaSyntax {
+        /// the formula as given
+        formula: String,
+        /// what the parser reported
+        reason: String,
+    },
+    /// A force formula uses a name that is neither `t`, a constant nor a known function.
+    #[error(
+        "unknown name '{name}' in force formula '{formula}'; allowed: the variable t, the constants pi and e, and exp ln log10 sqrt abs sin cos tan sinh cosh tanh"
+    )]
+    FormulaUnknownName {
+        /// the formula as given
+        formula: String,
+        /// the unknown name
+        name: String,
+    },
+    /// A force evaluates to NaN or infinity.
+    #[error("force '{force}' is not finite at t = {t}: got {value}")]
+    NonFiniteForce {
+        /// the force's description
+        force: String,
+        /// where it was evaluated
+        t: f64,
+        /// the value obtained
+        value: f64,
+    },
+    /// The derivative of a formula is not available (e.g. `abs`).
+    #[error("cannot differentiate force formula '{formula}': {reason}")]
+    FormulaDerivative {
+        /// the formula as given
+        formula: String,
+        /// why
+        reason: String,
+    },
+    /// Sampled force data are invalid.
+    #[error("sampled force is invalid: {reason}")]
+    Samples {
+        /// what is wrong, quoting the offending value
+        reason: String,
+    },
+    /// A force specification is invalid (e.g. a non-positive base of `h^(v t + θ)`).
+    #[error("force parameter {name} = {value} is not allowed: {allowed}")]
+    ForceParameter {
+        /// the parameter's name
+        name: &'static str,
+        /// the value given
+        value: f64,
+        /// what is allowed
+        allowed: &'static str,
+    },
+    /// The chosen method does not apply to this force or setting.
+    #[error("method '{method}' does not apply: {reason}")]
+    MethodNotApplicable {
+        /// the method asked for
+        method: &'static str,
+        /// why it does not apply
+        reason: String,
+    },
+    /// A method option is out of range.
+    #[error("option {name} = {value} is not allowed: {allowed}")]
+    Option {
+        /// the option's name
+        name: &'static str,
+        /// the value given
+        value: f64,
+        /// what is allowed
+        allowed: &'static str,
+    },
+    /// A computation could not reach its target accuracy.
+    #[error(
+        "no convergence in {what} after {steps} steps (error estimate {estimate:e}, wanted {wanted:e})"
+    )]
+    NotConverged {
+        /// which computation
+        what: &'static str,
+        /// work done
+        steps: usize,
+        /// the last error estimate
+        estimate: f64,
+        /// the target
+        wanted: f64,
+    },
+    /// The requested precision is outside what the arbitrary-precision path supports.
+    #[error("digits = {digits} is not allowed: {allowed}")]
+    Digits {
+        /// digits asked for
+        digits: u32,
+        /// what is allowed
+        allowed: &'static str,
+    },
+    /// The characteristic function has no zero where one was expected.
+    #[error("cannot locate the complex zero of m s^2 + c s^alpha + k: {reason}")]
+    Root {
+        /// what went wrong
+        reason: String,
+    },
+    /// An error from the Coiflet crate.
+    #[error("coiflet: {0}")]
+    Coiflet(#[from] fracosc_coiflet::Error),
+}

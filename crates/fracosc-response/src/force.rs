@@ -1,0 +1,552 @@
+//! Forces `f(t)`: none, exponential `h^(v t + θ)`, harmonic `A sin ωt` / `A cos ωt`, a formula in
+//! `t` (parsed by `exmex`, with its derivative) and sampled data `(t_i, f_i)`.
+
+use crate::error::Error;
+use exmex::prelude::*;
+use num_complex::Complex64;
+
+/// Which harmonic: `A sin ωt` or `A cos ωt`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HarmonicKind {
+    /// `f = A sin(ω t)`
+    Sin,
+    /// `f = A cos(ω t)`
+    Cos,
+}
+
+/// A force formula `f(t)` with its first derivative, parsed once.
+#[derive(Debug, Clone)]
+pub struct Formula {
+    text: String,
+    f: FlatEx<f64>,
+    has_var: bool,
+    df: Result<(FlatEx<f64>, bool), String>,
+}
+
+/// Names accepted as functions (besides `t`, `pi`, `e`).
+const FUNCTIONS: [&str; 11] = [
+    "exp", "ln", "log10", "sqrt", "abs", "sin", "cos", "tan", "sinh", "cosh", "tanh",
+];
+
+/// Replaces the identifier `pi` by `π` (exmex's name) and collects all identifiers.
+fn preprocess(text: &str) -> (String, Vec<String>) {
+    let mut out = String::with_capacity(text.len());
+    let mut names = Vec::new();
+    let chars: Vec<char> = text.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let ch = chars[i];
+        if ch.is_ascii_alphabetic() || ch == '_' {
+            // an identifier, unless it is the exponent marker of a number like 1e-3
+            let prev_digit = i > 0 && (chars[i - 1].is_ascii_digit() || chars[i - 1] == '.');
+            let start = i;
+            while i < chars.len() && (chars[i].is_ascii_alphanumeric() || chars[i] == '_') {
+                i += 1;
+            }
+            let word: String = chars[start..i].iter().collect();
+            if prev_digit && (word == "e" || word == "E") {
+                out.push_str(&word);
+                continue;
+            }
+            if word == "pi" {
+                out.push('π');
+            } else {
+                out.push_str(&word);
+            }
+            names.push(word);
+        } else if ch.is_alphabetic() {
+            // non-ASCII letters (e.g. π, τ) are not part of the accepted syntax
+            names.push(ch.to_string());
+            out.push(ch);
+            i += 1;
+        } else {
+            out.push(ch);
+            i += 1;
+        }
+    }
+    (out, names)
+}
+
+impl Formula {
+    /// Parses a formula in `t`.
+    ///
+    /// Syntax: numbers (`2`, `0.5`, `1e-3`), the constants `pi` and `e`, `+ - * / ^`,
+    /// parentheses, and the functions `exp ln log10 sqrt abs sin cos tan sinh cosh tanh`.
+    /// The derivative `f'(t)` is formed symbolically (not for `abs`).
+    ///
+    /// # Errors
+    /// [`Error::FormulaSyntax`] for a syntax error, [`Error::FormulaUnknownName`] for a name
+    /// other than `t`, `pi`, `e` and the functions above.
+    ///
+    /// # Accuracy
+    /// Evaluation in f64 as written (each operation correctly rounded by the platform libm).
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::Formula;
+    /// let f = Formula::parse("10^(-t)*ln(t^2+3)*sin(4*pi*t)^6")?;
+    /// let x = f.eval(0.125)?;
+    /// assert!((x - 10f64.powf(-0.125) * (0.125f64 * 0.125 + 3.0).ln()).abs() < 1e-14);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    ///
+    /// # References
+    /// The forces of Hong, Kim & Wang (2006), Figs. 1–4.
+    pub fn parse(text: &str) -> Result<Formula, Error> {
+        let (pre, names) = preprocess(text);
+        for name in &names {
+            let ok =
+                name == "t" || name == "pi" || name == "e" || FUNCTIONS.contains(&name.as_str());
+            if !ok {
+                return Err(Error::FormulaUnknownName {
+                    formula: text.to_string(),
+                    name: name.clone(),
+                });
+            }
+        }
+        if pre.contains('{') || pre.contains('}') {
+            return Err(Error::FormulaSyntax {
+                formula: text.to_string(),
+                reason: "braces are not allowed".to_string(),
+            });
+        }
+        let f = exmex::parse::<f64>(&pre).map_err(|e| Error::FormulaSyntax {
+            formula: text.to_string(),
+            reason: e.to_string(),
+        })?;
+        let has_var = check_vars(text, &f)?;
+        let df = if has_var {
+            match f.clone().partial(0) {
+                Ok(d) => {
+                    let dv = !d.var_names().is_empty();
+                    Ok((d, dv))
+                }
+                Err(e) => Err(e.to_string()),
+            }
+        } else {
+            Ok((
+                exmex::parse::<f64>("0").map_err(|e| Error::FormulaSyntax {
+                    formula: text.to_string(),
+                    reason: e.to_string(),
+                })?,
+                false,
+            ))
+        };
+        Ok(Formula {
+            text: text.to_string(),
+            f,
+            has_var,
+            df,
+        })
+    }
+
+    /// The formula as given.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// `f(t)`.
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteForce`] when the value is NaN or infinite.
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Formula::parse("exp(-6*t)")?;
+    /// assert!((f.eval(0.5)? - (-3f64).exp()).abs() < 1e-16);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn eval(&self, t: f64) -> Result<f64, Error> {
+        let v = eval_ex(&self.f, self.has_var, t).map_err(|reason| Error::FormulaSyntax {
+            formula: self.text.clone(),
+            reason,
+        })?;
+        if !v.is_finite() {
+            return Err(Error::NonFiniteForce {
+                force: self.text.clone(),
+                t,
+                value: v,
+            });
+        }
+        Ok(v)
+    }
+
+    /// `f'(t)`, from the symbolic derivative.
+    ///
+    /// # Errors
+    /// [`Error::FormulaDerivative`] when the formula has no derivative (`abs`),
+    /// [`Error::NonFiniteForce`] when the value is not finite.
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Formula::parse("sin(2*t)")?;
+    /// assert!((f.derivative(0.3)? - 2.0 * 0.6f64.cos()).abs() < 1e-15);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn derivative(&self, t: f64) -> Result<f64, Error> {
+        let (d, dv) = self
+            .df
+            .as_ref()
+            .map_err(|reason| Error::FormulaDerivative {
+                formula: self.text.clone(),
+                reason: reason.clone(),
+            })?;
+        let v = eval_ex(d, *dv, t).map_err(|reason| Error::FormulaDerivative {
+            formula: self.text.clone(),
+            reason,
+        })?;
+        if !v.is_finite() {
+            return Err(Error::NonFiniteForce {
+                force: format!("d/dt {}", self.text),
+                t,
+                value: v,
+            });
+        }
+        Ok(v)
+    }
+}
+
+fn check_vars(text: &str, f: &FlatEx<f64>) -> Result<bool, Error> {
+    let vars = f.var_names();
+    for v in vars {
+        if v != "t" {
+            return Err(Error::FormulaUnknownName {
+                formula: text.to_string(),
+                name: v.clone(),
+            });
+        }
+    }
+    Ok(!vars.is_empty())
+}
+
+fn eval_ex(ex: &FlatEx<f64>, has_var: bool, t: f64) -> Result<f64, String> {
+    let r = if has_var { ex.eval(&[t]) } else { ex.eval(&[]) };
+    r.map_err(|e| e.to_string())
+}
+
+/// Sampled force values `f_i = f(t_i)`, times strictly increasing from `t_0 ≥ 0`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Samples {
+    t: Vec<f64>,
+    f: Vec<f64>,
+}
+
+impl Samples {
+    /// Validates sampled data.
+    ///
+    /// # Errors
+    /// [`Error::Samples`] when the vectors differ in length, hold fewer than 2 points, hold a
+    /// non-finite value, a negative time, or times that do not increase strictly.
+    ///
+    /// # Examples
+    /// ```
+    /// let s = fracosc_response::Samples::new(vec![0.0, 0.5, 1.0], vec![1.0, 2.0, 3.0])?;
+    /// assert_eq!(s.len(), 3);
+    /// assert!(fracosc_response::Samples::new(vec![0.0, 0.0], vec![1.0, 2.0]).is_err());
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn new(t: Vec<f64>, f: Vec<f64>) -> Result<Samples, Error> {
+        if t.len() != f.len() {
+            return Err(Error::Samples {
+                reason: format!("{} times but {} values", t.len(), f.len()),
+            });
+        }
+        if t.len() < 2 {
+            return Err(Error::Samples {
+                reason: format!("{} samples given, at least 2 are needed", t.len()),
+            });
+        }
+        for (i, (&ti, &fi)) in t.iter().zip(&f).enumerate() {
+            if !ti.is_finite() || ti < 0.0 {
+                return Err(Error::Samples {
+                    reason: format!("time {ti} in row {} must be finite and >= 0", i + 1),
+                });
+            }
+            if !fi.is_finite() {
+                return Err(Error::Samples {
+                    reason: format!("force value {fi} at t = {ti} (row {}) is not finite", i + 1),
+                });
+            }
+            if i > 0 && ti <= t[i - 1] {
+                return Err(Error::Samples {
+                    reason: format!(
+                        "times must increase strictly: t = {ti} (row {}) follows t = {}",
+                        i + 1,
+                        t[i - 1]
+                    ),
+                });
+            }
+        }
+        Ok(Samples { t, f })
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// Always false: a valid sample set has at least two points.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// The sample times.
+    pub fn times(&self) -> &[f64] {
+        &self.t
+    }
+
+    /// The sample values.
+    pub fn values(&self) -> &[f64] {
+        &self.f
+    }
+
+    /// The piecewise-linear interpolant at `t` (the samples' first value before `t_0`, which
+    /// the solvers never ask for).
+    pub(crate) fn interpolate(&self, t: f64) -> f64 {
+        let n = self.t.len();
+        if t <= self.t[0] {
+            return self.f[0];
+        }
+        if t >= self.t[n - 1] {
+            return self.f[n - 1];
+        }
+        let i = self.t.partition_point(|&x| x <= t) - 1;
+        let (t0, t1) = (self.t[i], self.t[i + 1]);
+        let w = (t - t0) / (t1 - t0);
+        self.f[i] * (1.0 - w) + self.f[i + 1] * w
+    }
+}
+
+/// A force `f(t)` acting on the oscillator.
+#[derive(Debug, Clone)]
+pub enum Force {
+    /// `f = 0`: free vibration.
+    None,
+    /// `f = h^(v t + θ)` with `h > 0` (closed form, paper Eq. 29–30).
+    Exp {
+        /// base `h > 0`
+        h: f64,
+        /// rate `v`
+        v: f64,
+        /// offset `θ`
+        theta: f64,
+    },
+    /// `f = A sin(ω t)` or `A cos(ω t)` (closed form, paper Eq. 23–24).
+    Harmonic {
+        /// sin or cos
+        kind: HarmonicKind,
+        /// angular frequency `ω`
+        omega: f64,
+        /// amplitude `A`
+        amplitude: f64,
+    },
+    /// A formula in `t`.
+    Formula(Box<Formula>),
+    /// Sampled data, linearly interpolated.
+    Sampled(Samples),
+}
+
+impl Force {
+    /// `f = h^(v t + θ)`.
+    ///
+    /// # Errors
+    /// [`Error::ForceParameter`] unless `h > 0` and all three are finite with `h^θ` finite.
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Force::exp(std::f64::consts::E, -6.0, 0.0)?;
+    /// assert!((f.eval(0.5)? - (-3f64).exp()).abs() < 1e-16);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn exp(h: f64, v: f64, theta: f64) -> Result<Force, Error> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::ForceParameter {
+                name: "h",
+                value: h,
+                allowed: "a finite base h > 0",
+            });
+        }
+        for (name, x) in [("v", v), ("theta", theta)] {
+            if !x.is_finite() {
+                return Err(Error::ForceParameter {
+                    name,
+                    value: x,
+                    allowed: "a finite number",
+                });
+            }
+        }
+        let amp = h.powf(theta);
+        if !amp.is_finite() || amp == 0.0 {
+            return Err(Error::ForceParameter {
+                name: "theta",
+                value: theta,
+                allowed: "h^theta finite and non-zero",
+            });
+        }
+        Ok(Force::Exp { h, v, theta })
+    }
+
+    /// `f = A sin(ω t)` or `A cos(ω t)`.
+    ///
+    /// # Errors
+    /// [`Error::ForceParameter`] unless `ω` and `A` are finite.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::{Force, HarmonicKind};
+    /// let f = Force::harmonic(HarmonicKind::Cos, 2.0, 3.0)?;
+    /// assert!((f.eval(0.0)? - 3.0).abs() < 1e-16);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn harmonic(kind: HarmonicKind, omega: f64, amplitude: f64) -> Result<Force, Error> {
+        for (name, x) in [("omega", omega), ("amplitude", amplitude)] {
+            if !x.is_finite() {
+                return Err(Error::ForceParameter {
+                    name,
+                    value: x,
+                    allowed: "a finite number",
+                });
+            }
+        }
+        Ok(Force::Harmonic {
+            kind,
+            omega,
+            amplitude,
+        })
+    }
+
+    /// A formula in `t`; see [`Formula::parse`].
+    ///
+    /// # Errors
+    /// As [`Formula::parse`].
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Force::formula("2^(-t)*ln(t^2+7/10)*sin(10*pi*t)^9")?;
+    /// assert!(f.eval(0.0)?.abs() < 1e-300);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn formula(text: &str) -> Result<Force, Error> {
+        Ok(Force::Formula(Box::new(Formula::parse(text)?)))
+    }
+
+    /// A human-readable description.
+    pub fn describe(&self) -> String {
+        match self {
+            Force::None => "0".to_string(),
+            Force::Exp { h, v, theta } => format!("{h}^({v} t + {theta})"),
+            Force::Harmonic {
+                kind,
+                omega,
+                amplitude,
+            } => match kind {
+                HarmonicKind::Sin => format!("{amplitude} sin({omega} t)"),
+                HarmonicKind::Cos => format!("{amplitude} cos({omega} t)"),
+            },
+            Force::Formula(f) => f.text().to_string(),
+            Force::Sampled(s) => format!("{} samples", s.len()),
+        }
+    }
+
+    /// `f(t)` (sampled data: the linear interpolant).
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteForce`] when the value is not finite.
+    ///
+    /// # Examples
+    /// ```
+    /// assert_eq!(fracosc_response::Force::None.eval(1.0)?, 0.0);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn eval(&self, t: f64) -> Result<f64, Error> {
+        let v = match self {
+            Force::None => 0.0,
+            Force::Exp { h, v, theta } => h.powf(v * t + theta),
+            Force::Harmonic {
+                kind,
+                omega,
+                amplitude,
+            } => match kind {
+                HarmonicKind::Sin => amplitude * (omega * t).sin(),
+                HarmonicKind::Cos => amplitude * (omega * t).cos(),
+            },
+            Force::Formula(f) => return f.eval(t),
+            Force::Sampled(s) => s.interpolate(t),
+        };
+        if !v.is_finite() {
+            return Err(Error::NonFiniteForce {
+                force: self.describe(),
+                t,
+                value: v,
+            });
+        }
+        Ok(v)
+    }
+
+    /// `f'(t)` where it exists (formula: symbolic; closed forms: exact).
+    ///
+    /// # Errors
+    /// [`Error::FormulaDerivative`] for a formula without derivative,
+    /// [`Error::MethodNotApplicable`] for sampled data.
+    pub fn derivative(&self, t: f64) -> Result<f64, Error> {
+        let v = match self {
+            Force::None => 0.0,
+            Force::Exp { h, v, theta } => h.powf(v * t + theta) * v * h.ln(),
+            Force::Harmonic {
+                kind,
+                omega,
+                amplitude,
+            } => match kind {
+                HarmonicKind::Sin => amplitude * omega * (omega * t).cos(),
+                HarmonicKind::Cos => -amplitude * omega * (omega * t).sin(),
+            },
+            Force::Formula(f) => return f.derivative(t),
+            Force::Sampled(_) => {
+                return Err(Error::MethodNotApplicable {
+                    method: "wavelet",
+                    reason: "sampled forces have no derivative".to_string(),
+                });
+            }
+        };
+        if !v.is_finite() {
+            return Err(Error::NonFiniteForce {
+                force: format!("d/dt {}", self.describe()),
+                t,
+                value: v,
+            });
+        }
+        Ok(v)
+    }
+
+    /// The force as `Σ a_i e^{λ_i t}` when it has that form (closed forms): `(a_i, λ_i)`.
+    pub(crate) fn exponentials(&self) -> Option<Vec<(Complex64, Complex64)>> {
+        match self {
+            Force::None => Some(Vec::new()),
+            Force::Exp { h, v, theta } => Some(vec![(
+                Complex64::new(h.powf(*theta), 0.0),
+                Complex64::new(v * h.ln(), 0.0),
+            )]),
+            Force::Harmonic {
+                kind,
+                omega,
+                amplitude,
+            } => {
+                let a = *amplitude;
+                let w = *omega;
+                Some(match kind {
+                    // cos ωt = (e^{iωt} + e^{−iωt})/2
+                    HarmonicKind::Cos => vec![
+                        (Complex64::new(a / 2.0, 0.0), Complex64::new(0.0, w)),
+                        (Complex64::new(a / 2.0, 0.0), Complex64::new(0.0, -w)),
+                    ],
+                    // sin ωt = (e^{iωt} − e^{−iωt})/(2i)
+                    HarmonicKind::Sin => vec![
+                        (Complex64::new(0.0, -a / 2.0), Complex64::new(0.0, w)),
+                        (Complex64::new(0.0, a / 2.0), Complex64::new(0.0, -w)),
+                    ],
+                })
+            }
+            Force::Formula(_) | Force::Sampled(_) => None,
+        }
+    }
+}

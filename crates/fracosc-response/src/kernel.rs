@@ -1,0 +1,564 @@
+//! The oscillator's parameters and its Green's function as a sum of exponentials: the complex
+//! pole pair of `1/P(s)`, `P(s) = m s² + c s^α + k`, plus the branch-cut integral discretised by
+//! the trapezoidal rule in `u = ln r` (exponentially convergent), so that
+//! `G^{(d)}(τ) ≈ 2 Re[s₁^d e^{s₁τ}/P'(s₁)] + Σ_q w_q (−r_q)^d e^{−r_q τ}`
+//! holds uniformly on `0 ≤ τ ≤ T` for `d = 0, 1`. Every integral of `G` against an exponential
+//! is then exact mode by mode.
+
+use crate::error::Error;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// The fractional oscillator `m y'' + c D^α y + k y = f`, validated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Oscillator {
+    m: f64,
+    c: f64,
+    k: f64,
+    alpha: f64,
+}
+
+impl Oscillator {
+    /// Validates `m > 0`, `c ≥ 0`, `k ≥ 0` (not both zero), `0 < α < 1`, all finite.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] naming the first bad parameter.
+    ///
+    /// # Examples
+    /// ```
+    /// let osc = fracosc_response::Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+    /// assert_eq!(osc.k(), 400.0);
+    /// assert!(fracosc_response::Oscillator::new(1.0, 20.0, 400.0, 1.5).is_err());
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn new(m: f64, c: f64, k: f64, alpha: f64) -> Result<Oscillator, Error> {
+        if !(m.is_finite() && m > 0.0) {
+            return Err(Error::Parameter {
+                name: "m",
+                value: m,
+                allowed: "a finite mass m > 0",
+            });
+        }
+        if !(c.is_finite() && c >= 0.0) {
+            return Err(Error::Parameter {
+                name: "c",
+                value: c,
+                allowed: "a finite damping c >= 0",
+            });
+        }
+        if !(k.is_finite() && k >= 0.0) {
+            return Err(Error::Parameter {
+                name: "k",
+                value: k,
+                allowed: "a finite stiffness k >= 0",
+            });
+        }
+        if !(alpha.is_finite() && alpha > 0.0 && alpha < 1.0) {
+            return Err(Error::Parameter {
+                name: "alpha",
+                value: alpha,
+                allowed: "an order 0 < alpha < 1",
+            });
+        }
+        if c == 0.0 && k == 0.0 {
+            return Err(Error::Parameter {
+                name: "k",
+                value: k,
+                allowed: "c and k not both zero (the free mass m y'' = f is not handled)",
+            });
+        }
+        Ok(Oscillator { m, c, k, alpha })
+    }
+    /// The mass `m`.
+    pub fn m(&self) -> f64 {
+        self.m
+    }
+    /// The damping coefficient `c`.
+    pub fn c(&self) -> f64 {
+        self.c
+    }
+    /// The stiffness `k`.
+    pub fn k(&self) -> f64 {
+        self.k
+    }
+    /// The order `α`.
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    /// `P(s) = m s² + c s^α + k` on the principal sheet.
+    pub(crate) fn p(&self, s: Complex64) -> Complex64 {
+        self.m * s * s + self.c * s.powf(self.alpha) + self.k
+    }
+
+    /// `P'(s) = 2 m s + c α s^{α−1}`.
+    pub(crate) fn dp(&self, s: Complex64) -> Complex64 {
+        2.0 * self.m * s + self.c * self.alpha * s.powf(self.alpha - 1.0)
+    }
+
+    /// The branch-cut density `K(r) = c r^α sin(απ) / |m r² + c r^α e^{iαπ} + k|²`.
+    pub(crate) fn cut_density(&self, r: f64) -> f64 {
+        let ra = r.powf(self.alpha);
+        let (sn, cs) = (self.alpha * PI).sin_cos();
+        if self.k > 0.0 {
+            let re = self.m * r * r + self.c * ra * cs + self.k;
+            let im = self.c * ra * sn;
+            self.c * ra * sn / (re * re + im * im)
+        } else {
+            // k = 0: divide r^{2α} out of |m r² + c r^α e^{iαπ}|² (it underflows for tiny r)
+            let x = self.m * r.powf(2.0 - self.alpha);
+            let re = x + self.c * cs;
+            let im = self.c * sn;
+            self.c * sn / (ra * (re * re + im * im))
+        }
+    }
+
+    /// The zero `s₁` of `P` in the upper half plane (principal sheet).
+    ///
+    /// Found by continuation in the damping ratio `ε = c ω₀^α / k`, `ω₀ = √(k/m)`, from the
+    /// undamped zero `i ω₀`, then polished by Newton's method on `P`.
+    pub(crate) fn pole(&self) -> Result<Complex64, Error> {
+        let alpha = self.alpha;
+        let s1 = if self.c == 0.0 {
+            Complex64::new(0.0, (self.k / self.m).sqrt())
+        } else if self.k == 0.0 {
+            Complex64::from_polar(
+                (self.c / self.m).powf(1.0 / (2.0 - alpha)),
+                PI / (2.0 - alpha),
+            )
+        } else {
+            let w0 = (self.k / self.m).sqrt();
+            let eps = self.c * w0.powf(alpha) / self.k;
+            // σ² + ε σ^α + 1 = 0 in w = ln σ (0 < Im w < π on the principal sheet),
+            // continued in ε from 1e-3 (σ ≈ i) with adaptive steps
+            let solve_at = |e: f64, start: Complex64| -> Option<Complex64> {
+                let mut w = start;
+                for _ in 0..60 {
+                    let s2 = (2.0 * w).exp();
+                    let sa = (alpha * w).exp();
+                    let g = s2 + e * sa + 1.0;
+                    let dg = 2.0 * s2 + e * alpha * sa;
+                    let full = g / dg;
+                    if !full.is_finite() {
+                        return None;
+                    }
+                    if full.norm() <= 1e-15 * w.norm().max(1.0) {
+                        return Some(w - full);
+                    }
+                    // keep the iterate on the principal sheet's upper half
+                    let mut step = full;
+                    let mut tries = 0;
+                    while !(w.im - step.im > 0.0 && w.im - step.im < PI) {
+                        step *= 0.5;
+                        tries += 1;
+                        if tries > 60 {
+                            return None;
+                        }
+                    }
+                    w -= step;
+                }
+                None
+            };
+            let mut w = Complex64::new(0.0, PI / 2.0);
+            let mut e = eps.min(1e-3);
+            let mut factor = 1.5f64;
+            let mut steps = 0usize;
+            loop {
+                match solve_at(e, w) {
+                    Some(next) => {
+                        w = next;
+                        if e >= eps {
+                            break;
+                        }
+                        e = (e * factor).min(eps);
+                        factor = (factor * 1.2).min(2.0);
+                    }
+                    None => {
+                        // retreat and take a smaller step
+                        e /= factor;
+                        factor = 1.0 + (factor - 1.0) / 4.0;
+                        e *= factor;
+                        if factor < 1.0 + 1e-9 {
+                            break;
+                        }
+                    }
+                }
+                steps += 1;
+                if steps > 10_000 {
+                    break;
+                }
+            }
+            if e < eps || solve_at(eps, w).is_none() {
+                // the zero runs close to the cut (α near 1, heavy damping): plain Newton in w
+                // from a grid of starts; the principal sheet holds exactly one zero (Im P ≠ 0 on
+                // the cut), so any converged zero with 0 < Im w < π is it
+                w = grid_zero(eps, alpha).ok_or_else(|| Error::Root {
+                    reason: format!("no zero found at damping ratio {eps:e}, alpha {alpha}"),
+                })?;
+            }
+            let sigma = w.exp();
+            sigma * w0
+        };
+        // polish on P itself
+        let mut s = s1;
+        for _ in 0..4 {
+            let d = self.p(s) / self.dp(s);
+            let next = s - d;
+            if !next.is_finite() || self.p(next).norm() >= self.p(s).norm() || next.im <= 0.0 {
+                break;
+            }
+            s = next;
+        }
+        let size = (self.m * s.norm_sqr()) + self.c * s.norm().powf(alpha) + self.k;
+        let residual = self.p(s).norm();
+        if residual.is_nan() || residual > 1e-10 * size {
+            return Err(Error::Root {
+                reason: format!("Newton ended at {s} with |P| = {:e}", self.p(s).norm()),
+            });
+        }
+        let arg = s.arg();
+        if !(s.is_finite() && (PI / 2.0 - 1e-12..PI).contains(&arg)) {
+            return Err(Error::Root {
+                reason: format!("zero {s} is not in the second quadrant of the principal sheet"),
+            });
+        }
+        Ok(s)
+    }
+}
+
+/// Zero of `e^{2w} + ε e^{αw} + 1` with `0 < Im w < π`, by Newton from a grid of starts.
+fn grid_zero(eps: f64, alpha: f64) -> Option<Complex64> {
+    // |σ| lies between the roots of σ² + ε σ^α = 1 and σ² = ε σ^α + 1
+    let hi = (1.0 + eps).max(eps.powf(1.0 / (2.0 - alpha))).ln() + 1.0;
+    let lo = -(1.0 + eps).ln() / alpha.max(1e-3) - 1.0;
+    for ix in 0..=60 {
+        let x = lo + (hi - lo) * f64::from(ix) / 60.0;
+        for iy in 1..=24 {
+            let y = PI * (0.5 + 0.5 * f64::from(iy) / 25.0);
+            let mut w = Complex64::new(x, y);
+            for _ in 0..80 {
+                let s2 = (2.0 * w).exp();
+                let sa = (alpha * w).exp();
+                let g = s2 + eps * sa + 1.0;
+                let dg = 2.0 * s2 + eps * alpha * sa;
+                let step = g / dg;
+                if !step.is_finite() {
+                    break;
+                }
+                w -= step;
+                if step.norm() <= 1e-15 * w.norm().max(1.0) {
+                    if w.im > 0.0 && w.im < PI {
+                        return Some(w);
+                    }
+                    break;
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Which function of the Green's function to evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Deriv {
+    /// `G`
+    G,
+    /// `G'`
+    D1,
+    /// `G''`
+    D2,
+}
+
+/// The Green's function as poles + discretised branch cut.
+#[derive(Debug, Clone)]
+pub(crate) struct ExpSum {
+    /// the zero `s₁` (upper half plane); its conjugate is implied
+    pub s1: Complex64,
+    /// residue `1/P'(s₁)`
+    pub res: Complex64,
+    /// cut nodes `r_q > 0`
+    pub r: Vec<f64>,
+    /// cut weights `w_q = h r_q K(r_q)/π`
+    pub w: Vec<f64>,
+    /// weight of the mode `r = 0` (all of the cut with `r T` below rounding)
+    pub lump: f64,
+    /// residue of the Caputo kernel `s^{α−1}/P` at `s₁`: `s₁^{α−1}/P'(s₁)`
+    pub res_h: Complex64,
+    /// cut weights of the Caputo kernel `H = L⁻¹[s^{α−1}/P]` on the same nodes
+    pub wh: Vec<f64>,
+    /// lump of `H`
+    pub lump_h: f64,
+    /// lattice step in `ln r`
+    h: f64,
+    /// `ln r` of the last node
+    u_last: f64,
+    osc: Oscillator,
+}
+
+/// Terms below this fraction of the largest are dropped.
+const NEGLIGIBLE: f64 = 1e-21;
+
+impl ExpSum {
+    /// Builds the representation, uniform for `0 ≤ τ ≤ horizon` and derivatives `d ≤ 1`.
+    pub(crate) fn new(osc: &Oscillator, horizon: f64) -> Result<ExpSum, Error> {
+        if !(horizon.is_finite() && horizon >= 0.0) {
+            return Err(Error::Time {
+                value: horizon,
+                allowed: "a finite horizon >= 0",
+            });
+        }
+        let horizon = horizon.max(1e-300);
+        let s1 = osc.pole()?;
+        let res = 1.0 / osc.dp(s1);
+        let mut r = Vec::new();
+        let mut w = Vec::new();
+        let mut lump = 0.0;
+        let mut wh = Vec::new();
+        let mut lump_h = 0.0;
+        let res_h = s1.powf(osc.alpha - 1.0) * res;
+        let mut h = 1.0;
+        let mut u_last = 0.0;
+        if osc.c > 0.0 {
+            // half-width of the strip of analyticity in u: e^{-r τ} bounded for |Im u| ≤ π/2,
+            // K has poles at Im u = ±(π − arg s₁)
+            let strip = (PI / 2.0).min(PI - s1.arg());
+            h = 2.0 * PI * 0.8 * strip
+                / (NEGLIGIBLE.ln().abs() + 4.0 + (1.0 / strip).ln().max(0.0));
+            let u0 = s1.norm().ln();
+            let term = |u: f64| {
+                let rr = u.exp();
+                h * rr * osc.cut_density(rr) / PI
+            };
+            // scale: the largest term near |s1|, sampled on a coarse neighbourhood
+            // the Caputo kernel's density J(r) = K(r) (m r² + k)/(c r)
+            let term_h = |u: f64| {
+                let rr: f64 = u.exp();
+                term(u) * (osc.m * rr * rr + osc.k) / (osc.c * rr)
+            };
+            let mut tmax: f64 = 0.0;
+            let mut tmax_h: f64 = 0.0;
+            let mut q = -200i64;
+            while q <= 200 {
+                tmax = tmax.max(term(u0 + q as f64 * 0.05));
+                tmax_h = tmax_h.max(term_h(u0 + q as f64 * 0.05));
+                q += 1;
+            }
+            // upward: until terms times r (for G') are negligible
+            let mut hi = 0i64;
+            loop {
+                let u = u0 + hi as f64 * h;
+                let rr = u.exp();
+                let t = term(u);
+                if u > u0 + 2.0 && t * rr.max(1.0) < NEGLIGIBLE * tmax * s1.norm().max(1.0) {
+                    break;
+                }
+                hi += 1;
+                if hi > 100_000 {
+                    return Err(Error::NotConverged {
+                        what: "branch-cut lattice (upper end)",
+                        steps: hi as usize,
+                        estimate: t,
+                        wanted: NEGLIGIBLE * tmax,
+                    });
+                }
+            }
+            // downward: until terms are negligible or the node is far below 1/T (lump)
+            let mut lo = 0i64;
+            // lumped modes must be constant on [0, T] (r T ≪ 1) and carry no G' (r ≪ 1)
+            let lump_below = (NEGLIGIBLE / horizon.max(1.0)).ln();
+            loop {
+                let u = u0 + (lo - 1) as f64 * h;
+                let t = term(u);
+                if u < u0 - 2.0 && t < NEGLIGIBLE * tmax && term_h(u) < NEGLIGIBLE * tmax_h {
+                    break;
+                }
+                if u < -700.0 {
+                    // below f64 range: the leading powers K ≈ A r^p, J ≈ B r^q carry the rest
+                    let sn = (osc.alpha * PI).sin();
+                    let (a, p, b, qq) = if osc.k > 0.0 {
+                        (
+                            osc.c * sn / (osc.k * osc.k),
+                            osc.alpha,
+                            sn / osc.k,
+                            osc.alpha - 1.0,
+                        )
+                    } else {
+                        (
+                            sn / osc.c,
+                            -osc.alpha,
+                            osc.m * sn / (osc.c * osc.c),
+                            1.0 - osc.alpha,
+                        )
+                    };
+                    let r0 = (u + 0.5 * h).exp();
+                    lump += a * r0.powf(p + 1.0) / (p + 1.0) / PI;
+                    lump_h += b * r0.powf(qq + 1.0) / (qq + 1.0) / PI;
+                    break;
+                }
+                lo -= 1;
+            }
+            for q in lo..hi {
+                let u = u0 + q as f64 * h;
+                let rr = u.exp();
+                let t = term(u);
+                let th = term_h(u);
+                if u < lump_below {
+                    lump += t;
+                    lump_h += th;
+                } else {
+                    r.push(rr);
+                    w.push(t);
+                    wh.push(th);
+                }
+            }
+            u_last = u0 + (hi - 1) as f64 * h;
+            if osc.k == 0.0 {
+                // s^{α−1}/P ~ 1/(c s) at s = 0: the pole's residue is a constant mode of H
+                lump_h += 1.0 / osc.c;
+            }
+        }
+        Ok(ExpSum {
+            s1,
+            res,
+            r,
+            w,
+            lump,
+            res_h,
+            wh,
+            lump_h,
+            h,
+            u_last,
+            osc: *osc,
+        })
+    }
+
+    /// The pole part's weights and exponents: `[(R, s₁), (R̄, s̄₁)]`.
+    pub(crate) fn poles(&self) -> [(Complex64, Complex64); 2] {
+        [(self.res, self.s1), (self.res.conj(), self.s1.conj())]
+    }
+
+    /// Evaluates `G^{(d)}(t)`.
+    pub(crate) fn eval(&self, t: f64, d: Deriv) -> f64 {
+        if t == 0.0 {
+            // exact: G(0) = 0, G'(0) = 1/m, G''(0) = 0 (paper Eq. 20)
+            return if d == Deriv::D1 {
+                1.0 / self.osc.m
+            } else {
+                0.0
+            };
+        }
+        let pole = self.res * Complex64::new(self.s1.re * t, self.s1.im * t).exp();
+        let mut v = match d {
+            Deriv::G => 2.0 * pole.re,
+            Deriv::D1 => 2.0 * (pole * self.s1).re,
+            Deriv::D2 => 2.0 * (pole * self.s1 * self.s1).re,
+        };
+        let mut cut = 0.0;
+        match d {
+            Deriv::G => {
+                cut += self.lump;
+                for (&r, &w) in self.r.iter().zip(&self.w) {
+                    cut += w * (-r * t).exp();
+                }
+            }
+            Deriv::D1 => {
+                for (&r, &w) in self.r.iter().zip(&self.w) {
+                    cut -= w * r * (-r * t).exp();
+                }
+            }
+            Deriv::D2 => {
+                if t == 0.0 {
+                    return 0.0;
+                }
+                for (&r, &w) in self.r.iter().zip(&self.w) {
+                    cut += w * r * r * (-r * t).exp();
+                }
+                // extend the lattice upward while e^{-r t} r² K(r) r is not negligible
+                let mut u = self.u_last + self.h;
+                let mut last = f64::INFINITY;
+                let mut n = 0;
+                while n < 200_000 {
+                    let rr = u.exp();
+                    let term =
+                        self.h * rr * self.osc.cut_density(rr) / PI * rr * rr * (-rr * t).exp();
+                    cut += term;
+                    if term < 1e-19 * cut.abs().max(1e-300) && term < last {
+                        break;
+                    }
+                    last = term;
+                    u += self.h;
+                    n += 1;
+                }
+            }
+        }
+        v += cut;
+        v
+    }
+}
+
+/// `(e^z − 1)/z`, accurate near `z = 0`.
+pub(crate) fn exprel(z: Complex64) -> Complex64 {
+    if z.norm() < 0.5 {
+        // Taylor: Σ z^n/(n+1)!
+        let mut term = Complex64::new(1.0, 0.0);
+        let mut sum = term;
+        for n in 1..30 {
+            term *= z / (n as f64 + 1.0);
+            sum += term;
+            if term.norm() < 1e-17 * sum.norm() {
+                break;
+            }
+        }
+        sum
+    } else {
+        (z.exp() - 1.0) / z
+    }
+}
+
+/// Real `(e^x − 1)/x`.
+pub(crate) fn exprel_real(x: f64) -> f64 {
+    if x == 0.0 { 1.0 } else { x.exp_m1() / x }
+}
+
+/// `∫_0^t e^{μ τ} e^{λ (t − τ)} dτ = (e^{μ t} − e^{λ t})/(μ − λ)`, stable for `μ ≈ λ`.
+pub(crate) fn exp_conv(mu: Complex64, lambda: Complex64, t: f64) -> Complex64 {
+    let z = (mu - lambda) * t;
+    if z.norm() <= 1.0 {
+        (lambda * t).exp() * exprel(z) * t
+    } else {
+        ((mu * t).exp() - (lambda * t).exp()) / (mu - lambda)
+    }
+}
+
+impl ExpSum {
+    /// `(G(τ), G'(τ))` together, sharing the exponentials.
+    pub(crate) fn eval_pair(&self, tau: f64) -> (f64, f64) {
+        let pole = self.res * Complex64::new(self.s1.re * tau, self.s1.im * tau).exp();
+        let mut g = 2.0 * pole.re + self.lump;
+        let mut dg = 2.0 * (pole * self.s1).re;
+        for (&r, &w) in self.r.iter().zip(&self.w) {
+            let e = w * (-r * tau).exp();
+            g += e;
+            dg -= r * e;
+        }
+        (g, dg)
+    }
+
+    /// The Caputo kernel `H(t) = L⁻¹[s^{α−1}/P](t)` (`c > 0`; `H(0) = 0`).
+    pub(crate) fn eval_h(&self, t: f64) -> f64 {
+        if t == 0.0 {
+            return 0.0;
+        }
+        let pole = self.res_h * Complex64::new(self.s1.re * t, self.s1.im * t).exp();
+        let mut v = 2.0 * pole.re + self.lump_h;
+        for (&r, &w) in self.r.iter().zip(&self.wh) {
+            v += w * (-r * t).exp();
+        }
+        v
+    }
+
+    /// Number of exponential modes (for cost reports).
+    pub(crate) fn modes(&self) -> usize {
+        self.r.len() + 3
+    }
+}

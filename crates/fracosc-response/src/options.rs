@@ -1,0 +1,260 @@
+//! Initial conditions, method choices and their options.
+
+use crate::error::Error;
+
+/// The meaning of `D^α` for the initial conditions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Derivative {
+    /// Riemann–Liouville as in the paper's Eq. 5–6: `(m s² + c s^α + k) Y = F + m s y0 + m y1`.
+    RiemannLiouville,
+    /// Caputo: the right side gains `c y0 s^{α−1}`.
+    Caputo,
+}
+
+impl Derivative {
+    /// `"rl"` or `"caputo"`, as on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Derivative::RiemannLiouville => "rl",
+            Derivative::Caputo => "caputo",
+        }
+    }
+}
+
+/// Initial displacement `y0`, velocity `y1` and the derivative convention.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InitialConditions {
+    y0: f64,
+    y1: f64,
+    derivative: Derivative,
+}
+
+impl InitialConditions {
+    /// `y(0) = y0`, `ẏ(0) = y1`.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] when `y0` or `y1` is not finite.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::{Derivative, InitialConditions};
+    /// let ic = InitialConditions::new(1.0, 0.0, Derivative::Caputo)?;
+    /// assert_eq!(ic.y0(), 1.0);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn new(y0: f64, y1: f64, derivative: Derivative) -> Result<InitialConditions, Error> {
+        for (name, v) in [("y0", y0), ("y1", y1)] {
+            if !v.is_finite() {
+                return Err(Error::Parameter {
+                    name,
+                    value: v,
+                    allowed: "a finite initial value",
+                });
+            }
+        }
+        Ok(InitialConditions { y0, y1, derivative })
+    }
+    /// At rest: `y0 = y1 = 0` (both conventions agree).
+    pub fn rest() -> InitialConditions {
+        InitialConditions {
+            y0: 0.0,
+            y1: 0.0,
+            derivative: Derivative::RiemannLiouville,
+        }
+    }
+    /// `y(0)`.
+    pub fn y0(&self) -> f64 {
+        self.y0
+    }
+    /// `ẏ(0)`.
+    pub fn y1(&self) -> f64 {
+        self.y1
+    }
+    /// The convention.
+    pub fn derivative(&self) -> Derivative {
+        self.derivative
+    }
+}
+
+/// Options of the Duhamel quadrature.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuadratureOptions {
+    rtol: f64,
+}
+
+impl QuadratureOptions {
+    /// Relative tolerance `rtol` per point, relative to `∫_0^t |G(τ) f(t−τ)| dτ`
+    /// (and likewise for `ẏ`); `1e-15` is the accurate choice.
+    ///
+    /// # Errors
+    /// [`Error::Option`] unless `1e-16 ≤ rtol ≤ 1e-2`.
+    ///
+    /// # Examples
+    /// ```
+    /// assert!(fracosc_response::QuadratureOptions::new(1e-15).is_ok());
+    /// assert!(fracosc_response::QuadratureOptions::new(0.0).is_err());
+    /// ```
+    pub fn new(rtol: f64) -> Result<QuadratureOptions, Error> {
+        if !(1e-16..=1e-2).contains(&rtol) {
+            return Err(Error::Option {
+                name: "rtol",
+                value: rtol,
+                allowed: "1e-16 <= rtol <= 1e-2",
+            });
+        }
+        Ok(QuadratureOptions { rtol })
+    }
+    /// The tolerance.
+    pub fn rtol(&self) -> f64 {
+        self.rtol
+    }
+}
+
+/// Options of the convolution method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvolutionOptions {
+    steps: usize,
+}
+
+impl ConvolutionOptions {
+    /// `steps` uniform steps on `[0, max t]` where a formula or closed-form force is sampled
+    /// (sampled forces use their own grid and ignore this).
+    ///
+    /// # Errors
+    /// [`Error::Option`] unless `1 ≤ steps ≤ 10⁸`.
+    ///
+    /// # Examples
+    /// ```
+    /// assert!(fracosc_response::ConvolutionOptions::new(4096).is_ok());
+    /// ```
+    pub fn new(steps: usize) -> Result<ConvolutionOptions, Error> {
+        if !(1..=100_000_000).contains(&steps) {
+            return Err(Error::Option {
+                name: "steps",
+                value: steps as f64,
+                allowed: "1 <= steps <= 1e8",
+            });
+        }
+        Ok(ConvolutionOptions { steps })
+    }
+    /// The number of steps.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+}
+
+/// Which Coiflet filter family the wavelet method uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CoifletFamily {
+    /// the roots printed in the paper's Table 1 (corrected), `N = 2, 4, 6`
+    Paper,
+    /// Daubechies' Coiflets (PyWavelets `coif{N/2}` × √2), `M1 = N`
+    Standard,
+}
+
+/// Options of the paper's wavelet (Coiflet) method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveletOptions {
+    n: usize,
+    family: CoifletFamily,
+    scale: u32,
+}
+
+impl WaveletOptions {
+    /// Coiflet order `n` (vanishing moments; `3n` taps), family and scale `j` (step `2^{-j}`).
+    /// The command line's defaults are `n = 6`, `Paper`, `j = 8`.
+    ///
+    /// # Errors
+    /// [`Error::Option`] unless `n` is even and `2 ≤ n ≤ 10` (`Paper`: 2, 4, 6) and
+    /// `0 ≤ j ≤ 20`.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::{CoifletFamily, WaveletOptions};
+    /// assert!(WaveletOptions::new(6, CoifletFamily::Paper, 8).is_ok());
+    /// assert!(WaveletOptions::new(8, CoifletFamily::Paper, 8).is_err());
+    /// ```
+    pub fn new(n: usize, family: CoifletFamily, scale: u32) -> Result<WaveletOptions, Error> {
+        let ok_n = match family {
+            CoifletFamily::Paper => matches!(n, 2 | 4 | 6),
+            CoifletFamily::Standard => n % 2 == 0 && (2..=10).contains(&n),
+        };
+        if !ok_n {
+            return Err(Error::Option {
+                name: "coiflet-n",
+                value: n as f64,
+                allowed: "an even order: 2, 4 or 6 for the paper family, 2..=10 for the standard one",
+            });
+        }
+        if scale > 20 {
+            return Err(Error::Option {
+                name: "scale",
+                value: f64::from(scale),
+                allowed: "0 <= scale <= 20",
+            });
+        }
+        Ok(WaveletOptions { n, family, scale })
+    }
+    /// The order `N`.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+    /// The family.
+    pub fn family(&self) -> CoifletFamily {
+        self.family
+    }
+    /// The scale `j`.
+    pub fn scale(&self) -> u32 {
+        self.scale
+    }
+}
+
+/// How to compute the forced part `∫_0^t G(t−τ) f(τ) dτ`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    /// The most accurate method that applies: closed form for no/exponential/harmonic force,
+    /// quadrature (`rtol = 1e-15`) for formulas, convolution for sampled forces.
+    Auto,
+    /// Exact integration against exponential / harmonic forces.
+    ClosedForm,
+    /// The paper's Coiflet quadrature.
+    Wavelet(WaveletOptions),
+    /// Product integration against the piecewise-linear interpolant of `f`.
+    Convolution(ConvolutionOptions),
+    /// Adaptive graded Gauss–Legendre quadrature of the Duhamel integral.
+    Quadrature(QuadratureOptions),
+}
+
+/// The method actually used (reported back).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MethodUsed {
+    /// closed form
+    ClosedForm,
+    /// wavelet
+    Wavelet,
+    /// convolution
+    Convolution,
+    /// quadrature
+    Quadrature,
+}
+
+impl MethodUsed {
+    /// The name as on the command line: `closed-form`, `wavelet`, `convolution`, `quadrature`.
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodUsed::ClosedForm => "closed-form",
+            MethodUsed::Wavelet => "wavelet",
+            MethodUsed::Convolution => "convolution",
+            MethodUsed::Quadrature => "quadrature",
+        }
+    }
+}
+
+/// Whether to spread independent time points over threads. Results are identical either way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parallelism {
+    /// one thread
+    Sequential,
+    /// rayon's global pool
+    Rayon,
+}

@@ -1,0 +1,248 @@
+//! Adaptive Gauss–Legendre quadrature of the Duhamel integrals `∫_0^t G(τ) f(t−τ) dτ` and
+//! `∫_0^t G'(τ) f(t−τ) dτ`, on panels graded geometrically toward `τ = 0` (where `G` has its
+//! `τ^{3−α}` term) and bisected where `G f` is not yet resolved. The panels are fixed in `τ`
+//! (graded panels inside `[0, H]`, then `[iH, (i+1)H]`), so `G` and `G'` at their nodes are
+//! computed once for all time points; only the last, partial panel `[b, t]` is new per point.
+
+use crate::error::Error;
+use crate::gauss::gauss_legendre;
+use crate::kernel::ExpSum;
+
+/// Result at one time point.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct QuadPoint {
+    pub y: f64,
+    pub ydot: f64,
+    pub y_error: f64,
+    pub ydot_error: f64,
+    pub evaluations: usize,
+}
+
+/// Gauss points per panel (and per half panel).
+const NODES: usize = 20;
+/// Grading ratio of the panels toward `τ = 0`.
+const GRADING: f64 = 0.25;
+/// At most this many panels per point.
+const MAX_PANELS: usize = 20_000;
+
+/// Nodes of one panel with `G`, `G'` at them: the whole-panel rule and the two halves' rule.
+#[derive(Debug, Clone)]
+pub(crate) struct PanelNodes {
+    a: f64,
+    b: f64,
+    /// (τ, weight, G, G') of the whole-panel rule
+    whole: Vec<[f64; 4]>,
+    /// the same for the two halves together
+    halves: Vec<[f64; 4]>,
+}
+
+fn rule_nodes(es: &ExpSum, x: &[f64], w: &[f64], lo: f64, hi: f64, out: &mut Vec<[f64; 4]>) {
+    let half = 0.5 * (hi - lo);
+    let mid = 0.5 * (hi + lo);
+    for (xi, wi) in x.iter().zip(w) {
+        let tau = mid + half * xi;
+        let (g, dg) = es.eval_pair(tau);
+        out.push([tau, wi * half, g, dg]);
+    }
+}
+
+fn panel_nodes(es: &ExpSum, x: &[f64], w: &[f64], a: f64, b: f64) -> PanelNodes {
+    let mut whole = Vec::with_capacity(NODES);
+    let mut halves = Vec::with_capacity(2 * NODES);
+    rule_nodes(es, x, w, a, b, &mut whole);
+    let m = 0.5 * (a + b);
+    rule_nodes(es, x, w, a, m, &mut halves);
+    rule_nodes(es, x, w, m, b, &mut halves);
+    PanelNodes {
+        a,
+        b,
+        whole,
+        halves,
+    }
+}
+
+/// The fixed panels for time points up to `horizon`, with `G`, `G'` at their nodes.
+#[derive(Debug, Clone)]
+pub(crate) struct PanelSet {
+    x: Vec<f64>,
+    w: Vec<f64>,
+    panels: Vec<PanelNodes>,
+}
+
+impl PanelSet {
+    pub(crate) fn new(es: &ExpSum, horizon: f64) -> PanelSet {
+        let (x, w) = gauss_legendre(NODES);
+        // base width: about 3 radians of the kernel's oscillation
+        let omega = es.s1.norm();
+        let h = (3.0 / omega).min(horizon.max(f64::MIN_POSITIVE));
+        let mut bounds = Vec::new();
+        let mut edge = h;
+        while edge > 1e-9 * h.min(1.0) {
+            bounds.push(edge);
+            edge *= GRADING;
+        }
+        bounds.push(edge);
+        bounds.push(0.0);
+        bounds.reverse();
+        let n_base = ((horizon / h).floor() as usize).min(1_000_000);
+        for i in 2..=n_base {
+            bounds.push(h * i as f64);
+        }
+        let panels = bounds
+            .windows(2)
+            .map(|p| panel_nodes(es, &x, &w, p[0], p[1]))
+            .collect();
+        PanelSet { x, w, panels }
+    }
+
+    /// Number of `G`/`G'` evaluations behind the cached panels.
+    pub(crate) fn evaluations(&self) -> usize {
+        self.panels.len() * 3 * NODES
+    }
+}
+
+struct PanelValue {
+    a: f64,
+    b: f64,
+    y: f64,
+    yd: f64,
+    ey: f64,
+    eyd: f64,
+    abs_y: f64,
+    abs_yd: f64,
+}
+
+fn apply(
+    p: &PanelNodes,
+    f: &(dyn Fn(f64) -> Result<f64, Error> + Sync),
+    t: f64,
+) -> Result<PanelValue, Error> {
+    let sum = |nodes: &[[f64; 4]]| -> Result<[f64; 4], Error> {
+        let mut s = [0.0; 4];
+        for &[tau, w, g, dg] in nodes {
+            let fv = f(t - tau)?;
+            s[0] += w * g * fv;
+            s[1] += w * dg * fv;
+            s[2] += w * (g * fv).abs();
+            s[3] += w * (dg * fv).abs();
+        }
+        Ok(s)
+    };
+    let whole = sum(&p.whole)?;
+    let halves = sum(&p.halves)?;
+    Ok(PanelValue {
+        a: p.a,
+        b: p.b,
+        y: halves[0],
+        yd: halves[1],
+        ey: (whole[0] - halves[0]).abs(),
+        eyd: (whole[1] - halves[1]).abs(),
+        abs_y: halves[2],
+        abs_yd: halves[3],
+    })
+}
+
+/// The integrals at time `t` with per-point tolerance `rtol` relative to `∫|G f|`.
+pub(crate) fn duhamel(
+    es: &ExpSum,
+    set: &PanelSet,
+    f: &(dyn Fn(f64) -> Result<f64, Error> + Sync),
+    t: f64,
+    rtol: f64,
+) -> Result<QuadPoint, Error> {
+    if t == 0.0 {
+        return Ok(QuadPoint {
+            y: 0.0,
+            ydot: 0.0,
+            y_error: 0.0,
+            ydot_error: 0.0,
+            evaluations: 0,
+        });
+    }
+    let mut evaluations = 0usize;
+    let mut todo: Vec<PanelValue> = Vec::new();
+    let mut last_b = 0.0;
+    for p in &set.panels {
+        if p.b <= t {
+            todo.push(apply(p, f, t)?);
+            last_b = p.b;
+        } else {
+            break;
+        }
+    }
+    if t > last_b {
+        // the partial panel (graded if it starts at 0)
+        let mut bounds = vec![last_b];
+        if last_b == 0.0 {
+            let mut edge = t;
+            let mut g = Vec::new();
+            while edge > 1e-9 * t.min(1.0) {
+                g.push(edge);
+                edge *= GRADING;
+            }
+            g.push(edge);
+            g.reverse();
+            bounds.extend(g);
+        } else {
+            bounds.push(t);
+        }
+        for pair in bounds.windows(2) {
+            let pn = panel_nodes(es, &set.x, &set.w, pair[0], pair[1]);
+            evaluations += 3 * NODES;
+            todo.push(apply(&pn, f, t)?);
+        }
+    }
+    let scale_y: f64 = todo
+        .iter()
+        .map(|p| p.abs_y)
+        .sum::<f64>()
+        .max(f64::MIN_POSITIVE);
+    let scale_yd: f64 = todo
+        .iter()
+        .map(|p| p.abs_yd)
+        .sum::<f64>()
+        .max(f64::MIN_POSITIVE);
+    let tol_y = rtol * scale_y;
+    let tol_yd = rtol * scale_yd;
+    let mut done: Vec<PanelValue> = Vec::new();
+    while let Some(p) = todo.pop() {
+        let frac = ((p.b - p.a) / t).max(1e-3);
+        // accepted when within tolerance, or when the difference is rounding noise
+        let noise = 64.0 * f64::EPSILON;
+        let ok = (p.ey <= tol_y * frac || p.ey <= noise * p.abs_y)
+            && (p.eyd <= tol_yd * frac || p.eyd <= noise * p.abs_yd);
+        let tiny = (p.b - p.a) <= 1e-13 * t;
+        if ok || tiny {
+            done.push(p);
+            continue;
+        }
+        if done.len() + todo.len() > MAX_PANELS {
+            let est: f64 = done.iter().chain(todo.iter()).map(|q| q.ey).sum::<f64>() + p.ey;
+            return Err(Error::NotConverged {
+                what: "duhamel quadrature",
+                steps: MAX_PANELS,
+                estimate: est,
+                wanted: tol_y,
+            });
+        }
+        let m = 0.5 * (p.a + p.b);
+        for (lo, hi) in [(p.a, m), (m, p.b)] {
+            let pn = panel_nodes(es, &set.x, &set.w, lo, hi);
+            evaluations += 3 * NODES;
+            todo.push(apply(&pn, f, t)?);
+        }
+    }
+    done.sort_by(|p, q| p.a.total_cmp(&q.a));
+    let y: f64 = done.iter().map(|p| p.y).sum();
+    let ydot: f64 = done.iter().map(|p| p.yd).sum();
+    let rounding = 4.0 * f64::EPSILON;
+    let y_error = done.iter().map(|p| p.ey).sum::<f64>() + rounding * scale_y;
+    let ydot_error = done.iter().map(|p| p.eyd).sum::<f64>() + rounding * scale_yd;
+    Ok(QuadPoint {
+        y,
+        ydot,
+        y_error,
+        ydot_error,
+        evaluations,
+    })
+}

@@ -1,0 +1,155 @@
+//! The paper's Coiflet quadrature of the Duhamel integral (Eq. a6 corrected):
+//! `∫_0^t g(t, τ) dτ ≈ 2^{−j} Σ_{i=1−3N}^{⌈2^j t⌉−1} g(t, (i+M1)/2^j) [φ^f(2^j t − i) − φ^f(−i)]`
+//! with `g(t, τ) = G(τ) f(t−τ)` for `τ ≥ 0` and the extension (a5)
+//! `g(t, τ) = f(t) τ/m − f'(t) τ²/m` for `τ < 0`; for `ẏ` the kernel `G'(τ) f(t−τ)`, extended
+//! by `f(t)/m − f'(t) τ/m`. Nodes past `τ = t` sample `f` at small negative arguments (its
+//! analytic continuation). The error estimate is the difference from scale `j − 1` divided by
+//! `2^{4−α} − 1` (the method's order is `4 − α`).
+
+use crate::convolution::ConvOut;
+use crate::error::Error;
+use crate::force::Force;
+use crate::kernel::{ExpSum, Oscillator};
+use crate::options::{CoifletFamily, Parallelism, WaveletOptions};
+use fracosc_coiflet::{CoifletFilter, Family, Precision, SamplingQuadrature};
+use rayon::prelude::*;
+
+/// `G`, `G'` at the rule's nodes `τ_i = (i + M1)/2^j ≥ 0`, computed once for all `t`.
+struct NodeTable {
+    /// index `i` of the first tabulated node
+    first: i64,
+    values: Vec<(f64, f64)>,
+}
+
+impl NodeTable {
+    fn new(q: &SamplingQuadrature, es: &ExpSum, horizon: f64) -> Result<NodeTable, Error> {
+        let rule = q.rule(horizon)?;
+        let mut first = None;
+        let mut values = Vec::new();
+        for (k, &tau) in rule.nodes.iter().enumerate() {
+            if tau >= 0.0 {
+                if first.is_none() {
+                    first = Some(rule.first_index + k as i64);
+                }
+                values.push(es.eval_pair(tau));
+            }
+        }
+        Ok(NodeTable {
+            first: first.unwrap_or(0),
+            values,
+        })
+    }
+}
+
+/// `(y, ẏ)` forced parts at `t` by the rule `q`.
+fn point(
+    q: &SamplingQuadrature,
+    table: &NodeTable,
+    es: &ExpSum,
+    m: f64,
+    force: &Force,
+    t: f64,
+) -> Result<(f64, f64, usize), Error> {
+    if t == 0.0 {
+        return Ok((0.0, 0.0, 0));
+    }
+    let rule = q.rule(t)?;
+    let ft = force.eval(t)?;
+    let dft = force.derivative(t)?;
+    let mut y = 0.0;
+    let mut yd = 0.0;
+    let mut evals = 0;
+    for (k, (&tau, &w)) in rule.nodes.iter().zip(&rule.weights).enumerate() {
+        if w == 0.0 {
+            continue;
+        }
+        if tau < 0.0 {
+            y += w * (ft * tau / m - dft * tau * tau / m);
+            yd += w * (ft / m - dft * tau / m);
+        } else {
+            let idx = rule.first_index + k as i64 - table.first;
+            let (g, dg) = match usize::try_from(idx).ok().and_then(|i| table.values.get(i)) {
+                Some(&v) => v,
+                None => {
+                    evals += 1;
+                    es.eval_pair(tau)
+                }
+            };
+            let fv = force.eval(t - tau)?;
+            y += w * g * fv;
+            yd += w * dg * fv;
+        }
+    }
+    Ok((y, yd, evals))
+}
+
+/// The wavelet method at every time point.
+pub(crate) fn solve(
+    es: &ExpSum,
+    osc: &Oscillator,
+    force: &Force,
+    t: &[f64],
+    opts: &WaveletOptions,
+    par: Parallelism,
+) -> Result<ConvOut, Error> {
+    if let Force::Sampled(_) = force {
+        return Err(Error::MethodNotApplicable {
+            method: "wavelet",
+            reason: "the wavelet method needs f and f' at any argument; sampled forces use the convolution method".to_string(),
+        });
+    }
+    let family = match opts.family() {
+        CoifletFamily::Paper => Family::Paper,
+        CoifletFamily::Standard => Family::Standard,
+    };
+    let filter = CoifletFilter::new(opts.n() as u32, family, Precision::from_bits(64)?)?;
+    let fine = SamplingQuadrature::new(&filter, opts.scale())?;
+    let coarse = if opts.scale() > 0 {
+        Some(SamplingQuadrature::new(&filter, opts.scale() - 1)?)
+    } else {
+        None
+    };
+    let horizon = t.iter().copied().fold(0.0, f64::max);
+    let table_fine = NodeTable::new(&fine, es, horizon)?;
+    let table_coarse = match &coarse {
+        Some(c) => Some(NodeTable::new(c, es, horizon)?),
+        None => None,
+    };
+    let m = osc.m();
+    let order_factor = 2f64.powf(4.0 - osc.alpha()) - 1.0;
+    let one = |ti: f64| -> Result<(f64, f64, f64, f64, usize), Error> {
+        let (y, yd, n) = point(&fine, &table_fine, es, m, force, ti)?;
+        let (ey, eyd, n2) = match (&coarse, &table_coarse) {
+            (Some(c), Some(tc)) => {
+                let (y2, yd2, n2) = point(c, tc, es, m, force, ti)?;
+                (
+                    (y - y2).abs() / order_factor,
+                    (yd - yd2).abs() / order_factor,
+                    n2,
+                )
+            }
+            _ => (y.abs(), yd.abs(), 0),
+        };
+        Ok((y, yd, ey, eyd, n + n2))
+    };
+    let rows: Result<Vec<_>, Error> = match par {
+        Parallelism::Sequential => t.iter().map(|&x| one(x)).collect(),
+        Parallelism::Rayon => t.par_iter().map(|&x| one(x)).collect(),
+    };
+    let rows = rows?;
+    let mut out = ConvOut {
+        y: Vec::with_capacity(t.len()),
+        ydot: Vec::with_capacity(t.len()),
+        y_error: Vec::with_capacity(t.len()),
+        ydot_error: Vec::with_capacity(t.len()),
+        work: table_fine.values.len() + table_coarse.as_ref().map_or(0, |c| c.values.len()),
+    };
+    for (y, yd, ey, eyd, n) in rows {
+        out.y.push(y);
+        out.ydot.push(yd);
+        out.y_error.push(ey);
+        out.ydot_error.push(eyd);
+        out.work += n;
+    }
+    Ok(out)
+}

@@ -1,0 +1,78 @@
+//! Errors on bad input.
+
+use fracosc_response::*;
+
+#[test]
+fn paper_formulas_parse() {
+    for s in [
+        "exp(-6*t)",
+        "10^(-t)*ln(t^2+3)*sin(4*pi*t)^6",
+        "2^(-t)*ln(t^2+7/10)*sin(10*pi*t)^9",
+    ] {
+        let f = Formula::parse(s).unwrap();
+        assert!(f.eval(0.3).unwrap().is_finite());
+        assert!(f.derivative(0.3).unwrap().is_finite());
+    }
+    // precedence: sin(x)^6 is (sin x)^6
+    let f = Formula::parse("10^(-t)*ln(t^2+3)*sin(4*pi*t)^6").unwrap();
+    let t: f64 = 0.3;
+    let want = 10f64.powf(-t) * (t * t + 3.0).ln() * (4.0 * std::f64::consts::PI * t).sin().powi(6);
+    assert!((f.eval(t).unwrap() - want).abs() < 1e-15);
+    let g = Formula::parse("2^(-t)*ln(t^2+7/10)*sin(10*pi*t)^9").unwrap();
+    let want = 2f64.powf(-t) * (t * t + 0.7).ln() * (10.0 * std::f64::consts::PI * t).sin().powi(9);
+    assert!((g.eval(t).unwrap() - want).abs() < 1e-15);
+}
+
+#[test]
+fn formula_errors_are_clear() {
+    let e = Formula::parse("exp(-6*x)").unwrap_err();
+    assert!(
+        matches!(e, Error::FormulaUnknownName { ref name, .. } if name == "x"),
+        "{e}"
+    );
+    let e = Formula::parse("foo(t)").unwrap_err();
+    assert!(
+        matches!(e, Error::FormulaUnknownName { ref name, .. } if name == "foo"),
+        "{e}"
+    );
+    let e = Formula::parse("exp(-6*t").unwrap_err();
+    assert!(matches!(e, Error::FormulaSyntax { .. }), "{e}");
+    let f = Formula::parse("ln(t)").unwrap();
+    let e = f.eval(0.0).unwrap_err();
+    assert!(matches!(e, Error::NonFiniteForce { .. }), "{e}");
+    assert!(e.to_string().contains("not finite"));
+}
+
+#[test]
+fn bad_parameters_are_rejected() {
+    assert!(Oscillator::new(0.0, 1.0, 1.0, 0.5).is_err());
+    assert!(Oscillator::new(1.0, -1.0, 1.0, 0.5).is_err());
+    assert!(Oscillator::new(1.0, 1.0, f64::NAN, 0.5).is_err());
+    assert!(Oscillator::new(1.0, 1.0, 1.0, 1.0).is_err());
+    assert!(Force::exp(-2.0, 1.0, 0.0).is_err());
+    assert!(Samples::new(vec![0.0, 1.0, 0.5], vec![1.0, 2.0, 3.0]).is_err());
+    assert!(Samples::new(vec![0.0, 1.0], vec![1.0, f64::INFINITY]).is_err());
+    let osc = Oscillator::new(1.0, 20.0, 400.0, 0.5).unwrap();
+    let ic = InitialConditions::rest();
+    let e = solve(
+        &osc,
+        &ic,
+        &Force::None,
+        &Method::Auto,
+        &[-1.0],
+        Parallelism::Sequential,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::Time { .. }));
+    let f = Force::formula("sin(t)").unwrap();
+    let e = solve(
+        &osc,
+        &ic,
+        &f,
+        &Method::ClosedForm,
+        &[1.0],
+        Parallelism::Sequential,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::MethodNotApplicable { .. }));
+}

@@ -1,0 +1,9 @@
+//! Integration tests of `fracosc-response`: reference values, identities, errors.
+#![allow(clippy::unwrap_used)]
+#![allow(clippy::needless_range_loop)]
+
+mod errors;
+mod green;
+mod identities;
+mod mp;
+mod reference;

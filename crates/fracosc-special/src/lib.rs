@@ -1,0 +1,38 @@
+//! Mittag-Leffler family, gamma and generalized hypergeometric functions, in f64 and in
+//! arbitrary precision (MPFR through `rug`).
+//!
+//! - `E_{α,β}(z) = Σ_k z^k / Γ(αk+β)` ([`ml`]), its derivatives ([`ml_deriv`]) and the
+//!   Prabhakar function `E^γ_{α,β}(z) = Σ_k (γ)_k z^k / (k! Γ(αk+β))` ([`prabhakar`],
+//!   [`prabhakar_deriv`]) for real α > 0, real β, γ > 0 and complex z;
+//! - Γ ([`gamma`]), 1/Γ ([`rgamma`], zero at the poles), `pFq` ([`hyp_pfq`]);
+//! - the same in arbitrary precision, to a requested number of correct digits, in [`mp`].
+//!
+//! The f64 path picks the power series, the asymptotic expansion or a parabolic-contour
+//! Laplace inversion per point; its error stays within a small multiple of the conditioning
+//! limit κ·ε·|E| with κ = max(1, |zE'/E|) (measured, see `docs/special.md`). The
+//! arbitrary-precision path returns D correct digits or an error.
+//!
+//! ```
+//! use num_complex::Complex64;
+//! use fracosc_special::{ml, mp};
+//! use rug::{Complex, Float};
+//! let z = Complex64::new(-4.0, 0.0);
+//! let f = ml(0.5, 1.0, z).expect("valid");
+//! let a = Float::with_val(64, 0.5);
+//! let b = Float::with_val(64, 1);
+//! let hi = mp::ml(&a, &b, None, 0, &Complex::with_val(64, (-4, 0)), 30).expect("valid");
+//! assert!((f - hi.to_complex64()).norm() < 1e-15);
+//! ```
+
+mod error;
+mod gamma;
+mod hyp;
+mod ml;
+pub mod mp;
+mod precision;
+
+pub use error::Error;
+pub use gamma::{gamma, rgamma};
+pub use hyp::hyp_pfq;
+pub use ml::{ml, ml_deriv, prabhakar, prabhakar_deriv};
+pub use precision::{MAX_DIGITS, MIN_DIGITS, Precision};

@@ -1,0 +1,790 @@
+//! The Mittag-Leffler family in f64: `E_{α,β}`, its derivatives and the Prabhakar function.
+//!
+//! All three reduce to the Prabhakar function `E^γ_{α,β}(z) = Σ_k (γ)_k z^k / (k! Γ(αk+β))`
+//! through `d^j/dz^j E^γ_{α,β}(z) = (γ)_j E^{γ+j}_{α,β+jα}(z)`. Three methods, chosen per point:
+//! the power series near 0 and near the positive axis (accepted only when it does not cancel),
+//! the asymptotic expansion far out (accepted only when its error estimate is below the
+//! rounding level), and in between
+//! the inverse Laplace transform of `s^{αγ−β}/(s^α−z)^γ` on a parabolic contour (trapezoidal
+//! rule, parameters chosen per point from the positions of the singularities, residues added
+//! for the poles left outside).
+
+use crate::Error;
+use crate::error::finite;
+use crate::gamma::{lgamma_abs, rgamma_unchecked};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+const EPS: f64 = f64::EPSILON;
+/// Largest accepted rounding amplification of a contour (estimated).
+const AMP_MAX: f64 = 12.0;
+/// Weight of the amplification against the node count when choosing a contour.
+const AMP_WEIGHT: f64 = 0.1;
+
+/// Which f64 method produced a value (diagnostics for tests and benchmarks).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Method {
+    /// z = 0.
+    Zero,
+    /// Power series.
+    Series,
+    /// Asymptotic expansion.
+    Asymptotic,
+    /// Parabolic contour.
+    Contour,
+    /// Fallback to the arbitrary-precision path.
+    Mp,
+    /// Overflow.
+    Overflow,
+}
+
+fn check_params(alpha: f64, beta: f64, z: Complex64) -> Result<(), Error> {
+    finite("alpha", alpha)?;
+    if alpha <= 0.0 {
+        return Err(Error::AlphaOutOfRange(alpha));
+    }
+    finite("beta", beta)?;
+    finite("z.re", z.re)?;
+    finite("z.im", z.im)?;
+    Ok(())
+}
+
+/// The two-parameter Mittag-Leffler function `E_{α,β}(z) = Σ_{k≥0} z^k / Γ(αk + β)`.
+///
+/// Real α > 0, real β, complex z. Returns ±∞ components (never NaN) where the value overflows.
+///
+/// # Errors
+/// [`Error::AlphaOutOfRange`] for α ≤ 0; [`Error::NotFinite`] for NaN/∞ inputs.
+///
+/// # Accuracy
+/// Measured against the arbitrary-precision path on the 2,940-point grid of
+/// `tests/data/ml_table.json` (α ∈ {0.25, …, 1.75}, β ∈ {1, 2, α, 2−π/4}, real z ∈ [−1000, 50]
+/// and five complex rays): |E − Et| ≤ 2.8·κ·ε·|Et| at the 99th percentile and ≤ 14·κ·ε·|Et|
+/// everywhere, κ = max(1, |zE'/E|); against mpmath (`tests/reference/mittag_leffler.json`,
+/// 630 points) 3.1 and 13.4. See `docs/special.md`.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// let e = fracosc_special::ml(1.0, 1.0, Complex64::new(1.0, 0.0)).expect("valid");
+/// assert!((e.re - std::f64::consts::E).abs() < 1e-15);
+/// ```
+///
+/// # References
+/// Gorenflo, Kilbas, Mainardi, Rogosin, *Mittag-Leffler Functions* (2014), Eq. (4.1.1);
+/// R. Garrappa, SIAM J. Numer. Anal. 53 (2015) 1350 (contour method);
+/// R. B. Paris, *Asymptotics of the Prabhakar function* (2020) (asymptotic expansion).
+pub fn ml(alpha: f64, beta: f64, z: Complex64) -> Result<Complex64, Error> {
+    check_params(alpha, beta, z)?;
+    Ok(eval(alpha, beta, 1.0, 0, z).0)
+}
+
+/// The j-th derivative `E^{(j)}_{α,β}(z) = Σ_{k≥0} (k+j)!/k! z^k / Γ(αk + αj + β) = j! E^{j+1}_{α,αj+β}(z)`.
+///
+/// # Errors
+/// As [`ml`].
+///
+/// # Accuracy
+/// Against `tests/reference/mittag_leffler_family.json` (mpmath, 40 digits): ≤ 17·κ·ε·|E|.
+/// On a seeded random sweep against the arbitrary-precision path (`FRACOSC_EXTENSIVE=1`,
+/// j ≤ 3, |z| ≤ 1000) the 99th percentile is 6.2·κ·ε·|E| but single points near poles of
+/// order j+1 close to the contour reach ~3·10³·κ·ε·|E| (see `docs/special.md`).
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// // d/dz e^z = e^z
+/// let d = fracosc_special::ml_deriv(1.0, 1.0, 1, Complex64::new(0.5, 0.0)).expect("valid");
+/// assert!((d.re - 0.5f64.exp()).abs() < 1e-15);
+/// ```
+///
+/// # References
+/// Gorenflo et al. (2014), Eq. (4.2.3); Garrappa & Popolizio, J. Sci. Comput. 77 (2018) 129.
+pub fn ml_deriv(alpha: f64, beta: f64, j: u32, z: Complex64) -> Result<Complex64, Error> {
+    prabhakar_deriv(alpha, beta, 1.0, j, z)
+}
+
+/// The Prabhakar (three-parameter Mittag-Leffler) function
+/// `E^γ_{α,β}(z) = Σ_{k≥0} (γ)_k z^k / (k! Γ(αk + β))`.
+///
+/// # Errors
+/// As [`ml`], plus [`Error::GammaOutOfRange`] for γ ≤ 0 or non-finite γ.
+///
+/// # Accuracy
+/// As [`ml_deriv`]: against `tests/reference/mittag_leffler_family.json` (γ ∈ {0.5, 1, 2, 2.5})
+/// ≤ 17·κ·ε·|E|; random sweep 99th percentile 6.2·κ·ε·|E|. Where two contours disagree
+/// (non-integer γ) the value comes from the arbitrary-precision path.
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// // γ = 1 is the two-parameter function
+/// let z = Complex64::new(-2.0, 0.5);
+/// let a = fracosc_special::prabhakar(0.7, 1.2, 1.0, z).expect("valid");
+/// let b = fracosc_special::ml(0.7, 1.2, z).expect("valid");
+/// assert!((a - b).norm() < 1e-14);
+/// ```
+///
+/// # References
+/// T. R. Prabhakar, Yokohama Math. J. 19 (1971) 7; Garra & Garrappa, CNSNS 56 (2018) 314.
+pub fn prabhakar(alpha: f64, beta: f64, gamma: f64, z: Complex64) -> Result<Complex64, Error> {
+    prabhakar_deriv(alpha, beta, gamma, 0, z)
+}
+
+/// The j-th derivative of the Prabhakar function,
+/// `d^j/dz^j E^γ_{α,β}(z) = (γ)_j E^{γ+j}_{α,β+jα}(z)`.
+///
+/// # Errors
+/// As [`prabhakar`].
+///
+/// # Accuracy
+/// As [`prabhakar`].
+///
+/// # Examples
+/// ```
+/// use num_complex::Complex64;
+/// let z = Complex64::new(-0.3, 0.0);
+/// let a = fracosc_special::prabhakar_deriv(0.5, 1.0, 1.0, 2, z).expect("valid");
+/// let b = fracosc_special::ml_deriv(0.5, 1.0, 2, z).expect("valid");
+/// assert!((a - b).norm() < 1e-14);
+/// ```
+///
+/// # References
+/// Garra & Garrappa, CNSNS 56 (2018) 314, Eq. (2.6).
+pub fn prabhakar_deriv(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    j: u32,
+    z: Complex64,
+) -> Result<Complex64, Error> {
+    check_params(alpha, beta, z)?;
+    finite("gamma", gamma)?;
+    if gamma <= 0.0 {
+        return Err(Error::GammaOutOfRange(gamma));
+    }
+    let mut pre = 1.0;
+    for i in 0..j {
+        pre *= gamma + f64::from(i);
+    }
+    let v = eval(alpha, beta, gamma, j, z).0;
+    Ok(scale(v, pre, z.im == 0.0))
+}
+
+/// Multiplies without turning `inf * 0` into NaN.
+fn scale(v: Complex64, pre: f64, real: bool) -> Complex64 {
+    let f = |x: f64| if x == 0.0 { 0.0 } else { x * pre };
+    let r = Complex64::new(f(v.re), f(v.im));
+    if real { Complex64::new(r.re, 0.0) } else { r }
+}
+
+/// The dispatcher: E^γ_{α,β}(z) for validated arguments, with the method used.
+///
+/// The j-th derivative's parameters `β + jα`, `γ + j` are formed here so that the combinations
+/// the methods need (`β + jα − α(γ + j) = β − αγ`, `α(k + j) + β`) are rounded once.
+pub(crate) fn eval(
+    alpha: f64,
+    beta0: f64,
+    gamma0: f64,
+    j: u32,
+    z: Complex64,
+) -> (Complex64, Method) {
+    let jf = f64::from(j);
+    let beta = jf.mul_add(alpha, beta0);
+    let gamma = gamma0 + jf;
+    let x0 = (-alpha).mul_add(gamma0, beta0);
+    let real = z.im == 0.0;
+    let fin = |v: Complex64| if real { Complex64::new(v.re, 0.0) } else { v };
+    let az = z.norm();
+    if az == 0.0 {
+        return (Complex64::new(rgamma_unchecked(beta), 0.0), Method::Zero);
+    }
+    let mut hint = None;
+    if az <= 1.0 {
+        match series(alpha, beta0, gamma, jf, z) {
+            Ok(v) => return (fin(v), Method::Series),
+            Err(h) => hint = h,
+        }
+    }
+    let lr = az.ln() / alpha; // ln R
+    let r = lr.exp();
+    let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
+    if r > 12.0 || exact {
+        if let Some(a) = asymptotic(alpha, beta, gamma, x0, z) {
+            return (fin(a.0), a.1);
+        }
+    }
+    // Near the positive axis the series does not cancel (Σ|t_k| ≈ e^R, |E| ≈ e^{R cos(θ/α)}).
+    let th = z.arg() / alpha;
+    if hint.is_none() && th.abs() < 0.5 * PI && r * (1.0 - th.cos()) <= 0.5 && r <= 30.0 {
+        if let Ok(v) = series(alpha, beta0, gamma, jf, z) {
+            return (fin(v), Method::Series);
+        }
+    }
+    match contour(alpha, beta, gamma, x0, z, hint) {
+        Some(v) => (fin(v), Method::Contour),
+        None => {
+            let v = crate::mp::f64_fallback(alpha, beta, gamma, z);
+            (fin(v), Method::Mp)
+        }
+    }
+}
+
+/// Power series; `Err` if it cancels (Σ|t_k| > 3|Σ t_k|; then with the magnitude of the
+/// sum as a hint for the other methods) or needs too many terms.
+fn series(
+    alpha: f64,
+    beta0: f64,
+    gamma: f64,
+    jf: f64,
+    z: Complex64,
+) -> Result<Complex64, Option<f64>> {
+    let mut s = Complex64::new(rgamma_unchecked(alpha.mul_add(jf, beta0)), 0.0);
+    let mut abs = s.norm();
+    let mut c = 1.0; // (γ)_k / k!
+    let mut zp = Complex64::new(1.0, 0.0);
+    let mut small = 0;
+    for k in 1..400 {
+        let kf = f64::from(k);
+        c *= (gamma + kf - 1.0) / kf;
+        zp *= z;
+        let x = alpha.mul_add(kf + jf, beta0);
+        let t = zp * (c * rgamma_unchecked(x));
+        s += t;
+        let tn = t.norm();
+        abs += tn;
+        if tn <= 0.1 * EPS * s.norm() && x > 2.0 {
+            small += 1;
+            if small >= 2 {
+                return if abs <= 3.0 * s.norm() {
+                    Ok(s)
+                } else {
+                    Err(Some(s.norm().max(abs * EPS)))
+                };
+            }
+        } else {
+            small = 0;
+        }
+    }
+    Err(None)
+}
+
+/// Principal-sheet solutions of s^α = z: s_m = |z|^{1/α} e^{i(θ+2πm)/α}, |θ+2πm| < απ.
+/// With `closed`, the boundary |θ+2πm| = απ is included.
+fn roots(alpha: f64, z: Complex64, closed: bool) -> Vec<Complex64> {
+    let theta = z.arg();
+    let r = (z.norm().ln() / alpha).exp();
+    let lo = ((-alpha * PI - theta) / (2.0 * PI)).ceil() as i64;
+    let hi = ((alpha * PI - theta) / (2.0 * PI)).floor() as i64;
+    let mut v = Vec::new();
+    for m in lo..=hi {
+        let phi = theta + 2.0 * PI * m as f64;
+        // closed: the half-open interval (−απ, απ], so a root on the cut is counted once
+        let inside = if closed {
+            -alpha * PI < phi && phi <= alpha * PI
+        } else {
+            phi.abs() < alpha * PI
+        };
+        if inside {
+            v.push(Complex64::from_polar(r, phi / alpha));
+        }
+    }
+    v
+}
+
+/// `exp(l)` returning ±∞ components (never NaN) on overflow.
+pub(crate) fn exp_safe(l: Complex64) -> Complex64 {
+    if l.re <= 709.0 {
+        return l.exp();
+    }
+    let (s, c) = l.im.sin_cos();
+    let inf = |x: f64| {
+        if x == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY.copysign(x)
+        }
+    };
+    if l.im == 0.0 {
+        return Complex64::new(f64::INFINITY, 0.0);
+    }
+    Complex64::new(inf(c), inf(s))
+}
+
+/// Taylor coefficients f_n, n < len, of F(w) = α^{−γ} (1+w)^{αγ−β} [w/((1+w)^α − 1)]^γ · α^γ.
+/// Returned already multiplied by α^{−γ}.
+fn exp_coeffs(alpha: f64, x0: f64, gamma: f64, len: usize) -> Vec<f64> {
+    // h(w) = ((1+w)^α − 1)/(α w) = Σ binom(α, n+1)/α w^n, h_0 = 1.
+    let mut h = vec![0.0; len];
+    let mut b = alpha; // binom(α, 1)
+    for (n, hn) in h.iter_mut().enumerate() {
+        *hn = b / alpha;
+        let nf = (n + 1) as f64;
+        b *= (alpha - nf) / (nf + 1.0);
+    }
+    // P = h^{−γ} (Miller's recurrence).
+    let c = -gamma;
+    let mut p = vec![0.0; len];
+    p[0] = 1.0;
+    for n in 1..len {
+        let mut acc = 0.0;
+        for k in 1..=n {
+            acc += ((c + 1.0) * k as f64 - n as f64) * h[k] * p[n - k];
+        }
+        p[n] = acc / n as f64;
+    }
+    // B = (1+w)^{αγ−β}
+    let e = -x0; // αγ − β
+    let mut bb = vec![0.0; len];
+    bb[0] = 1.0;
+    for n in 1..len {
+        bb[n] = bb[n - 1] * (e - (n - 1) as f64) / n as f64;
+    }
+    let ag = alpha.powf(-gamma);
+    (0..len)
+        .map(|n| ag * (0..=n).map(|k| bb[k] * p[n - k]).sum::<f64>())
+        .collect()
+}
+
+/// The exponential contribution of root s: e^s s^{γ−β} Σ_n f_n s^{−n}/Γ(γ−n), with a
+/// truncation error estimate (0 when exact: integer γ).
+fn exp_part(alpha: f64, beta: f64, gamma: f64, x0: f64, s: Complex64) -> (Complex64, f64) {
+    let ls = s.ln();
+    let lead = s + ls * (gamma - beta);
+    if gamma == 1.0 {
+        let v = exp_safe(lead) / alpha;
+        return (v, 0.0);
+    }
+    let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
+    let len = if int_gamma {
+        gamma as usize
+    } else {
+        (s.norm().floor() as usize).clamp(2, 40)
+    };
+    let f = exp_coeffs(alpha, x0, gamma, len);
+    let sinv = 1.0 / s;
+    let mut sum = Complex64::new(0.0, 0.0);
+    let mut sp = Complex64::new(1.0, 0.0);
+    let mut last = f64::INFINITY;
+    let mut err = 0.0;
+    for (n, fnn) in f.iter().enumerate() {
+        let t = sp * (fnn * rgamma_unchecked(gamma - n as f64));
+        let tn = t.norm();
+        if !int_gamma && n > 1 && tn > last {
+            err = last;
+            break;
+        }
+        sum += t;
+        if !int_gamma {
+            last = tn;
+            err = tn;
+        }
+        sp *= sinv;
+    }
+    let scale = exp_safe(lead);
+    let v = if scale.re.is_infinite() || scale.im.is_infinite() {
+        exp_safe(lead + sum.ln())
+    } else {
+        scale * sum
+    };
+    let ve = scale.norm() * err;
+    (v, if ve.is_finite() { ve } else { 0.0 })
+}
+
+/// Asymptotic expansion for large |z|; `None` unless its error estimate is below ε|E|.
+fn asymptotic(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    x0: f64,
+    z: Complex64,
+) -> Option<(Complex64, Method)> {
+    let r = (z.norm().ln() / alpha).exp();
+    // α = 1 with integer β, γ: a rational transform, the expansion is exact (finite).
+    let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
+    let rs = roots(alpha, z, exact);
+    let mut v = Complex64::new(0.0, 0.0);
+    let mut err = 0.0;
+    let mut big = f64::NEG_INFINITY;
+    for &s in &rs {
+        big = big.max(s.re);
+        let (x, e) = exp_part(alpha, beta, gamma, x0, s);
+        v += x;
+        err += e;
+    }
+    if v.re.is_infinite() || v.im.is_infinite() {
+        return Some((v, Method::Overflow));
+    }
+    // Algebraic part (−z)^{−γ} Σ_k (γ)_k/k! z^{−k}/Γ(β − αγ − αk).
+    let mz = -z;
+    let pre = if gamma == 1.0 {
+        1.0 / mz
+    } else {
+        (mz.ln() * (-gamma)).exp()
+    };
+    // The Stokes-ambiguous exponentials are O(e^{−R} R^{γ−β}).
+    let stokes = if exact {
+        0.0
+    } else {
+        (-r + (gamma - beta) * r.ln()).exp() * alpha.powf(-gamma) * 2.0
+    };
+    // Cheap rejection before summing: the result is at least about the leading terms.
+    if !exact {
+        let mut lead = v.norm();
+        let mut c = 1.0;
+        for k in 0..3 {
+            let kf = f64::from(k);
+            if k > 0 {
+                c *= (gamma + kf - 1.0) / kf;
+            }
+            let t = c * rgamma_unchecked((-alpha).mul_add(kf, x0)).abs() * z.norm().powf(-kf);
+            lead = lead.max(t * pre.norm());
+        }
+        if stokes > 0.5 * EPS * lead {
+            return None;
+        }
+    }
+    let zi = 1.0 / z;
+    let mut c = 1.0;
+    let mut zp = Complex64::new(1.0, 0.0);
+    let mut a = Complex64::new(0.0, 0.0);
+    let mut last = f64::INFINITY;
+    let mut trunc = 0.0;
+    let mut terminated = false;
+    let mut zero_run = 0;
+    for k in 0..200 {
+        let kf = f64::from(k);
+        if k > 0 {
+            c *= (gamma + kf - 1.0) / kf;
+            zp *= zi;
+        }
+        let x = (-alpha).mul_add(kf, x0);
+        let rg = rgamma_unchecked(x);
+        let t = zp * (c * rg);
+        // smooth envelope of |t| (1/Γ near its poles would fake a minimum)
+        let env = if x > 0.5 {
+            rg.abs()
+        } else {
+            (lgamma_abs(1.0 - x) - PI.ln()).exp()
+        };
+        let tn = zp.norm() * c.abs() * env;
+        if rg == 0.0 {
+            zero_run += 1;
+            if exact && zero_run > 0 && x <= 0.0 {
+                terminated = true;
+                break;
+            }
+            continue;
+        }
+        zero_run = 0;
+        if tn > last && k > 2 {
+            trunc = last;
+            break;
+        }
+        a += t;
+        last = tn;
+        if tn <= 0.01 * EPS * a.norm() {
+            trunc = tn;
+            terminated = true;
+            break;
+        }
+    }
+    if !terminated && trunc == 0.0 {
+        return None;
+    }
+    let a = pre * a;
+    let total = v + a;
+    if exact && v.norm() + a.norm() > 8.0 * total.norm() {
+        // exact but cancelling (small |z|): leave it to the other methods
+        return None;
+    }
+    let e = err + trunc * pre.norm() + stokes;
+    let _ = big;
+    if e <= 0.5 * EPS * total.norm() {
+        Some((total, Method::Asymptotic))
+    } else {
+        None
+    }
+}
+
+/// Trapezoidal rule on the parabola s(u) = μ(1+iu)²; `None` when no parameters reach the
+/// rounding level.
+fn contour(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    x0: f64,
+    z: Complex64,
+    hint: Option<f64>,
+) -> Option<Complex64> {
+    let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
+    let rs = roots(alpha, z, false);
+    // Residues (exact for integer γ) and the scale of the result.
+    let res: Vec<Complex64> = if int_gamma {
+        rs.iter()
+            .map(|&s| exp_part(alpha, beta, gamma, x0, s).0)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    if res.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+        let mut t = Complex64::new(0.0, 0.0);
+        for v in &res {
+            t += v;
+        }
+        return Some(t);
+    }
+    let az = z.norm();
+    let lead_alg = {
+        let g0 = rgamma_unchecked(x0).abs();
+        let g1 = rgamma_unchecked(x0 - alpha).abs() * gamma / az;
+        az.powf(-gamma) * g0.max(g1)
+    };
+    let mut scale = lead_alg.max(rgamma_unchecked(beta).abs().min(1.0) * 0.5 / (1.0 + az));
+    for v in &res {
+        scale = scale.max(v.norm());
+    }
+    if !int_gamma {
+        for &s in &rs {
+            scale = scale.max((s.re + (gamma - beta) * s.norm().ln()).exp() * alpha.powf(-gamma));
+        }
+    }
+    // a summed (cancelling) series knows the size of the result better
+    let scale = hint.unwrap_or(scale).max(1e-300);
+    let lt = (1e-16f64).ln() + scale.ln(); // log of the absolute target
+    let big_l = -lt;
+
+    // For γ = 1, subtract the first K algebraic terms analytically:
+    // s^{α−β}/(s^α−z) = −Σ_{k=1}^{K} s^{αk−β}/z^k + s^{α−β}/(s^α−z) (s^α/z)^K.
+    let ksub: i32 = if gamma != 1.0 || az < 2.0 {
+        0
+    } else if az < 20.0 {
+        1
+    } else {
+        2
+    };
+    let p0 = alpha.mul_add(f64::from(ksub), -x0); // power of s at s → 0
+    let mut best: Option<(f64, f64, f64, usize)> = None; // (cost, mu, h, n)
+    let mut second: Option<(f64, f64, f64, usize)> = None;
+    let mut cands: Vec<f64> = vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0];
+    for &s in &rs {
+        let q = s.sqrt().re;
+        if q <= 0.0 {
+            continue;
+        }
+        for c in [0.5, 1.0, 2.0] {
+            cands.push((q / (1.0 + c)).powi(2));
+        }
+        for c in [0.2, 0.35, 0.5] {
+            cands.push((q / (1.0 - c)).powi(2));
+        }
+    }
+    for &mu in &cands {
+        if !(mu.is_finite() && mu > 0.0) {
+            continue;
+        }
+        // singularities in the u-plane: y_m = 1 − Re sqrt(s_m/μ)
+        let mut ok = true;
+        let mut y_in = 1.0f64; // nearest inside (0 < y < 1)
+        let mut y_out = f64::INFINITY; // nearest outside (y < 0), as |y|
+        let mut sing_mag: Vec<(f64, f64)> = Vec::new();
+        for (i, &s) in rs.iter().enumerate() {
+            let y = 1.0 - (s / mu).sqrt().re;
+            if !int_gamma && y <= 0.15 {
+                ok = false;
+            }
+            if y.abs() < 0.05 {
+                ok = false;
+            }
+            if y > 0.0 {
+                y_in = y_in.min(y);
+            } else {
+                y_out = y_out.min(-y);
+            }
+            let mag = if int_gamma {
+                // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
+                res[i].norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lgamma_abs(gamma)
+            } else {
+                s.re
+            };
+            sing_mag.push((y.abs(), mag));
+        }
+        if !ok {
+            continue;
+        }
+        // F(μ) size for the roundoff estimate
+        let lmu = mu.ln();
+        let base = Complex64::new(1.0, 0.0) - z * (-alpha * lmu).exp();
+        let lg = -beta * lmu - gamma * base.norm().ln() + f64::from(ksub) * (alpha * lmu - az.ln());
+        let gn = lg.exp(); // |G(μ)|
+        let amp = (mu + lg).exp() * mu.sqrt() / scale;
+        if !amp.is_finite() || amp > AMP_MAX {
+            continue;
+        }
+        // step: the largest h meeting each strip's discretization bound
+        // (trapezoidal error ~ max over the strip of |integrand| e^{−2π·width/h})
+        let mut h = f64::INFINITY;
+        // toward the branch point s = 0 (u = i), integrand ~ s^{p0}: width 1 − δ
+        let mut hb = 0.0f64;
+        for d in [0.0f64, 0.01, 0.03, 0.1, 0.2, 0.3, 0.5] {
+            let d = d.max(1.0 - y_in);
+            if d >= 1.0 {
+                continue;
+            }
+            let sing = if p0 < 0.0 {
+                p0 * (mu * d * d).max(1e-300).ln()
+            } else {
+                0.0
+            };
+            let den = mu * d * d + sing - lt;
+            if den > 0.0 {
+                hb = hb.max(2.0 * PI * (1.0 - d) / den);
+            }
+        }
+        h = h.min(hb);
+        // away from the cut: width b, growth e^{μ(1+b)²}; best b = sqrt(1 + L/μ)
+        let b = (1.0 + big_l / mu).sqrt().min(y_out);
+        h = h.min(2.0 * PI * b / (mu * (1.0 + b).powi(2) - lt));
+        for &(y, mag) in &sing_mag {
+            if mag - lt > 0.0 {
+                h = h.min(2.0 * PI * y / (mag - lt));
+            }
+        }
+        if !(h.is_finite() && h > 1e-4) {
+            continue;
+        }
+        // truncation
+        let u2 = 1.0 + (big_l + 3.0 + (gn * mu).max(1e-300).ln().max(0.0)) / mu;
+        let n = (u2.sqrt() / h).ceil() as usize + 1;
+        let cost = n as f64 * (1.0 + AMP_WEIGHT * amp);
+        if best.is_none_or(|b| cost < b.0) {
+            second = best;
+            best = Some((cost, mu, h, n));
+        } else if second.is_none_or(|b| cost < b.0) {
+            second = Some((cost, mu, h, n));
+        }
+    }
+    let (_, mu, h, n) = best?;
+    if n > 2000 {
+        return None;
+    }
+    let mut v = contour_sum(alpha, beta, gamma, z, &rs, &res, mu, h, n, ksub);
+    if !int_gamma {
+        // The cut segments [0, s_m] make the error model less reliable: confirm with a
+        // second contour, and leave disagreements to the arbitrary-precision path.
+        let (_, mu2, h2, n2) = second?;
+        let v2 = contour_sum(alpha, beta, gamma, z, &rs, &res, mu2, h2, n2, ksub);
+        if (v - v2).norm() > 4.0 * EPS * v.norm() {
+            return None;
+        }
+    }
+    let mut zk = Complex64::new(1.0, 0.0);
+    for k in 1..=ksub {
+        zk /= z;
+        v -= zk * rgamma_unchecked(beta - alpha * f64::from(k));
+    }
+    Some(v)
+}
+
+/// The trapezoidal sum on the parabola with given parameters, plus the residues of the poles
+/// outside it.
+#[allow(clippy::too_many_arguments)]
+fn contour_sum(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    z: Complex64,
+    rs: &[Complex64],
+    res: &[Complex64],
+    mu: f64,
+    h: f64,
+    n: usize,
+    ksub: i32,
+) -> Complex64 {
+    let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
+    let real = z.im == 0.0;
+    let one = Complex64::new(1.0, 0.0);
+    // Node quantities s^{−α} and e^s s^{−β} w; at −u they are the conjugates.
+    // ln s = ln μ + ln(1+u²) + 2i·atan(u) on s = μ(1+iu)²
+    let lmu = mu.ln();
+    let node = |u: f64| -> (Complex64, Complex64) {
+        let w = Complex64::new(1.0, u);
+        let lr = lmu + (u * u).ln_1p();
+        let th = 2.0 * u.atan();
+        let (sn, cs) = (-alpha * th).sin_cos();
+        let ma = (-alpha * lr).exp();
+        let sa = Complex64::new(ma * cs, ma * sn);
+        let (sn, cs) = (2.0 * mu * u - beta * th).sin_cos();
+        let mb = (mu * (1.0 - u * u) - beta * lr).exp();
+        (sa, Complex64::new(mb * cs, mb * sn) * w)
+    };
+    let integrand = |sa: Complex64, we: Complex64| -> Complex64 {
+        let base = one - z * sa;
+        let pw = if gamma == 1.0 {
+            if ksub == 0 {
+                1.0 / base
+            } else {
+                (1.0 / (z * sa)).powi(ksub) / base
+            }
+        } else if int_gamma {
+            1.0 / base.powi(gamma as i32)
+        } else {
+            (base.ln() * (-gamma)).exp()
+        };
+        we * pw
+    };
+    let (sa0, we0) = node(0.0);
+    let mut sum = integrand(sa0, we0);
+    if real {
+        let mut acc = 0.0;
+        for k in 1..=n {
+            let (sa, we) = node(k as f64 * h);
+            acc += integrand(sa, we).re;
+        }
+        sum = Complex64::new(sum.re + 2.0 * acc, 0.0);
+    } else {
+        for k in 1..=n {
+            let (sa, we) = node(k as f64 * h);
+            sum += integrand(sa, we) + integrand(sa.conj(), we.conj());
+        }
+    }
+    let mut v = sum * (h * mu / PI);
+    // residues of the poles outside the parabola
+    for (i, &s) in rs.iter().enumerate() {
+        if int_gamma && (s / mu).sqrt().re > 1.0 {
+            v += res[i];
+        }
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64) -> Complex64 {
+        Complex64::new(re, 0.0)
+    }
+
+    #[test]
+    fn exp_and_cos() {
+        for &x in &[-30.0, -5.0, -0.7, 0.3, 2.0, 10.0, 40.0] {
+            let (e, _) = eval(1.0, 1.0, 1.0, 0, c(x));
+            assert!(
+                (e.re - x.exp()).abs() <= 40.0 * EPS * x.exp() * x.abs().max(1.0),
+                "{x} {e}"
+            );
+            let (e2, _) = eval(2.0, 1.0, 1.0, 0, c(-x * x));
+            assert!(
+                (e2.re - x.cos()).abs() <= 200.0 * EPS * x.abs().max(1.0),
+                "{x} {e2}"
+            );
+        }
+    }
+
+    #[test]
+    fn coefficients_gamma_one() {
+        let f = exp_coeffs(0.7, 1.3 - 0.7, 1.0, 3);
+        assert!((f[0] - 1.0 / 0.7).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,75 @@
+//! `Precision`: a working precision in bits, checked against MPFR's range.
+
+use crate::Error;
+
+/// Smallest number of significant decimal digits the arbitrary-precision path accepts.
+pub const MIN_DIGITS: u32 = 1;
+/// Largest number of significant decimal digits the arbitrary-precision path accepts.
+pub const MAX_DIGITS: u32 = 10_000;
+
+/// log2(10).
+pub(crate) const LOG2_10: f64 = std::f64::consts::LOG2_10;
+
+/// A binary working precision in bits, always inside the range rug/MPFR supports
+/// (rug panics outside it).
+///
+/// # Examples
+/// ```
+/// use fracosc_special::Precision;
+/// let p = Precision::from_digits(30).expect("30 digits is in range");
+/// assert!(p.bits() >= 100);
+/// assert!(Precision::new(0).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Precision(u32);
+
+impl Precision {
+    /// A precision of `bits` bits.
+    ///
+    /// # Errors
+    /// [`Error::PrecisionOutOfRange`] unless `rug::float::prec_min() <= bits <= rug::float::prec_max()`.
+    pub fn new(bits: u64) -> Result<Self, Error> {
+        let min = u64::from(rug::float::prec_min());
+        let max = u64::from(rug::float::prec_max());
+        if bits < min || bits > max {
+            return Err(Error::PrecisionOutOfRange {
+                got: bits,
+                min,
+                max,
+            });
+        }
+        let b = u32::try_from(bits).map_err(|_| Error::PrecisionOutOfRange {
+            got: bits,
+            min,
+            max,
+        })?;
+        Ok(Self(b))
+    }
+
+    /// The precision that holds `digits` significant decimal digits: `ceil(digits · log2 10) + 1` bits.
+    ///
+    /// # Errors
+    /// [`Error::DigitsOutOfRange`] unless `MIN_DIGITS <= digits <= MAX_DIGITS`.
+    pub fn from_digits(digits: u32) -> Result<Self, Error> {
+        check_digits(digits)?;
+        Self::new((f64::from(digits) * LOG2_10).ceil() as u64 + 1)
+    }
+
+    /// Number of bits.
+    pub fn bits(self) -> u32 {
+        self.0
+    }
+}
+
+/// Checks a requested number of digits.
+pub(crate) fn check_digits(digits: u32) -> Result<(), Error> {
+    if (MIN_DIGITS..=MAX_DIGITS).contains(&digits) {
+        Ok(())
+    } else {
+        Err(Error::DigitsOutOfRange {
+            got: digits,
+            min: MIN_DIGITS,
+            max: MAX_DIGITS,
+        })
+    }
+}

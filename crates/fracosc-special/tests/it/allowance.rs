@@ -1,0 +1,22 @@
+//! The one table of allowed errors for the f64 path of `fracosc-special`.
+
+/// Allowed error of the f64 path, in units of the conditioning limit κ·ε·|E|
+/// (κ = max(1, |zE'/E|)), everywhere (every single point).
+pub const ML_MAX: f64 = 100.0;
+/// Allowed error of the f64 derivatives and Prabhakar function (γ ≠ 1 or j > 0) at every
+/// point of the extensive random sweep, in units of κ·ε·|E|: poles of order γ = j + 1 and the
+/// cut segments of non-integer γ make the contour's error model less sharp (measured max: see
+/// `docs/special.md`).
+pub const ML_FAMILY_MAX: f64 = 1.0e4;
+/// Same as `ML_MAX`, at the 99th percentile of a table.
+pub const ML_P99: f64 = 10.0;
+/// Allowed relative error of f64 Γ and 1/Γ, in units of ε.
+pub const GAMMA: f64 = 8.0;
+/// Allowed relative error of f64 pFq, in units of ε (series summed in f64 may cancel up to
+/// 2^10 before the arbitrary-precision fallback takes over).
+pub const HYP: f64 = 2048.0;
+/// Digits the arbitrary-precision path must match at D = 30 (against 40-digit references).
+pub const MP_DIGITS_30: f64 = 29.0;
+/// Digits the arbitrary-precision path must match against the 25-digit reference file
+/// (the reference rounds to 25 digits: up to 5e-25 relative).
+pub const MP_DIGITS_25: f64 = 24.0;

@@ -1,0 +1,11 @@
+//! Integration tests of `fracosc-special`: references computed outside the project, the
+//! crate's own high-precision table, identities and error handling.
+#![allow(clippy::unwrap_used)]
+
+mod allowance;
+mod common;
+mod extensive;
+mod identities;
+mod reference;
+mod special_fns;
+mod table;

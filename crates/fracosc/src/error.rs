@@ -1,0 +1,25 @@
+//! The facade's error type: the lower crates' errors, wrapped.
+
+/// Everything that can go wrong in `fracosc`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// From the Mittag-Leffler / special-function layer.
+    #[error(transparent)]
+    Special(#[from] fracosc_special::Error),
+    /// From the Coiflet layer.
+    #[error(transparent)]
+    Coiflet(#[from] fracosc_coiflet::Error),
+    /// From the Green's-function layer.
+    #[error(transparent)]
+    Green(#[from] fracosc_green::Error),
+    /// From the response solvers.
+    #[error(transparent)]
+    Response(#[from] fracosc_response::Error),
+    /// The paper has Figures 1 to 4 only.
+    #[error("figure {0} does not exist: the paper has figures 1, 2, 3 and 4")]
+    NoSuchFigure(u32),
+    /// The accuracy asked for is not available for this computation.
+    #[error("{0}")]
+    Accuracy(String),
+}
