@@ -10,7 +10,7 @@
 //! conditions, the paper's Eq. 21; Caputo on request), with `G = L⁻¹[1/(m s² + c s^α + k)]`.
 //! [`solve`] picks the most accurate method that applies to the force: closed forms for
 //! exponential and harmonic forces, graded Gauss quadrature of the Duhamel integral for
-//! formulas, FFT product integration for sampled forces; the paper's Coiflet quadrature is
+//! formulas, product integration (exact per exponential mode) for sampled forces; the paper's Coiflet quadrature is
 //! available as [`Method::Wavelet`]. Every point carries an error estimate.
 //!
 //! # Accuracy

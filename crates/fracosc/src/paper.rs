@@ -322,6 +322,17 @@ pub fn figure4() -> Result<Figure, Error> {
 ///
 /// # Errors
 /// [`Error::NoSuchFigure`] for any other `n`; solver errors.
+///
+/// # Examples
+/// ```
+/// let fig = fracosc::paper::figure(2)?;
+/// assert_eq!(fig.panels.len(), 2);
+/// let exact = &fig.panels[0].curves[0].values;
+/// let peak = exact.iter().cloned().fold(0.0, f64::max);
+/// assert!((peak - 2.28e-3).abs() < 1e-5); // max y of Fig. 2 on the 201-point grid
+/// assert!(fracosc::paper::figure(5).is_err());
+/// # Ok::<(), fracosc::Error>(())
+/// ```
 pub fn figure(n: u32) -> Result<Figure, Error> {
     match n {
         1 => figure1(),

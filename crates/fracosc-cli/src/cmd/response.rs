@@ -108,6 +108,10 @@ pub struct ResponseArgs {
     /// Scale j of `--method wavelet` (step 2^-j).
     #[arg(long, value_name = "J", default_value_t = 8)]
     scale: u32,
+    /// Uniform steps on which `--method convolution` samples a formula or closed-form force
+    /// over [0, max t] (sampled forces use their own grid). The method is second order.
+    #[arg(long, value_name = "N", default_value_t = 100_000)]
+    steps: usize,
     /// Correct significant digits wanted.
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
@@ -222,7 +226,19 @@ fn read_method(a: &ResponseArgs) -> CliResult<Method> {
         MethodArg::Quadrature => {
             Method::Quadrature(QuadratureOptions::new(1e-15).map_err(map_err)?)
         }
-        MethodArg::Convolution => Method::Convolution(ConvolutionOptions::new(1).map_err(map_err)?),
+        MethodArg::Convolution => {
+            if a.steps < 16 {
+                return Err(CliError::flag(
+                    "--steps",
+                    &a.steps.to_string(),
+                    "at least 16 steps are needed to sample the force",
+                ));
+            }
+            Method::Convolution(
+                ConvolutionOptions::new(a.steps)
+                    .map_err(|e| CliError::BadInput(format!("--steps: {e}")))?,
+            )
+        }
         MethodArg::Wavelet => {
             let family = match a.coiflet_family {
                 FamilyArg::Paper => CoifletFamily::Paper,
