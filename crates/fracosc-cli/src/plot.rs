@@ -175,7 +175,7 @@ fn format_tick(v: f64, span: f64) -> String {
     let a = v.abs();
     if a <= 1e-9 * span {
         "0".into()
-    } else if !(1e-4..1e5).contains(&a) {
+    } else if !(9.9e-5..1e5).contains(&a) {
         format!("{v:.1e}")
     } else {
         let s = format!("{v:.6}");

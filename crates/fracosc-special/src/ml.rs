@@ -286,7 +286,11 @@ fn roots(alpha: f64, z: Complex64, closed: bool) -> Vec<Complex64> {
             phi.abs() < alpha * PI
         };
         if inside {
-            v.push(Complex64::from_polar(r, phi / alpha));
+            // from_polar(∞, 0) would give ∞·0 = NaN in the imaginary part.
+            let arg = phi / alpha;
+            let (sn, cs) = arg.sin_cos();
+            let im = if sn == 0.0 { 0.0 } else { r * sn };
+            v.push(Complex64::new(r * cs, im));
         }
     }
     v

@@ -97,6 +97,162 @@ pub fn solve(
     Ok(fracosc_response::solve(osc, ic, forcing, method, t, par)?)
 }
 
+/// How many digits a solution must carry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Accuracy {
+    /// Double precision (about 15 digits where the method allows; see each method).
+    F64,
+    /// `D` correct significant digits, computed in arbitrary precision when `D > 15`
+    /// (available for the closed forms: free vibration, exponential and harmonic forces).
+    Digits(u32),
+}
+
+/// A response with its values also as decimal strings carrying the digits asked for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// The response in f64, with per-point error estimates (for `Digits(D > 15)` the f64
+    /// values are the rounded arbitrary-precision ones and the estimates `|y|·10^{−D}`).
+    pub response: Response,
+    /// The digits asked for (15 for [`Accuracy::F64`]).
+    pub digits: u32,
+    /// `y` as decimal strings with `digits` significant digits.
+    pub y_decimal: Vec<String>,
+    /// `ẏ` as decimal strings with `digits` significant digits.
+    pub ydot_decimal: Vec<String>,
+}
+
+fn decimal(x: &rug::Float, digits: u32) -> String {
+    if x.is_zero() {
+        "0".into()
+    } else {
+        x.to_string_radix(10, Some(digits as usize))
+    }
+}
+
+/// [`solve`] at a chosen [`Accuracy`]: in f64, or to `D` digits in arbitrary precision (the
+/// paper's double series, Eq. 17–19 and 29–30 corrected, summed at a working precision
+/// planned from the largest term and verified). The f64 parameters and times are used as the
+/// exact binary numbers they are.
+///
+/// # Errors
+/// As [`solve`]; [`Error::Accuracy`] when more than 15 digits are asked for a force or method
+/// that is computed in f64 only (formula and sampled forces, the wavelet, quadrature and
+/// convolution methods); [`Error::Response`] when the precision plan fails.
+///
+/// # Accuracy
+/// `Digits(D)`: agrees with `tests/reference/response.json` to all 40 reference digits.
+///
+/// # Examples
+/// ```
+/// use fracosc::{Accuracy, Forcing, InitialConditions, Method, Oscillator, Parallelism};
+/// let osc = Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+/// let f = Forcing::exp(std::f64::consts::E, -6.0, 0.0)?;
+/// let s = fracosc::solve_to(&osc, &InitialConditions::rest(), &f, &Method::Auto,
+///     Accuracy::Digits(30), &[0.5], Parallelism::Sequential)?;
+/// // The f64 inputs are taken as the exact binary numbers they are: α here is the double
+/// // nearest π/4, so digits past the 16th differ from y(0.5) at α = π/4 exactly
+/// // (2.04394430879609677227…e-4); use `fracosc::response::solve_mp` for exact parameters.
+/// assert_eq!(s.y_decimal[0], "2.04394430879609693983650262975e-4");
+/// let formula = Forcing::formula("exp(-6*t)")?;
+/// assert!(fracosc::solve_to(&osc, &InitialConditions::rest(), &formula, &Method::Auto,
+///     Accuracy::Digits(30), &[0.5], Parallelism::Sequential).is_err());
+/// # Ok::<(), fracosc::Error>(())
+/// ```
+///
+/// # References
+/// Hong, Kim & Wang (2006), Eqs. 17–19, 25, 29–30.
+pub fn solve_to(
+    osc: &Oscillator,
+    ic: &InitialConditions,
+    forcing: &Forcing,
+    method: &Method,
+    accuracy: Accuracy,
+    t: &[f64],
+    par: Parallelism,
+) -> Result<Solution, Error> {
+    let digits = match accuracy {
+        Accuracy::F64 => 15,
+        Accuracy::Digits(d) => d,
+    };
+    if digits <= 15 {
+        let response = solve(osc, ic, forcing, method, t, par)?;
+        let show = |v: &[f64]| -> Vec<String> {
+            v.iter()
+                .map(|x| decimal(&rug::Float::with_val(53, *x), digits.max(1)))
+                .collect()
+        };
+        return Ok(Solution {
+            y_decimal: show(&response.y),
+            ydot_decimal: show(&response.ydot),
+            digits,
+            response,
+        });
+    }
+    if !matches!(method, Method::Auto | Method::ClosedForm) {
+        return Err(Error::Accuracy(format!(
+            "{digits} digits need the closed form (method auto or closed-form); the other methods are computed in f64"
+        )));
+    }
+    // f64 inputs are exact binary numbers: carry them over without rounding.
+    let prec = 64;
+    let fl = |x: f64| rug::Float::with_val(prec, x);
+    let fm = match forcing {
+        Forcing::None => fracosc_response::ForceMp::None,
+        Forcing::Exp { h, v, theta } => fracosc_response::ForceMp::Exp {
+            h: fl(*h),
+            v: fl(*v),
+            theta: fl(*theta),
+        },
+        Forcing::Harmonic {
+            kind,
+            omega,
+            amplitude,
+        } => fracosc_response::ForceMp::Harmonic {
+            kind: *kind,
+            omega: fl(*omega),
+            amplitude: fl(*amplitude),
+        },
+        _ => {
+            return Err(Error::Accuracy(format!(
+                "{digits} digits are available for closed-form forces only (none, exponential, harmonic); formula and sampled forces are computed in f64"
+            )));
+        }
+    };
+    let om = fracosc_response::OscillatorMp::new(
+        fl(osc.m()),
+        fl(osc.c()),
+        fl(osc.k()),
+        fl(osc.alpha()),
+    )?;
+    let ts: Vec<rug::Float> = t.iter().map(|&x| fl(x)).collect();
+    let r = fracosc_response::solve_mp(
+        &om,
+        &fl(ic.y0()),
+        &fl(ic.y1()),
+        ic.derivative(),
+        &fm,
+        &ts,
+        digits,
+    )?;
+    let y: Vec<f64> = r.y.iter().map(rug::Float::to_f64).collect();
+    let ydot: Vec<f64> = r.ydot.iter().map(rug::Float::to_f64).collect();
+    let tol = 10f64.powi(-(digits.min(300) as i32));
+    Ok(Solution {
+        y_decimal: r.y.iter().map(|v| decimal(v, digits)).collect(),
+        ydot_decimal: r.ydot.iter().map(|v| decimal(v, digits)).collect(),
+        digits,
+        response: Response {
+            t: t.to_vec(),
+            y_error: y.iter().map(|v| v.abs() * tol).collect(),
+            ydot_error: ydot.iter().map(|v| v.abs() * tol).collect(),
+            y,
+            ydot,
+            method: MethodUsed::ClosedForm,
+            work: r.terms.iter().sum(),
+        },
+    })
+}
+
 /// The Green's function `G`, `G'`, `G''`, `∫_0^t G` or the Caputo kernel `H` at the times `t`,
 /// in f64.
 ///

@@ -144,7 +144,15 @@ fn mp_forced(a: f64, b: f64, g: f64, z: Complex64, m: mp::MpMethod) -> Complex {
 
 #[test]
 fn overflow_is_infinite_not_nan() {
-    for &(a, z) in &[(0.25, 50.0), (0.5, 40.0), (1.0, 800.0)] {
+    // Including arguments whose root z^{1/α} itself overflows f64.
+    for &(a, z) in &[
+        (0.25, 50.0),
+        (0.5, 40.0),
+        (1.0, 800.0),
+        (0.5, 1e200),
+        (0.5, 1e308),
+        (1.5, 1e308),
+    ] {
         let e = ml(a, 1.0, Complex64::new(z, 0.0)).expect("valid");
         assert!(e.re == f64::INFINITY && e.im == 0.0, "a={a} z={z}: {e}");
     }
