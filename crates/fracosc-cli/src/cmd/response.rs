@@ -244,8 +244,12 @@ fn read_method(a: &ResponseArgs) -> CliResult<Method> {
                 FamilyArg::Paper => CoifletFamily::Paper,
                 FamilyArg::Standard => CoifletFamily::Standard,
             };
-            let o = WaveletOptions::new(a.coiflet_n, family, a.scale)
-                .map_err(|e| CliError::BadInput(format!("--coiflet-n/--scale: {e}")))?;
+            let o = WaveletOptions::new(a.coiflet_n, family, a.scale).map_err(|e| match &e {
+                response::Error::Option { name, .. } => {
+                    CliError::BadInput(format!("--{name}: {e}"))
+                }
+                _ => CliError::BadInput(e.to_string()),
+            })?;
             Method::Wavelet(o)
         }
     })
