@@ -182,7 +182,9 @@ fn bench(c: &mut Criterion) {
             })
             .collect();
         let force = Force::Sampled(Samples::new(ts, fs).unwrap());
-        let m = Method::Convolution(ConvolutionOptions::new(1).unwrap());
+        let m = Method::Convolution(
+            ConvolutionOptions::new(fracosc_response::MIN_CONVOLUTION_STEPS).unwrap(),
+        );
         let r = solve(&osc, &ic, &force, &m, &t, Parallelism::Sequential).unwrap();
         println!(
             "convolution {n} samples: checksum {:.12e}",

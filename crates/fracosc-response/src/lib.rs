@@ -53,7 +53,7 @@ pub use force::{Force, Formula, HarmonicKind, Samples};
 pub use kernel::Oscillator;
 pub use mp::{ForceMp, MAX_DIGITS, OscillatorMp, ResponseMp, solve_mp};
 pub use options::{
-    CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, Method, MethodUsed,
-    Parallelism, QuadratureOptions, WaveletOptions,
+    CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS,
+    Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
 };
 pub use solve::{Response, solve};

@@ -110,6 +110,10 @@ impl QuadratureOptions {
     }
 }
 
+/// Fewest steps on which the convolution samples a force: coarser grids cannot resolve it,
+/// and the interpolation-error estimate needs interior samples to see the force at all.
+pub const MIN_CONVOLUTION_STEPS: usize = 16;
+
 /// Options of the convolution method.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConvolutionOptions {
@@ -121,18 +125,19 @@ impl ConvolutionOptions {
     /// (sampled forces use their own grid and ignore this).
     ///
     /// # Errors
-    /// [`Error::Option`] unless `1 ≤ steps ≤ 10⁸`.
+    /// [`Error::Option`] unless `16 ≤ steps ≤ 10⁸` ([`MIN_CONVOLUTION_STEPS`]).
     ///
     /// # Examples
     /// ```
     /// assert!(fracosc_response::ConvolutionOptions::new(4096).is_ok());
+    /// assert!(fracosc_response::ConvolutionOptions::new(2).is_err());
     /// ```
     pub fn new(steps: usize) -> Result<ConvolutionOptions, Error> {
-        if !(1..=100_000_000).contains(&steps) {
+        if !(MIN_CONVOLUTION_STEPS..=100_000_000).contains(&steps) {
             return Err(Error::Option {
                 name: "steps",
                 value: steps as f64,
-                allowed: "1 <= steps <= 1e8",
+                allowed: "16 <= steps <= 1e8 (fewer steps cannot resolve the force)",
             });
         }
         Ok(ConvolutionOptions { steps })

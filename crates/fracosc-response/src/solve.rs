@@ -9,8 +9,8 @@ use crate::error::Error;
 use crate::force::Force;
 use crate::kernel::{Deriv, ExpSum, Oscillator, exp_conv};
 use crate::options::{
-    ConvolutionOptions, Derivative, InitialConditions, Method, MethodUsed, Parallelism,
-    QuadratureOptions,
+    ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS, Method, MethodUsed,
+    Parallelism, QuadratureOptions,
 };
 use crate::quadrature;
 use crate::wavelet;
@@ -194,7 +194,10 @@ pub(crate) fn resolve(method: &Method, force: &Force) -> Result<Method, Error> {
         Method::Auto => match force {
             Force::None | Force::Exp { .. } | Force::Harmonic { .. } => Method::ClosedForm,
             Force::Formula(_) => Method::Quadrature(QuadratureOptions::new(1e-15)?),
-            Force::Sampled(_) => Method::Convolution(ConvolutionOptions::new(1)?),
+            // Sampled forces use their own grid; the step count is not used.
+            Force::Sampled(_) => {
+                Method::Convolution(ConvolutionOptions::new(MIN_CONVOLUTION_STEPS)?)
+            }
         },
         m => *m,
     })

@@ -226,19 +226,10 @@ fn read_method(a: &ResponseArgs) -> CliResult<Method> {
         MethodArg::Quadrature => {
             Method::Quadrature(QuadratureOptions::new(1e-15).map_err(map_err)?)
         }
-        MethodArg::Convolution => {
-            if a.steps < 16 {
-                return Err(CliError::flag(
-                    "--steps",
-                    &a.steps.to_string(),
-                    "at least 16 steps are needed to sample the force",
-                ));
-            }
-            Method::Convolution(
-                ConvolutionOptions::new(a.steps)
-                    .map_err(|e| CliError::BadInput(format!("--steps: {e}")))?,
-            )
-        }
+        MethodArg::Convolution => Method::Convolution(
+            ConvolutionOptions::new(a.steps)
+                .map_err(|e| CliError::flag("--steps", &a.steps.to_string(), e))?,
+        ),
         MethodArg::Wavelet => {
             let family = match a.coiflet_family {
                 FamilyArg::Paper => CoifletFamily::Paper,
