@@ -1,0 +1,23 @@
+//! The one table of allowed errors of this crate's tests, each set to what the code achieves.
+
+/// Unit roundoff of f64 relative to 1 (2^-52): one ulp of a number in [1, 2).
+pub const EPS: f64 = f64::EPSILON;
+
+/// Hand-computed table entries: values within this many ulps (relative, `EPS`) of the hand
+/// value. Every entry is exact or one correctly rounded libm call away from it.
+pub const TABLE_ULPS: f64 = 1.0;
+
+/// Error of one libm call (`exp`, `ln`, `powf`, `tanh`, …) in f64, relative, used in the
+/// first-order error bound of the f64-versus-MPFR property test.
+pub const LIBM_CALL: f64 = EPS;
+
+/// Error of one IEEE operation or of reading a decimal literal (half an ulp), relative.
+pub const IEEE_OP: f64 = EPS / 2.0;
+
+/// Symbolic derivative at 256 bits against a central difference with step 2^-90 at 256
+/// bits: the difference is dominated by h² f''' (~1e-54 relative to the scale of f), so the
+/// two agree far below this relative allowance.
+pub const DERIVATIVE_VS_DIFFERENCE: f64 = 1e-40;
+
+/// Working precision of the arbitrary-precision side of the property tests.
+pub const MP_BITS: u32 = 256;
