@@ -2,7 +2,6 @@
 //! CSV/JSON output.
 
 use crate::error::{CliError, CliResult};
-use crate::numexpr;
 use clap::{Args, ValueEnum};
 use rug::Float;
 
@@ -36,18 +35,14 @@ pub fn flag_precision(digits: u32) -> u32 {
     ((f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32) + 128
 }
 
-/// Parses a numeric flag value in f64.
+/// Parses a numeric flag value in f64 (the grammar of `fracosc-expr`, see `docs/cli.md`).
 pub fn num_f64(flag: &str, src: &str) -> CliResult<f64> {
-    numexpr::parse(src)
-        .and_then(|e| e.eval_f64())
-        .map_err(|why| CliError::flag(flag, src, why))
+    fracosc_expr::number(src).map_err(|why| CliError::flag(flag, src, why))
 }
 
-/// Parses a numeric flag value at `prec` bits.
+/// Parses a numeric flag value at `prec` bits (literals rounded once at that precision).
 pub fn num_mp(flag: &str, src: &str, prec: u32) -> CliResult<Float> {
-    numexpr::parse(src)
-        .and_then(|e| e.eval_mp(prec))
-        .map_err(|why| CliError::flag(flag, src, why))
+    fracosc_expr::number_mp(src, prec).map_err(|why| CliError::flag(flag, src, why))
 }
 
 /// A numeric flag that is read in f64 and, when needed, exactly at working precision.
@@ -268,7 +263,8 @@ impl Times {
     }
 }
 
-/// A decimal string for an f64: shortest round-trip form.
+/// A decimal string for an f64: shortest round-trip form. A non-finite value prints as
+/// `NaN`/`inf`, which [`Table::check`] refuses, so it never reaches the output.
 pub fn fmt_f64(x: f64) -> String {
     if x.is_nan() {
         "NaN".into()
@@ -279,7 +275,8 @@ pub fn fmt_f64(x: f64) -> String {
     }
 }
 
-/// A decimal string for a rug Float with `digits` significant digits.
+/// A decimal string for a rug Float with `digits` significant digits (`NaN`/`inf` for a
+/// non-finite value, refused by [`Table::check`]).
 pub fn fmt_mp(x: &Float, digits: u32) -> String {
     if x.is_zero() {
         return "0".into();
@@ -296,6 +293,49 @@ pub fn fmt_mp(x: &Float, digits: u32) -> String {
     x.to_string_radix(10, Some(digits as usize))
 }
 
+/// Whether `cell` is a finite decimal number: `[+-]?digits[.digits][(e|E)[+-]digits]`. This
+/// is the one check every printed number passes.
+pub fn is_finite_decimal(cell: &str) -> bool {
+    let b = cell.as_bytes();
+    let mut i = 0;
+    if i < b.len() && (b[i] == b'-' || b[i] == b'+') {
+        i += 1;
+    }
+    let start = i;
+    while i < b.len() && b[i].is_ascii_digit() {
+        i += 1;
+    }
+    let mut digits = i - start;
+    if i < b.len() && b[i] == b'.' {
+        i += 1;
+        let f = i;
+        while i < b.len() && b[i].is_ascii_digit() {
+            i += 1;
+        }
+        digits += i - f;
+    }
+    if digits == 0 {
+        return false;
+    }
+    if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
+        i += 1;
+        if i < b.len() && (b[i] == b'-' || b[i] == b'+') {
+            i += 1;
+        }
+        let e = i;
+        while i < b.len() && b[i].is_ascii_digit() {
+            i += 1;
+        }
+        if i == e {
+            return false;
+        }
+    }
+    i == b.len()
+}
+
+/// What a non-finite result means for most commands.
+pub const OVERFLOW_HINT: &str = "the result overflows the f64 range (or is undefined in f64); --digits 16 or more computes it in arbitrary precision";
+
 /// A table for CSV output: a header and rows of already formatted cells.
 #[derive(Debug, Clone, Default)]
 pub struct Table {
@@ -306,8 +346,29 @@ pub struct Table {
 }
 
 impl Table {
-    /// Renders as CSV text.
+    /// The output contract: every cell is a finite decimal number. A NaN or infinite value
+    /// is a computation that did not meet its target (exit 1), explained by `hint`.
+    pub fn check(&self, hint: &str) -> CliResult<()> {
+        for row in &self.rows {
+            for (j, cell) in row.iter().enumerate() {
+                if !is_finite_decimal(cell) {
+                    let name = self.header.get(j).map_or("value", String::as_str);
+                    let at = match (self.header.first(), row.first()) {
+                        (Some(h), Some(c)) if j > 0 => format!(" at {h} = {c}"),
+                        _ => String::new(),
+                    };
+                    return Err(CliError::Compute(format!(
+                        "{name} is not a finite number in f64 ({cell}){at}: {hint}"
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Renders as CSV text, after [`Table::check`] with [`OVERFLOW_HINT`].
     pub fn to_csv(&self) -> CliResult<String> {
+        self.check(OVERFLOW_HINT)?;
         let mut w = csv::Writer::from_writer(Vec::new());
         let err = |e: csv::Error| CliError::Compute(format!("cannot write csv: {e}"));
         w.write_record(&self.header).map_err(err)?;
@@ -321,10 +382,55 @@ impl Table {
     }
 }
 
-/// Renders the command's result in the chosen format.
+/// Renders the command's result in the chosen format. Both formats print the numbers of
+/// `table` (the JSON holds the same values), so the table's check covers both.
 pub fn render(format: Format, table: &Table, json: &serde_json::Value) -> CliResult<String> {
+    table.check(OVERFLOW_HINT)?;
     match format {
         Format::Csv => table.to_csv(),
         Format::Json => Ok(format!("{json}\n")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_finite_decimals_pass() {
+        for ok in [
+            "0",
+            "-0e0",
+            "1.5e-3",
+            "2.718281828459045e0",
+            "-7",
+            "1e400000",
+            "12.",
+            ".5",
+        ] {
+            assert!(is_finite_decimal(ok), "{ok}");
+        }
+        for bad in [
+            "NaN", "inf", "-inf", "", "null", "1e", "e5", "-", "1.2.3", "0x10", "1,5",
+        ] {
+            assert!(!is_finite_decimal(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn the_check_names_the_column_and_the_row() {
+        let t = Table {
+            header: vec!["t".into(), "y".into()],
+            rows: vec![
+                vec!["7e2".into(), "4e303".into()],
+                vec!["7.1e2".into(), "inf".into()],
+            ],
+        };
+        let e = t.check(OVERFLOW_HINT).expect_err("inf");
+        assert!(matches!(e, CliError::Compute(_)));
+        assert!(
+            e.to_string()
+                .starts_with("y is not a finite number in f64 (inf) at t = 7.1e2")
+        );
     }
 }

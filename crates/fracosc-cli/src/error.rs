@@ -20,9 +20,24 @@ impl CliError {
         }
     }
 
-    /// A bad value for a named flag.
+    /// A bad value for a named flag (a value longer than 60 characters is quoted by its
+    /// start, so that the message stays one short line).
     pub fn flag(flag: &str, value: &str, why: impl std::fmt::Display) -> Self {
-        CliError::BadInput(format!("invalid value '{value}' for {flag}: {why}"))
+        CliError::BadInput(format!(
+            "invalid value '{}' for {flag}: {why}",
+            shown(value)
+        ))
+    }
+}
+
+/// `value` as quoted in messages: at most 60 characters, then `…` and the total length.
+pub fn shown(value: &str) -> String {
+    let n = value.chars().count();
+    if n <= 60 {
+        value.to_string()
+    } else {
+        let head: String = value.chars().take(40).collect();
+        format!("{head}… ({n} characters)")
     }
 }
 

@@ -8,7 +8,6 @@
 mod cmd;
 mod common;
 mod error;
-mod numexpr;
 mod plot;
 
 use clap::{Parser, Subcommand};
@@ -69,39 +68,50 @@ fn one_line(e: &clap::Error) -> String {
     parts.join(" ")
 }
 
+/// Writes to stdout; a closed pipe (`| head`) ends the output quietly.
+fn print_out(text: &str) {
+    let mut stdout = std::io::stdout().lock();
+    let _ = stdout.write_all(text.as_bytes());
+    let _ = stdout.flush();
+}
+
+/// Writes one error line to stderr (ignoring a closed stderr).
+fn print_err(message: &str) {
+    let mut stderr = std::io::stderr().lock();
+    let _ = writeln!(stderr, "fracosc: error: {message}");
+}
+
 fn main() -> ExitCode {
+    // Panics are bugs; if one happens, report it in one line instead of a backtrace.
+    std::panic::set_hook(Box::new(|_| {}));
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
             return match e.kind() {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-                    print!("{}", e.render());
+                    print_out(&e.render().to_string());
                     ExitCode::SUCCESS
                 }
                 _ => {
-                    eprintln!("fracosc: error: {}", one_line(&e));
+                    print_err(&one_line(&e));
                     ExitCode::from(2)
                 }
             };
         }
     };
-    // Panics are bugs; if one happens, report it in one line instead of a backtrace.
-    std::panic::set_hook(Box::new(|_| {}));
     let out = std::panic::catch_unwind(|| run(cli));
     match out {
         Ok(Ok(text)) => {
-            let mut stdout = std::io::stdout().lock();
-            // A closed pipe (e.g. `| head`) is not an error of the computation.
-            let _ = stdout.write_all(text.as_bytes());
+            print_out(&text);
             ExitCode::SUCCESS
         }
         Ok(Err(e)) => {
-            eprintln!("fracosc: error: {e}");
+            print_err(&e.to_string());
             ExitCode::from(e.exit_code())
         }
         Err(_) => {
-            eprintln!("fracosc: error: internal failure (please report with the command line)");
+            print_err("internal failure (please report with the command line)");
             ExitCode::from(1)
         }
     }

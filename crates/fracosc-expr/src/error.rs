@@ -117,6 +117,19 @@ pub enum Error {
         /// where
         pos: usize,
     },
+    /// An imaginary literal right after `/` (`pi/4i`), which reads as `(pi/4)·i` to some and
+    /// as `pi/(4i)` to others.
+    #[error(
+        "'{literal}' after '/' at position {pos} is ambiguous: write a/{number}*i for (a/{number})·i or a/({literal}) for a/({number}·i)"
+    )]
+    AmbiguousImaginary {
+        /// the literal, with its `i`
+        literal: String,
+        /// the literal without `i`
+        number: String,
+        /// where
+        pos: usize,
+    },
     /// A numeric literal whose exponent is beyond the allowed magnitude.
     #[error("the exponent of '{literal}' is beyond ±{max}")]
     ExponentTooLarge {

@@ -19,7 +19,8 @@
 //! as in mathematics, Python and Fortran: `-t^2 = -(t^2)`, `-2^2 = -4`, `2^-1 = 0.5`,
 //! `2^3^2 = 2^9`, `2+-t^2 = 2 - t^2`, `-sin(t)^2 = -(sin t)^2`, `2*-3 = -6`. Products are
 //! written out: `2t` is refused with "missing `*` between `2` and `t`". A literal with an
-//! `i` suffix is one value, so `pi/4i = π/(4i)`; write `pi/4*i` for `(π/4) i`.
+//! `i` suffix is one value (`(1+2i)^2`); right after `/` it is refused as ambiguous
+//! (`pi/4i`): write `pi/4*i` for `(π/4) i` or `pi/(4i)`.
 //!
 //! # Limits
 //! Checked before anything deep happens: at most [`MAX_LEN`] characters, nesting depth at most

@@ -158,6 +158,14 @@ impl Parser {
                 return Ok(lhs);
             }
             self.bump();
+            let next = self.peek();
+            if kind == Kind::Slash && next.kind == (Kind::Num { imag: true }) {
+                return Err(Error::AmbiguousImaginary {
+                    literal: next.shown(),
+                    number: next.text.chars().take(24).collect(),
+                    pos: next.pos,
+                });
+            }
             let rhs = self.signed()?;
             lhs = self.push(if kind == Kind::Star {
                 Node::Mul(lhs, rhs)

@@ -1,8 +1,7 @@
 //! Forces `f(t)`: none, exponential `h^(v t + θ)`, harmonic `A sin ωt` / `A cos ωt`, a formula in
-//! `t` (parsed by `exmex`, with its derivative) and sampled data `(t_i, f_i)`.
+//! `t` (parsed by `fracosc-expr`, with its derivative) and sampled data `(t_i, f_i)`.
 
 use crate::error::Error;
-use exmex::prelude::*;
 use num_complex::Complex64;
 
 /// Which harmonic: `A sin ωt` or `A cos ωt`.
@@ -18,68 +17,44 @@ pub enum HarmonicKind {
 #[derive(Debug, Clone)]
 pub struct Formula {
     text: String,
-    f: FlatEx<f64>,
-    has_var: bool,
-    df: Result<(FlatEx<f64>, bool), String>,
+    f: fracosc_expr::Expr,
+    df: Result<fracosc_expr::Expr, String>,
 }
 
-/// Names accepted as functions (besides `t`, `pi`, `e`).
-const FUNCTIONS: [&str; 11] = [
-    "exp", "ln", "log10", "sqrt", "abs", "sin", "cos", "tan", "sinh", "cosh", "tanh",
-];
-
-/// Replaces the identifier `pi` by `π` (exmex's name) and collects all identifiers.
-fn preprocess(text: &str) -> (String, Vec<String>) {
-    let mut out = String::with_capacity(text.len());
-    let mut names = Vec::new();
-    let chars: Vec<char> = text.chars().collect();
-    let mut i = 0;
-    while i < chars.len() {
-        let ch = chars[i];
-        if ch.is_ascii_alphabetic() || ch == '_' {
-            // an identifier, unless it is the exponent marker of a number like 1e-3
-            let prev_digit = i > 0 && (chars[i - 1].is_ascii_digit() || chars[i - 1] == '.');
-            let start = i;
-            while i < chars.len() && (chars[i].is_ascii_alphanumeric() || chars[i] == '_') {
-                i += 1;
-            }
-            let word: String = chars[start..i].iter().collect();
-            if prev_digit && (word == "e" || word == "E") {
-                out.push_str(&word);
-                continue;
-            }
-            if word == "pi" {
-                out.push('π');
-            } else {
-                out.push_str(&word);
-            }
-            names.push(word);
-        } else if ch.is_alphabetic() {
-            // non-ASCII letters (e.g. π, τ) are not part of the accepted syntax
-            names.push(ch.to_string());
-            out.push(ch);
-            i += 1;
-        } else {
-            out.push(ch);
-            i += 1;
-        }
+/// The crate's error for a formula the grammar refuses.
+fn formula_error(text: &str, e: fracosc_expr::Error) -> Error {
+    match e {
+        fracosc_expr::Error::UnknownName { name, .. } => Error::FormulaUnknownName {
+            formula: text.to_string(),
+            name,
+        },
+        other => Error::FormulaSyntax {
+            formula: text.to_string(),
+            reason: other.to_string(),
+        },
     }
-    (out, names)
 }
 
 impl Formula {
-    /// Parses a formula in `t`.
+    /// Parses a formula in `t` with the grammar of `fracosc-expr` (the one every number of
+    /// fracosc is read with).
     ///
-    /// Syntax: numbers (`2`, `0.5`, `1e-3`), the constants `pi` and `e`, `+ - * / ^`,
-    /// parentheses, and the functions `exp ln log10 sqrt abs sin cos tan sinh cosh tanh`.
-    /// The derivative `f'(t)` is formed symbolically (not for `abs`).
+    /// Syntax: numbers (`2`, `0.5`, `1e-3`, `2.5E-4`), the constants `pi` and `e`, the
+    /// variable `t`, `+ - * / ^`, parentheses, and the functions
+    /// `exp ln log10 sqrt abs sin cos tan sinh cosh tanh`. Unary minus binds looser than `^`
+    /// (`-t^2 = -(t^2)`, `2^-t = 2^(-t)`), `^` is right associative, products are written
+    /// out (`2*t`, not `2t`). At most 10,000 characters and nesting depth 200. The derivative
+    /// `f'(t)` is formed symbolically (`|u|' = sign(u) u'`).
     ///
     /// # Errors
-    /// [`Error::FormulaSyntax`] for a syntax error, [`Error::FormulaUnknownName`] for a name
-    /// other than `t`, `pi`, `e` and the functions above.
+    /// [`Error::FormulaUnknownName`] for a name other than `t`, `pi`, `e` and the functions
+    /// above; [`Error::FormulaSyntax`] for any other refusal, with the reason in words
+    /// (`missing `*` between `2` and `t` at position 6`, `unbalanced parenthesis at position
+    /// 4: '(' is never closed`, a limit passed).
     ///
     /// # Accuracy
-    /// Evaluation in f64 as written (each operation correctly rounded by the platform libm).
+    /// Evaluation in f64 as written (each operation correctly rounded by IEEE arithmetic or
+    /// the platform libm; literals correctly rounded).
     ///
     /// # Examples
     /// ```
@@ -87,55 +62,19 @@ impl Formula {
     /// let f = Formula::parse("10^(-t)*ln(t^2+3)*sin(4*pi*t)^6")?;
     /// let x = f.eval(0.125)?;
     /// assert!((x - 10f64.powf(-0.125) * (0.125f64 * 0.125 + 3.0).ln()).abs() < 1e-14);
+    /// assert_eq!(Formula::parse("exp(-t^2)")?.eval(2.0)?, (-4f64).exp());
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     ///
     /// # References
     /// The forces of Hong, Kim & Wang (2006), Figs. 1–4.
     pub fn parse(text: &str) -> Result<Formula, Error> {
-        let (pre, names) = preprocess(text);
-        for name in &names {
-            let ok =
-                name == "t" || name == "pi" || name == "e" || FUNCTIONS.contains(&name.as_str());
-            if !ok {
-                return Err(Error::FormulaUnknownName {
-                    formula: text.to_string(),
-                    name: name.clone(),
-                });
-            }
-        }
-        if pre.contains('{') || pre.contains('}') {
-            return Err(Error::FormulaSyntax {
-                formula: text.to_string(),
-                reason: "braces are not allowed".to_string(),
-            });
-        }
-        let f = exmex::parse::<f64>(&pre).map_err(|e| Error::FormulaSyntax {
-            formula: text.to_string(),
-            reason: e.to_string(),
-        })?;
-        let has_var = check_vars(text, &f)?;
-        let df = if has_var {
-            match f.clone().partial(0) {
-                Ok(d) => {
-                    let dv = !d.var_names().is_empty();
-                    Ok((d, dv))
-                }
-                Err(e) => Err(e.to_string()),
-            }
-        } else {
-            Ok((
-                exmex::parse::<f64>("0").map_err(|e| Error::FormulaSyntax {
-                    formula: text.to_string(),
-                    reason: e.to_string(),
-                })?,
-                false,
-            ))
-        };
+        let f = fracosc_expr::parse(text, fracosc_expr::Syntax::FORMULA)
+            .map_err(|e| formula_error(text, e))?;
+        let df = f.derivative().map_err(|e| e.to_string());
         Ok(Formula {
             text: text.to_string(),
             f,
-            has_var,
             df,
         })
     }
@@ -157,10 +96,7 @@ impl Formula {
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     pub fn eval(&self, t: f64) -> Result<f64, Error> {
-        let v = eval_ex(&self.f, self.has_var, t).map_err(|reason| Error::FormulaSyntax {
-            formula: self.text.clone(),
-            reason,
-        })?;
+        let v = self.f.eval_f64(t);
         if !v.is_finite() {
             return Err(Error::NonFiniteForce {
                 force: self.text.clone(),
@@ -174,27 +110,27 @@ impl Formula {
     /// `f'(t)`, from the symbolic derivative.
     ///
     /// # Errors
-    /// [`Error::FormulaDerivative`] when the formula has no derivative (`abs`),
-    /// [`Error::NonFiniteForce`] when the value is not finite.
+    /// [`Error::FormulaDerivative`] when the derivative could not be formed (it always can
+    /// for a formula within the parser's limits), [`Error::NonFiniteForce`] when the value is
+    /// not finite (`sqrt(t)` at `t = 0`).
     ///
     /// # Examples
     /// ```
     /// let f = fracosc_response::Formula::parse("sin(2*t)")?;
     /// assert!((f.derivative(0.3)? - 2.0 * 0.6f64.cos()).abs() < 1e-15);
+    /// let g = fracosc_response::Formula::parse("abs(t-1)")?;
+    /// assert_eq!(g.derivative(0.5)?, -1.0);
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     pub fn derivative(&self, t: f64) -> Result<f64, Error> {
-        let (d, dv) = self
+        let d = self
             .df
             .as_ref()
             .map_err(|reason| Error::FormulaDerivative {
                 formula: self.text.clone(),
                 reason: reason.clone(),
             })?;
-        let v = eval_ex(d, *dv, t).map_err(|reason| Error::FormulaDerivative {
-            formula: self.text.clone(),
-            reason,
-        })?;
+        let v = d.eval_f64(t);
         if !v.is_finite() {
             return Err(Error::NonFiniteForce {
                 force: format!("d/dt {}", self.text),
@@ -204,24 +140,6 @@ impl Formula {
         }
         Ok(v)
     }
-}
-
-fn check_vars(text: &str, f: &FlatEx<f64>) -> Result<bool, Error> {
-    let vars = f.var_names();
-    for v in vars {
-        if v != "t" {
-            return Err(Error::FormulaUnknownName {
-                formula: text.to_string(),
-                name: v.clone(),
-            });
-        }
-    }
-    Ok(!vars.is_empty())
-}
-
-fn eval_ex(ex: &FlatEx<f64>, has_var: bool, t: f64) -> Result<f64, String> {
-    let r = if has_var { ex.eval(&[t]) } else { ex.eval(&[]) };
-    r.map_err(|e| e.to_string())
 }
 
 /// Sampled force values `f_i = f(t_i)`, times strictly increasing from `t_0 ≥ 0`.

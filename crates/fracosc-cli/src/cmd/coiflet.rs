@@ -61,6 +61,53 @@ fn map_err(e: coiflet::Error) -> CliError {
     }
 }
 
+/// Most points of a printed f64 table (`--level 14` for N = 6).
+pub const MAX_TABLE_POINTS: u64 = 300_000;
+/// Most points of a printed table with `--digits` > 15 (`--level 12` for N = 6).
+pub const MAX_TABLE_POINTS_MP: u64 = 70_000;
+
+/// Points of the table of φ for 3N taps at level J: the support [0, 3N−1] at step 2^-J.
+fn table_points(n: u32, level: u32) -> u64 {
+    (3 * u64::from(n) - 1)
+        .saturating_mul(1u64.checked_shl(level).unwrap_or(u64::MAX))
+        .saturating_add(1)
+}
+
+/// Refuses a table larger than the CLI prints, before anything is computed.
+fn check_level(n: u32, level: u32, digits: u32) -> CliResult<()> {
+    let max = if digits <= 15 {
+        MAX_TABLE_POINTS
+    } else {
+        MAX_TABLE_POINTS_MP
+    };
+    let points = table_points(n, level);
+    if points > max {
+        let deepest = (0..level).rev().find(|&j| table_points(n, j) <= max);
+        let hint = match deepest {
+            Some(j) => format!("--level {j} or less for --n {n}"),
+            None => format!("no level fits for --n {n}"),
+        };
+        let kind = if digits <= 15 {
+            ""
+        } else {
+            " with --digits > 15"
+        };
+        let points = if points == u64::MAX {
+            "more than 10^19".to_string()
+        } else {
+            points.to_string()
+        };
+        return Err(CliError::flag(
+            "--level",
+            &level.to_string(),
+            format!(
+                "the table would have {points} points; at most {max} are printed{kind} ({hint})"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Runs the command and returns its output.
 pub fn run(a: &CoifletArgs, format: Format) -> CliResult<String> {
     let digits = check_digits(a.digits)?;
@@ -94,6 +141,7 @@ pub fn run(a: &CoifletArgs, format: Format) -> CliResult<String> {
         return common::render(format, &table, &js);
     };
     let level = a.level.unwrap_or_default();
+    check_level(a.n, level, digits)?;
     let (x, values): (Vec<f64>, Vec<serde_json::Value>) = if digits <= 15 {
         let phi = ScalingFunction::new(&filter).map_err(map_err)?;
         let tab = match what {

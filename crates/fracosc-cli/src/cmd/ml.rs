@@ -4,9 +4,9 @@
 
 use crate::common::{self, Format, Num, Table, check_digits, fmt_f64, fmt_mp};
 use crate::error::{CliError, CliResult};
-use crate::numexpr::{self, ComplexExpr};
 use clap::Args;
 use fracosc::special;
+use fracosc_expr::{Expr, Syntax};
 use num_complex::Complex64;
 use rug::{Complex, Float};
 use serde_json::json;
@@ -67,10 +67,10 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
             format!("the derivative order must lie in 0..={MAX_DERIV}"),
         ));
     }
-    let zs: Vec<(String, ComplexExpr)> =
+    let zs: Vec<(String, Expr)> =
         a.z.split(',')
             .map(|s| {
-                numexpr::parse_complex(s)
+                fracosc_expr::parse(s, Syntax::COMPLEX)
                     .map(|z| (s.trim().to_string(), z))
                     .map_err(|why| CliError::flag("--z", s.trim(), why))
             })
@@ -80,13 +80,10 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     let mut v_out = Vec::new();
     if digits <= 15 {
         for (src, z) in &zs {
-            let re =
-                z.re.eval_f64()
-                    .map_err(|why| CliError::flag("--z", src, why))?;
-            let im =
-                z.im.eval_f64()
-                    .map_err(|why| CliError::flag("--z", src, why))?;
-            let zc = Complex64::new(re, im);
+            let zc: Complex64 = z
+                .value_complex()
+                .map_err(|why| CliError::flag("--z", src, why))?;
+            let (re, im) = (zc.re, zc.im);
             let v = match &gamma {
                 None => special::ml_deriv(alpha.f, beta.f, a.deriv, zc),
                 Some(g) => special::prabhakar_deriv(alpha.f, beta.f, g.f, a.deriv, zc),
@@ -101,13 +98,10 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
         let be = beta.mp(prec)?;
         let ga = gamma.as_ref().map(|g| g.mp(prec)).transpose()?;
         for (src, z) in &zs {
-            let re =
-                z.re.eval_mp(prec)
-                    .map_err(|why| CliError::flag("--z", src, why))?;
-            let im =
-                z.im.eval_mp(prec)
-                    .map_err(|why| CliError::flag("--z", src, why))?;
-            let zc = Complex::with_val(prec, (&re, &im));
+            let zc: Complex = z
+                .value_complex_mp(prec)
+                .map_err(|why| CliError::flag("--z", src, why))?;
+            let (re, im) = (zc.real().clone(), zc.imag().clone());
             let v =
                 special::mp::ml(&al, &be, ga.as_ref(), a.deriv, &zc, digits).map_err(map_err)?;
             z_out.push((fmt_mp(&re, digits), fmt_mp(&im, digits)));

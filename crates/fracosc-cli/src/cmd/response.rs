@@ -131,7 +131,13 @@ fn map_err(e: response::Error) -> CliError {
 
 fn read_force(a: &ResponseArgs) -> CliResult<Force> {
     if let Some(text) = &a.force {
-        return Force::formula(text).map_err(|e| CliError::BadInput(format!("--force: {e}")));
+        return Force::formula(text).map_err(|e| {
+            // A long formula is quoted by its start only.
+            let msg = e
+                .to_string()
+                .replace(text.as_str(), &crate::error::shown(text));
+            CliError::BadInput(format!("--force: {msg}"))
+        });
     }
     if let Some(src) = &a.force_exp {
         let parts: Vec<&str> = src.split(',').collect();
@@ -177,14 +183,71 @@ fn read_force(a: &ResponseArgs) -> CliResult<Force> {
     Ok(Force::None)
 }
 
+/// Largest `--force-csv` file read, in bytes (64 MiB).
+pub const MAX_CSV_BYTES: u64 = 64 << 20;
+/// Longest line of a `--force-csv` file, in bytes.
+pub const MAX_CSV_LINE: usize = 1024;
+/// Most data rows of a `--force-csv` file.
+pub const MAX_CSV_ROWS: usize = 1_000_000;
+/// Most steps of `--method convolution`.
+pub const MAX_STEPS: usize = 1_000_000;
+
+/// Reads the file within the size, line-length and row limits, so that `/dev/zero` or a
+/// huge file is refused at once instead of exhausting memory.
+fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> CliResult<Vec<u8>> {
+    use std::io::{BufRead, Read};
+    let file = std::fs::File::open(path).map_err(|e| bad(format!("cannot read the file: {e}")))?;
+    if let Ok(meta) = file.metadata()
+        && meta.is_file()
+        && meta.len() > MAX_CSV_BYTES
+    {
+        return Err(bad(format!(
+            "the file has {} bytes; at most {MAX_CSV_BYTES} (64 MiB) are read",
+            meta.len()
+        )));
+    }
+    let mut reader = std::io::BufReader::new(file);
+    let mut out = Vec::new();
+    let mut line = Vec::new();
+    let mut lines = 0usize;
+    loop {
+        line.clear();
+        let n = (&mut reader)
+            .take(MAX_CSV_LINE as u64 + 1)
+            .read_until(b'\n', &mut line)
+            .map_err(|e| bad(format!("cannot read the file: {e}")))?;
+        if n == 0 {
+            break;
+        }
+        lines += 1;
+        if line.len() > MAX_CSV_LINE && line.last() != Some(&b'\n') {
+            return Err(bad(format!(
+                "line {lines} is longer than {MAX_CSV_LINE} bytes (the limit of a line)"
+            )));
+        }
+        if lines > MAX_CSV_ROWS + 1 {
+            return Err(bad(format!(
+                "more than {MAX_CSV_ROWS} rows (the limit of a sampled force)"
+            )));
+        }
+        out.extend_from_slice(&line);
+        if out.len() as u64 > MAX_CSV_BYTES {
+            return Err(bad(format!(
+                "more than {MAX_CSV_BYTES} bytes (64 MiB, the limit of a file)"
+            )));
+        }
+    }
+    Ok(out)
+}
+
 fn read_csv(path: &std::path::Path) -> CliResult<Force> {
     let shown = path.display().to_string();
     let bad = |why: String| CliError::BadInput(format!("--force-csv {shown}: {why}"));
+    let bytes = read_limited(path, &bad)?;
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(true)
         .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| bad(format!("cannot read the file: {e}")))?;
+        .from_reader(bytes.as_slice());
     let header = rdr
         .headers()
         .map_err(|e| bad(format!("cannot read the header: {e}")))?
@@ -226,10 +289,23 @@ fn read_method(a: &ResponseArgs) -> CliResult<Method> {
         MethodArg::Quadrature => {
             Method::Quadrature(QuadratureOptions::new(1e-15).map_err(map_err)?)
         }
-        MethodArg::Convolution => Method::Convolution(
-            ConvolutionOptions::new(a.steps)
-                .map_err(|e| CliError::flag("--steps", &a.steps.to_string(), e))?,
-        ),
+        MethodArg::Convolution => {
+            if a.steps > MAX_STEPS {
+                return Err(CliError::flag(
+                    "--steps",
+                    &a.steps.to_string(),
+                    format!(
+                        "at most {MAX_STEPS} steps are allowed (the convolution costs steps × \
+                         modes; 100000 steps, the default, reach its second-order accuracy \
+                         for smooth forces)"
+                    ),
+                ));
+            }
+            Method::Convolution(
+                ConvolutionOptions::new(a.steps)
+                    .map_err(|e| CliError::flag("--steps", &a.steps.to_string(), e))?,
+            )
+        }
         MethodArg::Wavelet => {
             let family = match a.coiflet_family {
                 FamilyArg::Paper => CoifletFamily::Paper,
@@ -252,11 +328,12 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     let osc_flags = a.osc.read()?;
     let y0 = Num::new("--y0", &a.y0)?;
     let y1 = Num::new("--y1", &a.y1)?;
+    check_mp_force(a, digits)?;
     let force = read_force(a)?;
     let method = read_method(a)?;
     let times = a.times.read()?;
     if digits > 15 {
-        return run_mp(a, &osc_flags, &y0, &y1, &force, &times, digits, format);
+        return run_mp(a, &osc_flags, &y0, &y1, &times, digits, format);
     }
     let osc = Oscillator::new(
         osc_flags.m.f,
@@ -291,8 +368,14 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         "method": r.method.name(), "t": r.t, "y": r.y, "ydot": r.ydot,
         "y_error": r.y_error, "ydot_error": r.ydot_error,
     });
+    if a.force.is_some() || a.force_csv.is_some() {
+        table.check(NO_MP_HINT)?;
+    }
     common::render(format, &table, &js)
 }
+
+/// What a non-finite f64 result means for a formula or sampled force.
+const NO_MP_HINT: &str = "the result overflows the f64 range (or is undefined in f64); arbitrary precision (--digits 16 or more) is available for closed-form forces only (--force-exp, --force-harmonic, none)";
 
 fn derivative_of(d: DerivativeArg) -> Derivative {
     match d {
@@ -301,14 +384,27 @@ fn derivative_of(d: DerivativeArg) -> Derivative {
     }
 }
 
-/// The arbitrary-precision path: closed forms summed at planned precision.
+/// More than 15 digits exist for closed-form forces only: a formula or sampled force with
+/// `--digits` > 15 is bad input (exit 2), refused before the force is read.
+fn check_mp_force(a: &ResponseArgs, digits: u32) -> CliResult<()> {
+    if digits > 15 && (a.force.is_some() || a.force_csv.is_some()) {
+        return Err(CliError::BadInput(format!(
+            "--digits {digits}: more than 15 digits are available for closed-form forces only \
+             (none, --force-exp, --force-harmonic); --force and --force-csv are computed in f64 \
+             (use --digits 15 or less)"
+        )));
+    }
+    Ok(())
+}
+
+/// The arbitrary-precision path: closed forms summed at planned precision. Which closed
+/// form is read from the flags (the f64 force has already validated them).
 #[allow(clippy::too_many_arguments)]
 fn run_mp(
     a: &ResponseArgs,
     osc: &common::Osc,
     y0: &Num,
     y1: &Num,
-    force: &Force,
     times: &common::Times,
     digits: u32,
     format: Format,
@@ -322,36 +418,34 @@ fn run_mp(
                 .unwrap_or_default()
         )));
     }
+    check_mp_force(a, digits)?;
     let prec = common::flag_precision(digits);
-    let fm = match force {
-        Force::None => ForceMp::None,
-        Force::Exp { .. } => {
-            let src = a.force_exp.as_deref().unwrap_or_default();
-            let parts: Vec<&str> = src.split(',').collect();
-            ForceMp::Exp {
-                h: common::num_mp("--force-exp", parts[0].trim(), prec)?,
-                v: common::num_mp("--force-exp", parts[1].trim(), prec)?,
-                theta: common::num_mp("--force-exp", parts[2].trim(), prec)?,
-            }
+    let fm = if let Some(src) = a.force_exp.as_deref() {
+        let parts: Vec<&str> = src.split(',').collect();
+        let part = |i: usize| parts.get(i).copied().unwrap_or_default().trim();
+        ForceMp::Exp {
+            h: common::num_mp("--force-exp", part(0), prec)?,
+            v: common::num_mp("--force-exp", part(1), prec)?,
+            theta: common::num_mp("--force-exp", part(2), prec)?,
         }
-        Force::Harmonic { kind, .. } => {
-            let src = a.force_harmonic.as_deref().unwrap_or_default();
-            let parts: Vec<&str> = src.split(',').collect();
-            ForceMp::Harmonic {
-                kind: *kind,
-                omega: common::num_mp("--force-harmonic", parts[1].trim(), prec)?,
-                amplitude: match parts.get(2) {
-                    Some(s) => common::num_mp("--force-harmonic", s.trim(), prec)?,
-                    None => rug::Float::with_val(prec, 1),
-                },
-            }
+    } else if let Some(src) = a.force_harmonic.as_deref() {
+        let parts: Vec<&str> = src.split(',').collect();
+        let part = |i: usize| parts.get(i).copied().unwrap_or_default().trim();
+        let kind = if part(0) == "cos" {
+            HarmonicKind::Cos
+        } else {
+            HarmonicKind::Sin
+        };
+        ForceMp::Harmonic {
+            kind,
+            omega: common::num_mp("--force-harmonic", part(1), prec)?,
+            amplitude: match parts.get(2) {
+                Some(s) => common::num_mp("--force-harmonic", s.trim(), prec)?,
+                None => rug::Float::with_val(prec, 1),
+            },
         }
-        _ => {
-            return Err(CliError::Compute(format!(
-                "--digits {digits}: more than 15 digits are available for closed-form forces only \
-                 (none, --force-exp, --force-harmonic); formula and sampled forces are computed in f64"
-            )));
-        }
+    } else {
+        ForceMp::None
     };
     let om = OscillatorMp::new(
         osc.m.mp(prec)?,

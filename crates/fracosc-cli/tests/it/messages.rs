@@ -35,14 +35,45 @@ fn every_bad_input_message() {
         "response {OSC} --force exp(-6*t) --method convolution --steps 2 --t 1",
         "response {OSC} --derivative grunwald --t 1",
         "response {OSC} --y0 x --t 1",
+        "response {OSC} --force sin(2t) --t 1",
+        "response {OSC} --force exp(-6*x) --t 1",
+        "response {OSC} --force 1e3t --t 1",
+        "response {OSC} --force t**2 --t 1",
+        "response {OSC} --force (t+1))*2 --t 1",
+        "response {OSC} --force {SINS} --t 1",
+        "response {OSC} --force exp(-6*t) --digits 16 --t 1",
+        "response {OSC} --force-csv /dev/null --digits 20 --t 1",
+        "response {OSC} --force-csv /dev/zero --t 1",
+        "response {OSC} --force exp(-6*t) --method convolution --steps 100000000 --t 1",
+        "response {OSC} --force-exp=2,{DASHES},0 --t 1",
+        "response {OSC} --force-harmonic=sin,{DEEP} --t 1",
+        "response {OSC} --y0 1/0 --t 1",
+        "green --m 1 --c 20 --k 400 --alpha (pi/4 --t 1",
+        "green {OSC} --t 1,2t",
+        "green {OSC} --t 1e999999",
+        "ml --alpha 2^(1/0) --beta 1 --z 1",
+        "ml --alpha 1 --beta 1 --digits 1001 --z 1",
+        "ml --alpha 1 --beta 1 --z pi/4+pi/4i",
+        "ml --alpha 1 --beta 1 --z 3+4j",
+        "ml --alpha 1 --beta 1 --z 2i --gamma 2i",
         "coiflet --n 3",
         "coiflet --n 8 --family paper",
         "coiflet --n 4 --tabulate phi --level 99",
+        "coiflet --n 6 --tabulate phi --level 20",
+        "coiflet --n 6 --tabulate phi-integral --level 13 --digits 20",
         "figure 5 --out /tmp/fracosc-never",
         "figure all",
     ]
     .iter()
-    .map(|c| c.replace("{OSC}", OSC))
+    .map(|c| {
+        c.replace("{OSC}", OSC)
+            .replace("{DASHES}", &format!("{}1", "-".repeat(100_000)))
+            .replace("{DEEP}", &format!("{}1", "-".repeat(300)))
+            .replace(
+                "{SINS}",
+                &format!("{}t{}", "sin(".repeat(250), ")".repeat(250)),
+            )
+    })
     .collect();
     let mut out = String::new();
     for c in &cases {
@@ -50,7 +81,13 @@ fn every_bad_input_message() {
         let r = fracosc(&args);
         assert_eq!(r.code, 2, "{c}: exit {}", r.code);
         assert!(r.stdout.is_empty(), "{c}: stdout {}", r.stdout);
-        out.push_str(&format!("$ fracosc {c}\n{}", r.stderr));
+        assert_eq!(r.stderr.lines().count(), 1, "{c}: {}", r.stderr);
+        let shown = if c.len() > 120 {
+            format!("{}… ({} characters)", &c[..100], c.len())
+        } else {
+            c.clone()
+        };
+        out.push_str(&format!("$ fracosc {shown}\n{}", r.stderr));
     }
     insta::assert_snapshot!(out);
 }

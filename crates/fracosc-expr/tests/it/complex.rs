@@ -18,7 +18,8 @@ fn complex_by_hand() {
         ("-5", (-5.0, 0.0)),
         ("3+4*i", (3.0, 4.0)),
         ("pi/4+pi/4*i", (FRAC_PI_4, FRAC_PI_4)),
-        ("pi/4i", (0.0, -FRAC_PI_4)),
+        ("pi/(4i)", (0.0, -FRAC_PI_4)),
+        ("pi/4*i", (0.0, FRAC_PI_4)),
         ("(1+i)*(1-i)", (2.0, 0.0)),
         ("1/i", (0.0, -1.0)),
         ("i^2", (-1.0, 0.0)),
@@ -61,6 +62,13 @@ fn a_real_value_read_as_complex_equals_its_real_reading() {
 fn complex_refusals() {
     assert!(matches!(complex("3+4j"), Err(Error::UnknownName { ref name, .. }) if name == "j"));
     assert!(matches!(complex("1+"), Err(Error::MissingOperand { .. })));
+    // `pi/4i` once meant (pi/4)·i; it is refused rather than read either way.
+    let e = complex("pi/4+pi/4i").expect_err("ambiguous");
+    assert!(matches!(e, Error::AmbiguousImaginary { pos: 9, .. }), "{e}");
+    assert_eq!(
+        e.to_string(),
+        "'4i' after '/' at position 9 is ambiguous: write a/4*i for (a/4)·i or a/(4i) for a/(4·i)"
+    );
     assert!(matches!(
         complex("exp(i)"),
         Err(Error::ComplexUnsupported { .. })

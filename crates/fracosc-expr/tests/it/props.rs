@@ -392,8 +392,12 @@ proptest! {
             // Through the tree (not the fast path): the same value.
             let wrapped = format!("({s})");
             prop_assert!(same(number(&wrapped).expect("reads"), x), "{wrapped}");
-            // At 53 bits the arbitrary-precision reading rounds to the same f64.
-            prop_assert!(same(number_mp(&s, 53).expect("reads").to_f64(), x), "{s} mp");
+            // At 53 bits the arbitrary-precision reading rounds to the same f64 (normal
+            // numbers: a subnormal f64 has fewer than 53 bits, so 53-bit rounding then f64
+            // rounding would round twice).
+            if x == 0.0 || x.abs() >= f64::MIN_POSITIVE {
+                prop_assert!(same(number_mp(&s, 53).expect("reads").to_f64(), x), "{s} mp");
+            }
         }
     }
 
