@@ -7,5 +7,6 @@ mod green;
 mod messages;
 mod ml;
 mod reference;
+mod regressions;
 mod response;
 mod support;
