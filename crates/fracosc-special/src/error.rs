@@ -95,8 +95,19 @@ pub enum Error {
         /// The argument.
         z: f64,
     },
-    /// The result is outside the f64 range and the sign/phase cannot be represented.
-    #[error("result of {what} is not representable in f64 at z = {z}")]
+    /// A parameter is outside the domain the f64 functions support.
+    #[error("{name} = {value} is outside the domain of the f64 path: {allowed}")]
+    OutOfDomain {
+        /// Which parameter.
+        name: &'static str,
+        /// Its value, formatted.
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+    /// The result overflows or underflows its number type: f64 (the arbitrary-precision path
+    /// covers it) or, in the arbitrary-precision path, MPFR's exponent range.
+    #[error("result of {what} at z = {z} is outside the representable range")]
     NotRepresentable {
         /// Which computation.
         what: &'static str,

@@ -34,5 +34,8 @@ mod precision;
 pub use error::Error;
 pub use gamma::{gamma, rgamma};
 pub use hyp::hyp_pfq;
-pub use ml::{ml, ml_deriv, prabhakar, prabhakar_deriv};
+pub use ml::{
+    ALPHA_MAX, ALPHA_SMALL, BETA_MAX, DERIV_MAX, GAMMA_MAX, Method, SMALL_ALPHA_Z_MAX,
+    SMALL_ALPHA_Z_MIN, ml, ml_deriv, ml_with_method, prabhakar, prabhakar_deriv,
+};
 pub use precision::{MAX_DIGITS, MIN_DIGITS, Precision};

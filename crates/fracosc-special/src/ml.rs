@@ -21,24 +21,49 @@ const AMP_MAX: f64 = 12.0;
 /// Weight of the amplification against the node count when choosing a contour.
 const AMP_WEIGHT: f64 = 0.1;
 
-/// Which f64 method produced a value (diagnostics for tests and benchmarks).
+/// Largest order α the f64 functions accept.
+pub const ALPHA_MAX: f64 = 100.0;
+/// Below this order α the f64 functions accept only |z| ≤ [`SMALL_ALPHA_Z_MAX`] or
+/// |z| ≥ [`SMALL_ALPHA_Z_MIN`].
+pub const ALPHA_SMALL: f64 = 0.05;
+/// For α < [`ALPHA_SMALL`]: largest |z| of the inner disc (the series is nearly geometric).
+pub const SMALL_ALPHA_Z_MAX: f64 = 0.5;
+/// For α < [`ALPHA_SMALL`]: smallest |z| of the outer region (the asymptotic expansion,
+/// |z|^{1/α} ≥ 2^{1000}).
+pub const SMALL_ALPHA_Z_MIN: f64 = 2.0;
+/// Largest |β| the f64 functions accept (beyond it 1/Γ(β) leaves the f64 range).
+pub const BETA_MAX: f64 = 150.0;
+/// Largest Prabhakar parameter γ the f64 functions accept.
+pub const GAMMA_MAX: f64 = 100.0;
+/// Largest derivative order j the f64 functions accept.
+pub const DERIV_MAX: u32 = 50;
+
+/// Region where the f64 contour is certified (measured against the arbitrary-precision path
+/// over the whole region): γ = 1, j = 0, α and β in these closed ranges.
+const CERT_ALPHA: (f64, f64) = (0.2, 2.0);
+const CERT_BETA: (f64, f64) = (-1.0, 3.0);
+/// Outside the certified region the series is tried whenever R = |z|^{1/α} is at most this.
+const SERIES_R_MAX: f64 = 60.0;
+/// Digits of the arbitrary-precision evaluation behind the f64 functions.
+const FALLBACK_DIGITS: u32 = 20;
+
+/// Which f64 method produced a value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Method {
-    /// z = 0.
+#[non_exhaustive]
+pub enum Method {
+    /// z = 0: the value is 1/Γ(β).
     Zero,
-    /// Power series.
+    /// Power series with its rounding and truncation bound.
     Series,
-    /// Asymptotic expansion.
+    /// Asymptotic expansion with its truncation estimate.
     Asymptotic,
-    /// Parabolic contour.
+    /// Parabolic contour (inverse Laplace transform).
     Contour,
-    /// Fallback to the arbitrary-precision path.
+    /// The arbitrary-precision path at 20 digits, rounded.
     Mp,
-    /// Overflow.
-    Overflow,
 }
 
-fn check_params(alpha: f64, beta: f64, z: Complex64) -> Result<(), Error> {
+fn check_params(alpha: f64, beta: f64, gamma: f64, j: u32, z: Complex64) -> Result<(), Error> {
     finite("alpha", alpha)?;
     if alpha <= 0.0 {
         return Err(Error::AlphaOutOfRange(alpha));
@@ -46,22 +71,57 @@ fn check_params(alpha: f64, beta: f64, z: Complex64) -> Result<(), Error> {
     finite("beta", beta)?;
     finite("z.re", z.re)?;
     finite("z.im", z.im)?;
+    finite("gamma", gamma)?;
+    if gamma <= 0.0 {
+        return Err(Error::GammaOutOfRange(gamma));
+    }
+    let out = |name, value: String, allowed| {
+        Err(Error::OutOfDomain {
+            name,
+            value,
+            allowed,
+        })
+    };
+    if alpha > ALPHA_MAX {
+        return out("alpha", format!("{alpha}"), "alpha <= 100");
+    }
+    if alpha < ALPHA_SMALL && z.norm() > SMALL_ALPHA_Z_MAX && z.norm() < SMALL_ALPHA_Z_MIN {
+        return out(
+            "alpha",
+            format!("{alpha} with |z| = {}", z.norm()),
+            "alpha >= 0.05, or |z| <= 0.5 or |z| >= 2 for smaller alpha",
+        );
+    }
+    if beta.abs() > BETA_MAX {
+        return out("beta", format!("{beta}"), "-150 <= beta <= 150");
+    }
+    if gamma > GAMMA_MAX {
+        return out("gamma", format!("{gamma}"), "0 < gamma <= 100");
+    }
+    if j > DERIV_MAX {
+        return out("j (derivative order)", format!("{j}"), "j <= 50");
+    }
     Ok(())
 }
 
 /// The two-parameter Mittag-Leffler function `E_{α,β}(z) = Σ_{k≥0} z^k / Γ(αk + β)`.
 ///
-/// Real α > 0, real β, complex z. Returns ±∞ components (never NaN) where the value overflows.
+/// Real α > 0, real β, complex z, within the f64 domain: α ≤ [`ALPHA_MAX`] (α < [`ALPHA_SMALL`]
+/// only with |z| ≤ [`SMALL_ALPHA_Z_MAX`] or |z| ≥ [`SMALL_ALPHA_Z_MIN`]), |β| ≤ [`BETA_MAX`].
 ///
 /// # Errors
-/// [`Error::AlphaOutOfRange`] for α ≤ 0; [`Error::NotFinite`] for NaN/∞ inputs.
+/// [`Error::AlphaOutOfRange`] for α ≤ 0; [`Error::NotFinite`] for NaN/∞ inputs;
+/// [`Error::OutOfDomain`] outside the f64 domain above; [`Error::NotRepresentable`] when the
+/// value overflows or underflows f64 (|E| > f64::MAX or |E| < f64::MIN_POSITIVE); the errors
+/// of [`crate::mp::ml`] (e.g. [`Error::PrecisionCap`]) where the value comes from the
+/// arbitrary-precision path and that path cannot verify it within its budget.
 ///
 /// # Accuracy
-/// Measured against the arbitrary-precision path on the 2,940-point grid of
-/// `tests/data/ml_table.json` (α ∈ {0.25, …, 1.75}, β ∈ {1, 2, α, 2−π/4}, real z ∈ [−1000, 50]
-/// and five complex rays): |E − Et| ≤ 2.8·κ·ε·|Et| at the 99th percentile and ≤ 14·κ·ε·|Et|
-/// everywhere, κ = max(1, |zE'/E|); against mpmath (`tests/reference/mittag_leffler.json`,
-/// 630 points) 3.1 and 13.4. See `docs/special.md`.
+/// |E − Et| ≤ 100·κ·ε·|Et| on every accepted input, κ = max(1, |zE'/E|), checked against the
+/// arbitrary-precision path by seeded differential tests over α ∈ (0, 10], β ∈ [−10, 30],
+/// |z| ≤ 10⁴ (see `docs/accuracy.md` for the measured distribution). Where no f64 method is
+/// certified (see [`ml_with_method`]) the value is the arbitrary-precision one at 20 verified
+/// digits, rounded.
 ///
 /// # Examples
 /// ```
@@ -75,20 +135,16 @@ fn check_params(alpha: f64, beta: f64, z: Complex64) -> Result<(), Error> {
 /// R. Garrappa, SIAM J. Numer. Anal. 53 (2015) 1350 (contour method);
 /// R. B. Paris, *Asymptotics of the Prabhakar function* (2020) (asymptotic expansion).
 pub fn ml(alpha: f64, beta: f64, z: Complex64) -> Result<Complex64, Error> {
-    check_params(alpha, beta, z)?;
-    Ok(eval(alpha, beta, 1.0, 0, z).0)
+    Ok(ml_with_method(alpha, beta, 1.0, 0, z)?.0)
 }
 
 /// The j-th derivative `E^{(j)}_{α,β}(z) = Σ_{k≥0} (k+j)!/k! z^k / Γ(αk + αj + β) = j! E^{j+1}_{α,αj+β}(z)`.
 ///
 /// # Errors
-/// As [`ml`].
+/// As [`ml`]; also [`Error::OutOfDomain`] for j > [`DERIV_MAX`].
 ///
 /// # Accuracy
-/// Against `tests/reference/mittag_leffler_family.json` (mpmath, 40 digits): ≤ 17·κ·ε·|E|.
-/// On a seeded random sweep against the arbitrary-precision path (`FRACOSC_EXTENSIVE=1`,
-/// j ≤ 3, |z| ≤ 1000) the 99th percentile is 6.2·κ·ε·|E| but single points near poles of
-/// order j+1 close to the contour reach ~3·10³·κ·ε·|E| (see `docs/special.md`).
+/// As [`ml`]: ≤ 100·κ·ε·|E| with κ = max(1, |z E^{(j+1)}/E^{(j)}|).
 ///
 /// # Examples
 /// ```
@@ -101,19 +157,18 @@ pub fn ml(alpha: f64, beta: f64, z: Complex64) -> Result<Complex64, Error> {
 /// # References
 /// Gorenflo et al. (2014), Eq. (4.2.3); Garrappa & Popolizio, J. Sci. Comput. 77 (2018) 129.
 pub fn ml_deriv(alpha: f64, beta: f64, j: u32, z: Complex64) -> Result<Complex64, Error> {
-    prabhakar_deriv(alpha, beta, 1.0, j, z)
+    Ok(ml_with_method(alpha, beta, 1.0, j, z)?.0)
 }
 
 /// The Prabhakar (three-parameter Mittag-Leffler) function
 /// `E^γ_{α,β}(z) = Σ_{k≥0} (γ)_k z^k / (k! Γ(αk + β))`.
 ///
 /// # Errors
-/// As [`ml`], plus [`Error::GammaOutOfRange`] for γ ≤ 0 or non-finite γ.
+/// As [`ml`], plus [`Error::GammaOutOfRange`] for γ ≤ 0 or non-finite γ and
+/// [`Error::OutOfDomain`] for γ > [`GAMMA_MAX`].
 ///
 /// # Accuracy
-/// As [`ml_deriv`]: against `tests/reference/mittag_leffler_family.json` (γ ∈ {0.5, 1, 2, 2.5})
-/// ≤ 17·κ·ε·|E|; random sweep 99th percentile 6.2·κ·ε·|E|. Where two contours disagree
-/// (non-integer γ) the value comes from the arbitrary-precision path.
+/// As [`ml`].
 ///
 /// # Examples
 /// ```
@@ -128,17 +183,17 @@ pub fn ml_deriv(alpha: f64, beta: f64, j: u32, z: Complex64) -> Result<Complex64
 /// # References
 /// T. R. Prabhakar, Yokohama Math. J. 19 (1971) 7; Garra & Garrappa, CNSNS 56 (2018) 314.
 pub fn prabhakar(alpha: f64, beta: f64, gamma: f64, z: Complex64) -> Result<Complex64, Error> {
-    prabhakar_deriv(alpha, beta, gamma, 0, z)
+    Ok(ml_with_method(alpha, beta, gamma, 0, z)?.0)
 }
 
 /// The j-th derivative of the Prabhakar function,
 /// `d^j/dz^j E^γ_{α,β}(z) = (γ)_j E^{γ+j}_{α,β+jα}(z)`.
 ///
 /// # Errors
-/// As [`prabhakar`].
+/// As [`prabhakar`] and [`ml_deriv`].
 ///
 /// # Accuracy
-/// As [`prabhakar`].
+/// As [`ml`].
 ///
 /// # Examples
 /// ```
@@ -158,17 +213,66 @@ pub fn prabhakar_deriv(
     j: u32,
     z: Complex64,
 ) -> Result<Complex64, Error> {
-    check_params(alpha, beta, z)?;
-    finite("gamma", gamma)?;
-    if gamma <= 0.0 {
-        return Err(Error::GammaOutOfRange(gamma));
+    Ok(ml_with_method(alpha, beta, gamma, j, z)?.0)
+}
+
+/// [`prabhakar_deriv`] together with the method that produced the value.
+///
+/// The methods, per point: the power series wherever its rounding-and-truncation bound is
+/// below 50·κ·ε·|E|; the asymptotic expansion where its truncation and Stokes estimates are
+/// below ε|E|/2; the parabolic contour only in its certified region (γ = 1, j = 0,
+/// 0.2 ≤ α ≤ 2, −1 ≤ β ≤ 3); everywhere else the arbitrary-precision path at 20 verified
+/// digits, rounded ([`Method::Mp`]).
+///
+/// # Errors
+/// As [`prabhakar_deriv`].
+///
+/// # Accuracy
+/// As [`ml`].
+///
+/// # Examples
+/// ```
+/// use fracosc_special::{Method, ml_with_method};
+/// use num_complex::Complex64;
+/// let (v, m) = ml_with_method(0.5, 1.0, 1.0, 0, Complex64::new(0.25, 0.0)).expect("valid");
+/// assert_eq!(m, Method::Series);
+/// assert!(v.re > 1.0);
+/// ```
+///
+/// # References
+/// As [`ml`].
+pub fn ml_with_method(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    j: u32,
+    z: Complex64,
+) -> Result<(Complex64, Method), Error> {
+    check_params(alpha, beta, gamma, j, z)?;
+    let real = z.im == 0.0;
+    let (v, m) = match eval(alpha, beta, gamma, j, z) {
+        Some((v, m)) => {
+            let mut pre = 1.0;
+            for i in 0..j {
+                pre *= gamma + f64::from(i);
+            }
+            (scale(v, pre, real), m)
+        }
+        None => (
+            crate::mp::f64_fallback(alpha, beta, gamma, j, z, FALLBACK_DIGITS)?,
+            Method::Mp,
+        ),
+    };
+    let n = v.norm();
+    if !(v.re.is_finite() && v.im.is_finite() && n.is_finite())
+        || (z != Complex64::new(0.0, 0.0) && n < f64::MIN_POSITIVE)
+    {
+        return Err(Error::NotRepresentable {
+            what: "the f64 mittag-leffler function (use the arbitrary-precision path)",
+            z: format!("{z}"),
+        });
     }
-    let mut pre = 1.0;
-    for i in 0..j {
-        pre *= gamma + f64::from(i);
-    }
-    let v = eval(alpha, beta, gamma, j, z).0;
-    Ok(scale(v, pre, z.im == 0.0))
+    Ok((v, m))
 }
 
 /// Multiplies without turning `inf * 0` into NaN.
@@ -178,7 +282,8 @@ fn scale(v: Complex64, pre: f64, real: bool) -> Complex64 {
     if real { Complex64::new(r.re, 0.0) } else { r }
 }
 
-/// The dispatcher: E^γ_{α,β}(z) for validated arguments, with the method used.
+/// The dispatcher: E^γ_{α,β}(z) for validated arguments with the certified f64 method that
+/// produced it, or `None` when no f64 method is certified at this point.
 ///
 /// The j-th derivative's parameters `β + jα`, `γ + j` are formed here so that the combinations
 /// the methods need (`β + jα − α(γ + j) = β − αγ`, `α(k + j) + β`) are rounded once.
@@ -188,7 +293,7 @@ pub(crate) fn eval(
     gamma0: f64,
     j: u32,
     z: Complex64,
-) -> (Complex64, Method) {
+) -> Option<(Complex64, Method)> {
     let jf = f64::from(j);
     let beta = jf.mul_add(alpha, beta0);
     let gamma = gamma0 + jf;
@@ -197,41 +302,61 @@ pub(crate) fn eval(
     let fin = |v: Complex64| if real { Complex64::new(v.re, 0.0) } else { v };
     let az = z.norm();
     if az == 0.0 {
-        return (Complex64::new(rgamma_unchecked(beta), 0.0), Method::Zero);
+        return Some((Complex64::new(rgamma_unchecked(beta), 0.0), Method::Zero));
     }
+    let certified = gamma0 == 1.0
+        && j == 0
+        && (CERT_ALPHA.0..=CERT_ALPHA.1).contains(&alpha)
+        && (CERT_BETA.0..=CERT_BETA.1).contains(&beta);
+    let lr = az.ln() / alpha; // ln R
+    let r = lr.exp();
+    let th = z.arg() / alpha;
+    // Near the positive axis the series does not cancel (Σ|t_k| ≈ e^R, |E| ≈ e^{R cos(θ/α)}).
+    let positive = th.abs() < 0.5 * PI && r * (1.0 - th.cos()) <= 0.5 && r <= 30.0;
     let mut hint = None;
-    if az <= 1.0 {
+    let mut tried = false;
+    if az <= 1.0 || (!certified && r <= SERIES_R_MAX) {
+        tried = true;
         match series(alpha, beta0, gamma, jf, z) {
-            Ok(v) => return (fin(v), Method::Series),
+            Ok(v) => return Some((fin(v), Method::Series)),
             Err(h) => hint = h,
         }
     }
-    let lr = az.ln() / alpha; // ln R
-    let r = lr.exp();
     let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
     if r > 12.0 || exact {
         if let Some(a) = asymptotic(alpha, beta, gamma, x0, z) {
-            return (fin(a.0), a.1);
+            return Some((fin(a.0), Method::Asymptotic));
         }
     }
-    // Near the positive axis the series does not cancel (Σ|t_k| ≈ e^R, |E| ≈ e^{R cos(θ/α)}).
-    let th = z.arg() / alpha;
-    if hint.is_none() && th.abs() < 0.5 * PI && r * (1.0 - th.cos()) <= 0.5 && r <= 30.0 {
+    if !tried && positive {
         if let Ok(v) = series(alpha, beta0, gamma, jf, z) {
-            return (fin(v), Method::Series);
+            return Some((fin(v), Method::Series));
         }
     }
-    match contour(alpha, beta, gamma, x0, z, hint) {
-        Some(v) => (fin(v), Method::Contour),
-        None => {
-            let v = crate::mp::f64_fallback(alpha, beta, gamma, z);
-            (fin(v), Method::Mp)
+    if certified {
+        if let Some(v) = contour(alpha, beta, gamma, x0, z, hint) {
+            return Some((fin(v), Method::Contour));
         }
     }
+    None
 }
 
-/// Power series; `Err` if it cancels (Σ|t_k| > 3|Σ t_k|; then with the magnitude of the
-/// sum as a hint for the other methods) or needs too many terms.
+/// Largest number of terms the f64 series sums before giving up.
+const SERIES_TERMS: usize = 2000;
+/// The f64 series is accepted when its rounding-and-truncation bound is at most this many
+/// κ·ε·|E| (half the contract's 100, for margin).
+const SERIES_TOL: f64 = 50.0;
+
+/// Power series `Σ_k (γ)_k z^k / (k! Γ(α(k+j) + β₀))` with a first-order bound on its error.
+///
+/// The bound adds, per term: the rounding of z^k (repeated products, ≤ 1.2ε each), of
+/// (γ)_k/k! (≤ 1.5ε per step) and of 1/Γ (≤ 10ε), the effect of rounding the argument
+/// x = α(k+j)+β₀ once (|δx| ≤ ε|x|/2 times |d(1/Γ)/dx|), and ε|S_k| per addition; the tail is
+/// bounded by a geometric series, valid once x > 0 (Γ(x)/Γ(x+α) is decreasing there and
+/// (γ+k)/(k+1) ≤ max(1, its current value)). Accepted when the bound is at most
+/// `SERIES_TOL`·κ·ε·|S| with κ a lower estimate of |zS'/S| (from Σ k t_k); otherwise
+/// `Err(Some(hint))` with the magnitude of the sum for the other methods, or `Err(None)` when
+/// the series did not converge within `SERIES_TERMS` terms or overflowed.
 fn series(
     alpha: f64,
     beta0: f64,
@@ -239,34 +364,95 @@ fn series(
     jf: f64,
     z: Complex64,
 ) -> Result<Complex64, Option<f64>> {
-    let mut s = Complex64::new(rgamma_unchecked(alpha.mul_add(jf, beta0)), 0.0);
-    let mut abs = s.norm();
+    let az = z.norm();
+    let x_first = alpha.mul_add(jf, beta0);
+    let rg0 = rgamma_unchecked(x_first);
+    let mut s = Complex64::new(rg0, 0.0);
+    let mut d = Complex64::new(0.0, 0.0); // Σ k t_k = z S'(z)
+    let mut err = term_err(0.0, x_first, rg0, 1.0);
+    let mut err_d = 0.0;
+    let mut abs = rg0.abs();
     let mut c = 1.0; // (γ)_k / k!
     let mut zp = Complex64::new(1.0, 0.0);
-    let mut small = 0;
-    for k in 1..400 {
-        let kf = f64::from(k);
+    let mut x_prev = x_first;
+    let mut rg_prev = rg0;
+    for k in 1..SERIES_TERMS {
+        let kf = k as f64;
         c *= (gamma + kf - 1.0) / kf;
         zp *= z;
         let x = alpha.mul_add(kf + jf, beta0);
-        let t = zp * (c * rgamma_unchecked(x));
-        s += t;
-        let tn = t.norm();
-        abs += tn;
-        if tn <= 0.1 * EPS * s.norm() && x > 2.0 {
-            small += 1;
-            if small >= 2 {
-                return if abs <= 3.0 * s.norm() {
-                    Ok(s)
-                } else {
-                    Err(Some(s.norm().max(abs * EPS)))
-                };
-            }
-        } else {
-            small = 0;
+        let m = zp.norm() * c; // |z^k| (γ)_k/k!
+        if !m.is_finite() {
+            return Err(None);
         }
+        let rg = rgamma_unchecked(x);
+        let (t, tn) = if rg == 0.0 && x > 0.0 {
+            // 1/Γ(x) below the f64 range: the term's size in the log domain
+            let lt = m.ln() - crate::gamma::lgamma_pos(x);
+            if lt > -700.0 {
+                return Err(None);
+            }
+            (Complex64::new(0.0, 0.0), lt.exp())
+        } else {
+            (zp * (c * rg), m * rg.abs())
+        };
+        if !(t.re.is_finite() && t.im.is_finite()) {
+            return Err(None);
+        }
+        s += t;
+        d += t * kf;
+        abs += tn;
+        // a term dropped in the log domain counts fully as error
+        let te = term_err(kf, x, rg, m) + if t.re == 0.0 && t.im == 0.0 { tn } else { 0.0 };
+        err += te + EPS * (s.re.abs() + s.im.abs());
+        err_d += kf * te + EPS * (d.re.abs() + d.im.abs());
+        if x_prev > 0.0 && x > 0.0 {
+            // ratio bound for every later term
+            let cr = ((gamma + kf) / (kf + 1.0)).max(1.0);
+            // Γ(x_prev)/Γ(x) = (1/Γ(x)) / (1/Γ(x_prev))
+            let ratio = if rg > 1e-300 && rg_prev > 1e-300 {
+                rg / rg_prev
+            } else {
+                (crate::gamma::lgamma_pos(x_prev) - crate::gamma::lgamma_pos(x)).exp()
+            };
+            let q = az * cr * ratio * (1.0 + 1e-12);
+            if q < 1.0 {
+                let tail = tn * q / (1.0 - q);
+                if tail <= 0.01 * EPS * s.norm() || (tail == 0.0 && s.norm() == 0.0) {
+                    let sn = s.norm();
+                    let bound = err + tail * (1.0 + 2.0 * EPS);
+                    let tail_d = tail * (kf + 1.0 + 1.0 / (1.0 - q));
+                    let kap = ((d.norm() - 2.0 * err_d - tail_d) / sn).max(1.0);
+                    return if sn > 0.0 && bound <= SERIES_TOL * kap * EPS * sn {
+                        Ok(s)
+                    } else if sn == 0.0 && bound == 0.0 {
+                        Ok(s)
+                    } else {
+                        Err(Some(sn.max(abs * EPS)))
+                    };
+                }
+            }
+        }
+        x_prev = x;
+        rg_prev = rg;
     }
     Err(None)
+}
+
+/// Absolute error bound of one series term of magnitude factor `m` = |z^k (γ)_k/k!| with
+/// 1/Γ(x) = `rg`: the roundings of z^k, (γ)_k/k! and 1/Γ, and the once-rounded argument x.
+fn term_err(kf: f64, x: f64, rg: f64, m: f64) -> f64 {
+    let own = (2.7f64.mul_add(kf, 12.0)) * EPS * rg.abs();
+    // |d(1/Γ)/dx| · ε|x|/2
+    let arg = if x >= 0.5 {
+        // |ψ(x)| ≤ 2 + ln x ≤ 2 + 0.74 √x
+        rg.abs() * 0.74f64.mul_add(x.sqrt(), 2.0)
+    } else {
+        // 1/Γ(x) = sin(πx) Γ(1−x)/π: |derivative| ≤ Γ(1−x)(1 + |ψ(1−x)|/π)
+        let y = 1.0 - x;
+        crate::gamma::gamma_unchecked(y) * (1.0 + 0.74f64.mul_add(y.sqrt(), 2.0) / PI)
+    };
+    m * (own + 0.5 * EPS * x.abs() * arg)
 }
 
 /// Principal-sheet solutions of s^α = z: s_m = |z|^{1/α} e^{i(θ+2πm)/α}, |θ+2πm| < απ.
@@ -417,7 +603,7 @@ fn asymptotic(
         err += e;
     }
     if v.re.is_infinite() || v.im.is_infinite() {
-        return Some((v, Method::Overflow));
+        return Some((v, Method::Asymptotic));
     }
     // Algebraic part (−z)^{−γ} Σ_k (γ)_k/k! z^{−k}/Γ(β − αγ − αk).
     let mz = -z;
@@ -456,6 +642,7 @@ fn asymptotic(
     let mut trunc = 0.0;
     let mut terminated = false;
     let mut zero_run = 0;
+    let mut round = 0.0;
     for k in 0..200 {
         let kf = f64::from(k);
         if k > 0 {
@@ -472,6 +659,19 @@ fn asymptotic(
             (lgamma_abs(1.0 - x) - PI.ln()).exp()
         };
         let tn = zp.norm() * c.abs() * env;
+        // rounding: the term's own (z^{−k}, (γ)_k/k!, 1/Γ) and that of its argument x, formed
+        // with two roundings from β − αγ (|δx| ≤ ε(|x| + |x0|)/2)
+        let d_rg = if x > 0.5 {
+            env * 0.74f64.mul_add(x.sqrt(), 2.0)
+        } else {
+            env * (PI + 0.74f64.mul_add((1.0 - x).sqrt(), 2.0))
+        };
+        let dx = if exact {
+            0.0
+        } else {
+            0.5 * EPS * (x.abs() + x0.abs())
+        };
+        round += zp.norm() * c.abs() * (2.7f64.mul_add(kf, 12.0) * EPS * rg.abs() + d_rg * dx);
         if rg == 0.0 {
             zero_run += 1;
             if exact && zero_run > 0 && x <= 0.0 {
@@ -496,8 +696,12 @@ fn asymptotic(
     if !terminated && trunc == 0.0 {
         return None;
     }
+    let round = round * pre.norm();
     let a = pre * a;
     let total = v + a;
+    if round > 0.25 * SERIES_TOL * EPS * total.norm() {
+        return None;
+    }
     if exact && v.norm() + a.norm() > 8.0 * total.norm() {
         // exact but cancelling (small |z|): leave it to the other methods
         return None;
@@ -773,12 +977,12 @@ mod tests {
     #[test]
     fn exp_and_cos() {
         for &x in &[-30.0, -5.0, -0.7, 0.3, 2.0, 10.0, 40.0] {
-            let (e, _) = eval(1.0, 1.0, 1.0, 0, c(x));
+            let e = ml(1.0, 1.0, c(x)).expect("in range");
             assert!(
                 (e.re - x.exp()).abs() <= 40.0 * EPS * x.exp() * x.abs().max(1.0),
                 "{x} {e}"
             );
-            let (e2, _) = eval(2.0, 1.0, 1.0, 0, c(-x * x));
+            let e2 = ml(2.0, 1.0, c(-x * x)).expect("in range");
             assert!(
                 (e2.re - x.cos()).abs() <= 200.0 * EPS * x.abs().max(1.0),
                 "{x} {e2}"

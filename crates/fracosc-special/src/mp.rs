@@ -17,8 +17,17 @@ use std::f64::consts::{LN_2, PI};
 
 /// Largest working precision (bits) any function here uses before giving up.
 pub const MAX_WORKING_BITS: u32 = 1 << 17;
-/// Largest number of series terms (times working bits / 64) before giving up.
+/// Largest estimated time of one Mittag-Leffler evaluation through the public functions, in
+/// seconds of a 2020s core (a request that would take longer is refused up front).
+pub const MAX_SECONDS: f64 = 10.0;
+/// Largest number of hypergeometric series terms (times working bits / 64) before giving up.
 const MAX_WORK: f64 = 4.0e8;
+
+/// Estimated seconds of one 1/Γ evaluation (and a term) at `bits` bits, measured with MPFR
+/// (8 µs at 64 bits, 0.4 ms at 1024, 11 ms at 4096: about p^2.4).
+fn term_cost(bits: f64) -> f64 {
+    8e-6 * (1.0 + (bits / 200.0).powf(2.4))
+}
 
 /// How an arbitrary-precision Mittag-Leffler value was obtained.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -438,6 +447,29 @@ pub fn ml_with_method(
     digits: u32,
     method: Option<MpMethod>,
 ) -> Result<MpValue, Error> {
+    ml_budget(
+        alpha,
+        beta,
+        gamma,
+        deriv,
+        z,
+        digits,
+        method,
+        &Budget::PUBLIC,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn ml_budget(
+    alpha: &Float,
+    beta: &Float,
+    gamma: Option<&Float>,
+    deriv: u32,
+    z: &Complex,
+    digits: u32,
+    method: Option<MpMethod>,
+    budget: &Budget,
+) -> Result<MpValue, Error> {
     check_float("alpha", alpha)?;
     if *alpha <= 0 {
         return Err(Error::AlphaOutOfRange(alpha.to_f64()));
@@ -464,27 +496,62 @@ pub fn ml_with_method(
         pre,
         z: Complex::with_val(wp.max(z.prec().0).max(z.prec().1), z),
     };
-    let mut v = ml_core(&prm, digits, tb, method)?;
+    let mut v = ml_core(&prm, digits, tb, method, budget)?;
     v.value = Complex::with_val(tb, &v.value * &prm.pre);
+    if !(v.value.real().is_finite() && v.value.imag().is_finite()) {
+        return Err(Error::NotRepresentable {
+            what: "the arbitrary-precision mittag-leffler function (beyond the MPFR exponent range)",
+            z: z.to_string(),
+        });
+    }
     if z.imag().is_zero() {
         v.value.mut_imag().assign(0);
     }
     Ok(v)
 }
 
-/// The f64 path's last resort: the arbitrary-precision value at 17 digits, rounded.
-pub(crate) fn f64_fallback(alpha: f64, beta: f64, gamma: f64, z: Complex64) -> Complex64 {
-    let wp = 128;
-    let prm = MlParams {
-        alpha: Float::with_val(wp, alpha),
-        b: Float::with_val(wp, beta),
-        g: Float::with_val(wp, gamma),
-        pre: Float::with_val(wp, 1),
-        z: Complex::with_val(wp, (z.re, z.im)),
+/// The f64 path's last resort: the arbitrary-precision value at `digits` verified digits,
+/// rounded to f64, within a small budget (a few thousand bits, a bounded number of terms).
+pub(crate) fn f64_fallback(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    j: u32,
+    z: Complex64,
+    digits: u32,
+) -> Result<Complex64, Error> {
+    let (a, b, g) = (
+        Float::with_val(53, alpha),
+        Float::with_val(53, beta),
+        Float::with_val(53, gamma),
+    );
+    let zc = Complex::with_val(53, (z.re, z.im));
+    let v = ml_budget(&a, &b, Some(&g), j, &zc, digits, None, &Budget::FALLBACK)?;
+    Ok(v.to_complex64())
+}
+
+/// Work limits of one arbitrary-precision evaluation.
+pub(crate) struct Budget {
+    /// Largest working precision, bits.
+    max_bits: u32,
+    /// Largest estimated time, seconds (from [`term_cost`]).
+    max_seconds: f64,
+}
+
+impl Budget {
+    /// The public functions' limits.
+    const PUBLIC: Budget = Budget {
+        max_bits: MAX_WORKING_BITS,
+        max_seconds: MAX_SECONDS,
     };
-    match ml_core(&prm, 17, 60, None) {
-        Ok(v) => v.to_complex64(),
-        Err(_) => Complex64::new(f64::NAN, f64::NAN),
+    /// The f64 path's fallback.
+    const FALLBACK: Budget = Budget {
+        max_bits: 4096,
+        max_seconds: 0.25,
+    };
+    /// Largest number of terms at `bits` bits (both evaluations together).
+    fn terms(&self, bits: f64) -> usize {
+        (self.max_seconds / (2.3 * term_cost(bits))).min(5e6) as usize
     }
 }
 
@@ -493,6 +560,7 @@ fn ml_core(
     digits: u32,
     tb: u32,
     forced: Option<MpMethod>,
+    budget: &Budget,
 ) -> Result<MpValue, Error> {
     if prm.z.real().is_zero() && prm.z.imag().is_zero() {
         return Ok(MpValue {
@@ -509,7 +577,7 @@ fn ml_core(
     let r = (zabs.ln() / af).exp();
     let mut last_err = None;
     if forced != Some(MpMethod::Series) && (forced == Some(MpMethod::Asymptotic) || r > 4.0) {
-        match ml_asymptotic(prm, digits, tb) {
+        match ml_asymptotic(prm, digits, tb, budget) {
             Ok(v) => return Ok(v),
             Err(e) => {
                 if forced == Some(MpMethod::Asymptotic) {
@@ -519,7 +587,7 @@ fn ml_core(
             }
         }
     }
-    match ml_series(prm, digits, tb) {
+    match ml_series(prm, digits, tb, budget) {
         Ok(v) => Ok(v),
         Err(e) => Err(match (e, last_err) {
             (Error::PrecisionCap { .. }, Some(a @ Error::NotConverged { .. })) => {
@@ -532,7 +600,12 @@ fn ml_core(
 }
 
 /// f64 log-magnitude plan of the series: (log2 max term, terms needed for `bits` below it).
-fn ml_plan(prm: &MlParams, bits: f64) -> Result<(f64, usize), Error> {
+///
+/// The tail after term k is bounded rigorously (up to the f64 evaluation of ln Γ) by a
+/// geometric series: with cr = max(1, (γ+k)/(k+1)) every later coefficient ratio is ≤ cr, and
+/// either x_{k−1} > 0 (Γ(x)/Γ(x+α) decreases for x > 0, so every later ratio of 1/Γ is ≤ the
+/// current one) or |z|·cr < 1 (then |1/Γ| ≤ max(1.13, Γ(1−x_k)/π) on all later arguments).
+fn ml_plan(prm: &MlParams, bits: f64, max_terms: usize) -> Result<(f64, usize), Error> {
     let a = prm.alpha.to_f64();
     let b = prm.b.to_f64();
     let g = prm.g.to_f64();
@@ -540,23 +613,47 @@ fn ml_plan(prm: &MlParams, bits: f64) -> Result<(f64, usize), Error> {
     let need = bits * LN_2 + 10.0;
     let mut lc = 0.0; // ln (γ)_k / k!
     let mut lmax = f64::NEG_INFINITY;
-    for k in 0..5_000_000usize {
+    let mut prev: Option<(f64, f64)> = None; // (x_{k−1}, ln Γ(x_{k−1}))
+    let lim = max_terms.min(5_000_000);
+    for k in 0..lim {
         let kf = k as f64;
         if k > 0 {
             lc += ((g + kf - 1.0) / kf).ln();
         }
-        let x = a * kf + b;
-        let lt = lc + kf * lz - lgamma_abs(x);
+        let x = a.mul_add(kf, b);
+        let lgx = lgamma_abs(x);
+        let lt = lc + kf * lz - lgx;
         if lt.is_finite() {
             lmax = lmax.max(lt);
         }
-        if x > 2.0 && lt < lmax - need && (kf * a).ln() * a > lz + 1.0 {
+        let lcr = ((g + kf) / (kf + 1.0)).max(1.0).ln();
+        let mut ltail = f64::INFINITY;
+        if let Some((xp, lgp)) = prev {
+            if xp > 0.0 && x > 0.0 {
+                let lq = lz + lcr + lgp - lgx;
+                if lq < -1e-9 {
+                    ltail = lt + lq - (-lq.exp()).ln_1p();
+                }
+            }
+        }
+        let lq2 = lz + lcr;
+        if lq2 < -1e-9 && k > 0 {
+            let lgmax = if x >= 0.0 {
+                1.13f64.ln()
+            } else {
+                (lgamma_abs(1.0 - x) - PI.ln()).max(1.13f64.ln())
+            };
+            let l2 = lc + kf * lz + lgmax + lq2 - (-lq2.exp()).ln_1p();
+            ltail = ltail.min(l2);
+        }
+        if lmax.is_finite() && ltail < lmax - need {
             return Ok((lmax / LN_2, k + 1));
         }
+        prev = Some((x, lgx));
     }
     Err(Error::NotConverged {
         what: "mittag-leffler series",
-        terms: 5_000_000,
+        terms: lim,
         last: f64::NAN,
         wanted: (-bits).exp2(),
     })
@@ -584,14 +681,23 @@ fn ml_sum(prm: &MlParams, terms: usize, prec: u32) -> Complex {
     s
 }
 
-fn ml_series(prm: &MlParams, digits: u32, tb: u32) -> Result<MpValue, Error> {
+fn ml_series(prm: &MlParams, digits: u32, tb: u32, budget: &Budget) -> Result<MpValue, Error> {
     let mut lost = 0.0;
+    let mut spent = 0.0; // estimated seconds so far
     for _ in 0..8 {
         let bits = f64::from(tb) + lost + 24.0;
-        let (lmax, terms) = ml_plan(prm, bits)?;
+        let (lmax, terms) = ml_plan(prm, bits, budget.terms(bits))?;
         let p = bits + lmax.max(0.0);
-        if p > f64::from(MAX_WORKING_BITS) || terms as f64 * p / 64.0 > MAX_WORK {
-            return Err(cap_err("mittag-leffler series", digits, p));
+        // this pass: two sums, the second at ~1.125 p with a few more terms
+        let cost = terms as f64 * (term_cost(p) + 1.1 * term_cost(1.125 * p + 32.0));
+        spent += cost;
+        if p > f64::from(budget.max_bits) || spent > budget.max_seconds {
+            return Err(Error::PrecisionCap {
+                what: "mittag-leffler series",
+                digits,
+                needed: p.clamp(0.0, 1e18) as u64,
+                cap: u64::from(budget.max_bits),
+            });
         }
         let p1 = p.ceil() as u32;
         let v1 = ml_sum(prm, terms, p1);
@@ -602,7 +708,7 @@ fn ml_series(prm: &MlParams, digits: u32, tb: u32) -> Result<MpValue, Error> {
             continue;
         }
         let p2 = p1 + 32 + p1 / 8;
-        let (_, terms2) = ml_plan(prm, f64::from(p2) - lmax.max(0.0))?;
+        let (_, terms2) = ml_plan(prm, f64::from(p2) - lmax.max(0.0), usize::MAX)?;
         let v2 = ml_sum(prm, terms2, p2);
         let d = rel_diff(&v1, &v2);
         if d <= (-f64::from(tb) - 4.0).exp2() {
@@ -665,7 +771,13 @@ fn mp_roots(prm: &MlParams, prec: u32, closed: bool) -> Vec<Complex> {
 
 /// e^s s^{γ−β} Σ_n f_n s^{−n}/Γ(γ−n); returns (value, log2 of the absolute error estimate,
 /// terms).
-fn mp_exp_part(prm: &MlParams, s: &Complex, prec: u32, tb: u32) -> (Complex, f64, usize) {
+fn mp_exp_part(
+    prm: &MlParams,
+    s: &Complex,
+    prec: u32,
+    tb: u32,
+    max_terms: usize,
+) -> (Complex, f64, usize) {
     let alpha = Float::with_val(prec, &prm.alpha);
     let g = Float::with_val(prec, &prm.g);
     let b = Float::with_val(prec, &prm.b);
@@ -674,7 +786,9 @@ fn mp_exp_part(prm: &MlParams, s: &Complex, prec: u32, tb: u32) -> (Complex, f64
     let len = if int_g {
         g.to_f64() as usize
     } else {
-        (sabs.floor() as usize).clamp(2, 4000)
+        // the Miller recurrence costs n²/2 products for n terms
+        let cap = ((max_terms as f64 * 20.0).sqrt() as usize).clamp(2, 4000);
+        (sabs.floor() as usize).clamp(2, cap)
     };
     // Coefficients generated incrementally, only as far as the sum needs them:
     // h_n = binom(α, n+1)/α, P = h^{−γ} (Miller), B = (1+w)^{αγ−β}, f = α^{−γ} B·P.
@@ -751,7 +865,13 @@ fn mp_exp_part(prm: &MlParams, s: &Complex, prec: u32, tb: u32) -> (Complex, f64
     (v, err, terms)
 }
 
-fn asym_eval(prm: &MlParams, prec: u32, tb: u32) -> Result<(Complex, f64, usize), Error> {
+fn asym_eval(
+    prm: &MlParams,
+    prec: u32,
+    tb: u32,
+    budget: &Budget,
+) -> Result<(Complex, f64, usize), Error> {
+    let max_terms = budget.terms(f64::from(prec));
     let af = prm.alpha.to_f64();
     let exact = prm.alpha == 1 && prm.b.is_integer() && prm.g.is_integer();
     let rs = mp_roots(prm, prec, exact);
@@ -759,7 +879,7 @@ fn asym_eval(prm: &MlParams, prec: u32, tb: u32) -> Result<(Complex, f64, usize)
     let mut err_l2 = f64::NEG_INFINITY; // log2 of the absolute error
     let mut terms = 0;
     for s in &rs {
-        let (x, e, n) = mp_exp_part(prm, s, prec, tb);
+        let (x, e, n) = mp_exp_part(prm, s, prec, tb, max_terms);
         v += &x;
         err_l2 = err_l2.max(e) + if e.is_finite() { 1.0 } else { 0.0 };
         terms += n;
@@ -782,7 +902,8 @@ fn asym_eval(prm: &MlParams, prec: u32, tb: u32) -> Result<(Complex, f64, usize)
     let mut x = Float::with_val(prec, &prm.b - Float::with_val(prec, &alpha * &g));
     let stop = -f64::from(tb) - 16.0;
     let lzi = -log2_abs(&Float::with_val(64, prm.z.abs_ref()));
-    for k in 0..1_000_000u32 {
+    let kmax = u32::try_from(max_terms.min(1_000_000)).unwrap_or(1_000_000);
+    for k in 0..kmax {
         if k > 0 {
             c *= Float::with_val(prec, &g + (k - 1));
             c /= k;
@@ -855,11 +976,11 @@ fn asym_eval(prm: &MlParams, prec: u32, tb: u32) -> Result<(Complex, f64, usize)
     Ok((v, tot, terms))
 }
 
-fn ml_asymptotic(prm: &MlParams, digits: u32, tb: u32) -> Result<MpValue, Error> {
+fn ml_asymptotic(prm: &MlParams, digits: u32, tb: u32, budget: &Budget) -> Result<MpValue, Error> {
     let p1 = tb + 40;
-    let (v1, e1, _) = asym_eval(prm, p1, tb)?;
+    let (v1, e1, _) = asym_eval(prm, p1, tb, budget)?;
     let p2 = p1 + 32 + p1 / 8;
-    let (v2, e2, n2) = asym_eval(prm, p2, tb)?;
+    let (v2, e2, n2) = asym_eval(prm, p2, tb, budget)?;
     let d = rel_diff(&v1, &v2);
     if d > (-f64::from(tb) - 4.0).exp2() {
         return Err(Error::NotVerified {

@@ -87,3 +87,19 @@ pub fn p99(v: &mut [f64]) -> f64 {
     let i = ((v.len() as f64) * 0.99).ceil() as usize;
     v[i.saturating_sub(1).min(v.len() - 1)]
 }
+
+/// The f64 value, or `None` when it was refused as outside the f64 range; any other error
+/// fails the test.
+pub fn repr(r: Result<Complex64, fracosc_special::Error>) -> Option<Complex64> {
+    match r {
+        Ok(v) => Some(v),
+        Err(fracosc_special::Error::NotRepresentable { .. }) => None,
+        Err(e) => panic!("unexpected error {e}"),
+    }
+}
+
+/// Whether |e| lies outside the normal f64 range.
+pub fn out_of_range(e: &Complex) -> bool {
+    let n = Float::with_val(P, e.abs_ref());
+    n > f64::MAX || n < f64::MIN_POSITIVE
+}

@@ -1,11 +1,13 @@
-//! Extensive sweep (only with `FRACOSC_EXTENSIVE=1`): the f64 Prabhakar function and
-//! derivatives against the arbitrary-precision path at seeded random points.
+//! Extensive sweep (only with `FRACOSC_EXTENSIVE=1`; `FRACOSC_EXTENSIVE_N` points, default
+//! 100,000): the f64 Mittag-Leffler family against the arbitrary-precision path at seeded
+//! random points of the differential domain, with the error distribution per region, the
+//! rate of the arbitrary-precision fallback and its cost. The numbers go to `docs/accuracy.md`.
 
 use crate::allowance;
-use crate::common::*;
-use fracosc_special::{mp, prabhakar_deriv};
+use crate::differential::{Outcome, compare};
+use fracosc_special::{Method, ml_with_method};
 use num_complex::Complex64;
-use rug::{Complex, Float};
+use std::time::Instant;
 
 /// A small seeded generator (64-bit LCG, top 53 bits).
 struct Lcg(u64);
@@ -23,72 +25,111 @@ impl Lcg {
     }
 }
 
+fn quantile(v: &mut [f64], q: f64) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    v.sort_by(|a, b| a.total_cmp(b));
+    let i = ((v.len() as f64) * q).ceil() as usize;
+    v[i.saturating_sub(1).min(v.len() - 1)]
+}
+
 #[test]
 fn random_sweep_against_mp() {
     if std::env::var("FRACOSC_EXTENSIVE").is_err() {
         return;
     }
-    let mut rng = Lcg(0x5eed_0f01);
-    let mut ratios = Vec::new();
-    let mut family = Vec::new();
-    for i in 0..3000 {
-        let a = rng.range(0.25, 1.75);
-        let b = rng.range(0.0, 3.0);
-        let g = if i % 3 == 0 { rng.range(0.2, 3.0) } else { 1.0 };
-        let j = (i % 4) as u32;
-        let r = 10f64.powf(rng.range(-3.0, 3.0));
-        let t = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
-        let z = if i % 5 == 0 {
-            Complex64::new(-r, 0.0)
+    let n: usize = std::env::var("FRACOSC_EXTENSIVE_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(100_000);
+    let mut rng = Lcg(0x5eed_0f02);
+    let names = [
+        "|z| <= 1",
+        "1 < |z| <= 100",
+        "|z| > 100",
+        "alpha > 2",
+        "beta > 5",
+        "all, E_{a,b}",
+        "all, derivatives/Prabhakar",
+    ];
+    let mut ratios: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let (mut skipped, mut refused, mut fallback) = (0usize, 0usize, 0usize);
+    let (mut t_fb, mut t_other, mut n_other) = (0.0f64, 0.0f64, 0usize);
+    let mut worst = (0.0f64, String::new());
+    for i in 0..n {
+        let a = if rng.next() < 0.5 {
+            rng.range(1e-9, 10.0)
         } else {
-            Complex64::from_polar(r, t)
+            10f64.powf(rng.range(-3.0, 1.0))
         };
-        let f = prabhakar_deriv(a, b, g, j, z).expect("valid");
-        let (fa, fb, fg) = (
-            Float::with_val(53, a),
-            Float::with_val(53, b),
-            Float::with_val(53, g),
-        );
-        let zc = Complex::with_val(53, (z.re, z.im));
-        let Ok(e) = mp::ml(&fa, &fb, Some(&fg), j, &zc, 20) else {
-            continue;
+        let b = rng.range(-10.0, 30.0);
+        let family = i % 2 == 1;
+        let g = if family && rng.next() < 0.5 {
+            rng.range(1e-3, 5.0)
+        } else {
+            1.0
         };
-        let de = mp::ml(&fa, &fb, Some(&fg), j + 1, &zc, 17).expect("mp derivative");
-        let e = Complex::with_val(P, &e.value);
-        let k = kappa(
-            &Complex::with_val(P, &zc),
-            &e,
-            &Complex::with_val(P, &de.value),
-        );
-        let en = Float::with_val(P, e.abs_ref()).to_f64();
-        if !(en.is_finite() && en > 1e-300) {
-            continue;
+        let j = if family { (rng.next() * 4.0) as u32 } else { 0 };
+        let r = 10f64.powf(rng.range(-3.0, 4.0));
+        let z = match i % 4 {
+            0 | 1 => Complex64::new(if i % 8 < 4 { -r } else { r }, 0.0),
+            _ => Complex64::from_polar(r, rng.range(-std::f64::consts::PI, std::f64::consts::PI)),
+        };
+        let t0 = Instant::now();
+        let m = ml_with_method(a, b, g, j, z);
+        let dt = t0.elapsed().as_secs_f64();
+        if let Ok((_, Method::Mp)) = m {
+            fallback += 1;
+            t_fb += dt;
+        } else {
+            t_other += dt;
+            n_other += 1;
         }
-        let ratio = abs_err64(f, &e) / (k * f64::EPSILON * en);
-        let two_param = j == 0 && g == 1.0;
-        let max = if two_param {
-            allowance::ML_MAX
-        } else {
-            allowance::ML_FAMILY_MAX
-        };
-        assert!(
-            ratio <= max,
-            "a={a} b={b} g={g} j={j} z={z}: {f} vs {e} ratio {ratio}"
-        );
-        if two_param {
-            ratios.push(ratio);
-        } else {
-            family.push(ratio);
+        match compare(a, b, g, j, z) {
+            Ok(Outcome::Ratio(q)) => {
+                let az = z.norm();
+                let mut put = |k: usize| ratios[k].push(q);
+                put(if az <= 1.0 {
+                    0
+                } else if az <= 100.0 {
+                    1
+                } else {
+                    2
+                });
+                if a > 2.0 {
+                    put(3);
+                }
+                if b > 5.0 {
+                    put(4);
+                }
+                put(if family { 6 } else { 5 });
+                if q > worst.0 {
+                    worst = (q, format!("a={a:e} b={b:e} g={g:e} j={j} z={z:e}"));
+                }
+            }
+            Ok(Outcome::Skipped) => skipped += 1,
+            Ok(Outcome::Refused) => refused += 1,
+            Err(msg) => panic!("a={a:e} b={b:e} g={g:e} j={j} z={z:e}: {msg}"),
         }
     }
-    for (name, v) in [
-        ("E_{a,b}", &mut ratios),
-        ("derivatives and Prabhakar", &mut family),
-    ] {
-        let max = v.iter().copied().fold(0.0, f64::max);
-        let n = v.len();
-        let q = p99(v);
-        println!("extensive sweep, {name}: {n} points, err/(k eps |E|) p99 {q:.2} max {max:.2}");
-        assert!(q <= allowance::ML_P99);
+    println!("extensive sweep: {n} points, seed 0x5eed0f02");
+    for (name, v) in names.iter().zip(ratios.iter_mut()) {
+        let c = v.len();
+        let mx = v.iter().copied().fold(0.0, f64::max);
+        let p50 = quantile(v, 0.5);
+        let p99 = quantile(v, 0.99);
+        println!("  {name:28} {c:7} points: err/(k eps |E|) p50 {p50:.3} p99 {p99:.2} max {mx:.2}");
+        assert!(mx <= allowance::ML_MAX);
     }
+    println!(
+        "  skipped (not representable / outside the domain / no reference) {skipped}, refused by the fallback budget {refused}"
+    );
+    println!(
+        "  fallback to the arbitrary-precision path: {fallback} of {n} ({:.2} %), mean {:.2} ms; other methods mean {:.2} us",
+        100.0 * fallback as f64 / n as f64,
+        1e3 * t_fb / fallback.max(1) as f64,
+        1e6 * t_other / n_other.max(1) as f64
+    );
+    println!("  worst: {:.2} at {}", worst.0, worst.1);
 }

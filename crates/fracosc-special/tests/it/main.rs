@@ -4,8 +4,10 @@
 
 mod allowance;
 mod common;
+mod differential;
 mod extensive;
 mod identities;
 mod reference;
+mod regressions;
 mod special_fns;
 mod table;

@@ -31,7 +31,10 @@ fn mittag_leffler_json() {
             "mp: a={a} b={b} z={z} got {} want {e} rel {d:e}",
             v.value
         );
-        let f = ml(a.to_f64(), b.to_f64(), c64(&z)).expect("f64 value");
+        let Some(f) = repr(ml(a.to_f64(), b.to_f64(), c64(&z))) else {
+            assert!(out_of_range(&e), "refused a representable value at z={z}");
+            continue;
+        };
         let de = mp_deriv1(&a, &b, &one, &z);
         let k = kappa(&z, &e, &de);
         let en = Float::with_val(P, e.abs_ref()).to_f64();
@@ -75,8 +78,14 @@ fn family_json() {
             prabhakar(a.to_f64(), b.to_f64(), g.to_f64(), c64(&z))
         } else {
             prabhakar_deriv(a.to_f64(), b.to_f64(), g.to_f64(), j, c64(&z))
-        }
-        .expect("f64 value");
+        };
+        let Some(f) = repr(f) else {
+            assert!(
+                out_of_range(&want),
+                "refused a representable value at z={z}"
+            );
+            continue;
+        };
         let de = mp::ml(&a, &b, Some(&g), j + 1, &z, 20)
             .expect("next derivative")
             .value;

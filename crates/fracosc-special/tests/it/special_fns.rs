@@ -143,24 +143,6 @@ fn mp_forced(a: f64, b: f64, g: f64, z: Complex64, m: mp::MpMethod) -> Complex {
 }
 
 #[test]
-fn overflow_is_infinite_not_nan() {
-    // Including arguments whose root z^{1/α} itself overflows f64.
-    for &(a, z) in &[
-        (0.25, 50.0),
-        (0.5, 40.0),
-        (1.0, 800.0),
-        (0.5, 1e200),
-        (0.5, 1e308),
-        (1.5, 1e308),
-    ] {
-        let e = ml(a, 1.0, Complex64::new(z, 0.0)).expect("valid");
-        assert!(e.re == f64::INFINITY && e.im == 0.0, "a={a} z={z}: {e}");
-    }
-    let e = ml(0.5, 1.0, Complex64::new(40.0, 3.0)).expect("valid");
-    assert!(!e.re.is_nan() && !e.im.is_nan() && e.re.is_infinite());
-}
-
-#[test]
 fn typed_errors() {
     let z = Complex64::new(1.0, 0.0);
     assert_eq!(ml(0.0, 1.0, z), Err(Error::AlphaOutOfRange(0.0)));

@@ -62,22 +62,25 @@ pub struct Measures {
     pub lit: f64,
 }
 
-/// Measures an f64 value.
-pub fn measure(f: Complex64, r: &Row) -> Measures {
+/// Measures an f64 result: a refusal as not representable counts as exact when the table's
+/// value is outside the f64 range and as infinitely wrong otherwise.
+pub fn measure(f: Result<Complex64, fracosc_special::Error>, r: &Row) -> Measures {
     let zc = Complex::with_val(P, (r.z.re, r.z.im));
     let k = kappa(&zc, &r.e, &r.de);
     let en = Float::with_val(P, r.e.abs_ref()).to_f64();
-    let err = abs_err64(f, &r.e);
-    if en.is_infinite() {
-        // beyond f64: must be +inf-like, not NaN
-        let ok = !f.re.is_nan() && !f.im.is_nan() && (f.re.is_infinite() || f.im.is_infinite());
-        let m = if ok { 0.0 } else { f64::INFINITY };
+    let Some(f) = repr(f) else {
+        let m = if out_of_range(&r.e) {
+            0.0
+        } else {
+            f64::INFINITY
+        };
         return Measures {
             ratio: m,
             rel: m,
             lit: m,
         };
-    }
+    };
+    let err = abs_err64(f, &r.e);
     // Values below the f64 range are measured against the smallest subnormal.
     let floor = f64::from_bits(1);
     Measures {
@@ -97,11 +100,11 @@ fn f64_against_table() {
     assert_eq!(rows.len(), 2940);
     let mut ratios = Vec::with_capacity(rows.len());
     for r in &rows {
-        let f = ml(r.alpha, r.beta, r.z).expect("valid");
-        let m = measure(f, r);
+        let f = ml(r.alpha, r.beta, r.z);
+        let m = measure(f.clone(), r);
         assert!(
             m.ratio <= allowance::ML_MAX,
-            "a={} b={} z={} got {f} want {} ratio {}",
+            "a={} b={} z={} got {f:?} want {} ratio {}",
             r.alpha,
             r.beta,
             r.z,
@@ -120,7 +123,7 @@ fn table_statistics() {
     let rows = rows();
     let (mut ratio, mut rel, mut lit) = (Vec::new(), Vec::new(), Vec::new());
     for r in &rows {
-        let m = measure(ml(r.alpha, r.beta, r.z).expect("valid"), r);
+        let m = measure(ml(r.alpha, r.beta, r.z), r);
         ratio.push(m.ratio);
         rel.push(m.rel);
         lit.push(m.lit);
