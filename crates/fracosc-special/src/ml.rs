@@ -219,7 +219,7 @@ pub fn prabhakar_deriv(
 /// [`prabhakar_deriv`] together with the method that produced the value.
 ///
 /// The methods, per point: the power series wherever its rounding-and-truncation bound is
-/// below 50·κ·ε·|E|; the asymptotic expansion where its truncation and Stokes estimates are
+/// below 90·κ·ε·|E|; the asymptotic expansion where its truncation and Stokes estimates are
 /// below ε|E|/2; the parabolic contour only in its certified region (γ = 1, j = 0,
 /// 0.2 ≤ α ≤ 2, −1 ≤ β ≤ 3); everywhere else the arbitrary-precision path at 20 verified
 /// digits, rounded ([`Method::Mp`]).
@@ -343,14 +343,14 @@ pub(crate) fn eval(
 
 /// Largest number of terms the f64 series sums before giving up.
 const SERIES_TERMS: usize = 2000;
-/// The f64 series is accepted when its rounding-and-truncation bound is at most this many
-/// κ·ε·|E| (half the contract's 100, for margin).
-const SERIES_TOL: f64 = 50.0;
+/// The f64 series is accepted when its (first-order, worst-case) rounding-and-truncation bound
+/// is at most this many κ·ε·|E|, just inside the contract's 100.
+const SERIES_TOL: f64 = 90.0;
 
 /// Power series `Σ_k (γ)_k z^k / (k! Γ(α(k+j) + β₀))` with a first-order bound on its error.
 ///
 /// The bound adds, per term: the rounding of z^k (repeated products, ≤ 1.2ε each), of
-/// (γ)_k/k! (≤ 1.5ε per step) and of 1/Γ (≤ 10ε), the effect of rounding the argument
+/// (γ)_k/k! (≤ 1.5ε per step) and of 1/Γ (≤ 8ε, `allowance::GAMMA`), the effect of rounding the argument
 /// x = α(k+j)+β₀ once (|δx| ≤ ε|x|/2 times |d(1/Γ)/dx|), and ε|S_k| per addition; the tail is
 /// bounded by a geometric series, valid once x > 0 (Γ(x)/Γ(x+α) is decreasing there and
 /// (γ+k)/(k+1) ≤ max(1, its current value)). Accepted when the bound is at most
@@ -423,9 +423,9 @@ fn series(
                     let bound = err + tail * (1.0 + 2.0 * EPS);
                     let tail_d = tail * (kf + 1.0 + 1.0 / (1.0 - q));
                     let kap = ((d.norm() - 2.0 * err_d - tail_d) / sn).max(1.0);
-                    return if sn > 0.0 && bound <= SERIES_TOL * kap * EPS * sn {
-                        Ok(s)
-                    } else if sn == 0.0 && bound == 0.0 {
+                    let ok = (sn > 0.0 && bound <= SERIES_TOL * kap * EPS * sn)
+                        || (sn == 0.0 && bound == 0.0);
+                    return if ok {
                         Ok(s)
                     } else {
                         Err(Some(sn.max(abs * EPS)))
@@ -442,7 +442,7 @@ fn series(
 /// Absolute error bound of one series term of magnitude factor `m` = |z^k (γ)_k/k!| with
 /// 1/Γ(x) = `rg`: the roundings of z^k, (γ)_k/k! and 1/Γ, and the once-rounded argument x.
 fn term_err(kf: f64, x: f64, rg: f64, m: f64) -> f64 {
-    let own = (2.7f64.mul_add(kf, 12.0)) * EPS * rg.abs();
+    let own = (2.7f64.mul_add(kf, 9.0)) * EPS * rg.abs();
     // |d(1/Γ)/dx| · ε|x|/2
     let arg = if x >= 0.5 {
         // |ψ(x)| ≤ 2 + ln x ≤ 2 + 0.74 √x
@@ -539,6 +539,10 @@ fn exp_coeffs(alpha: f64, x0: f64, gamma: f64, len: usize) -> Vec<f64> {
 /// The exponential contribution of root s: e^s s^{γ−β} Σ_n f_n s^{−n}/Γ(γ−n), with a
 /// truncation error estimate (0 when exact: integer γ).
 fn exp_part(alpha: f64, beta: f64, gamma: f64, x0: f64, s: Complex64) -> (Complex64, f64) {
+    // far left of the axis (including |s| beyond the f64 range): e^{Re s}|s|^{γ−β} < e^{−500}
+    if s.re < -1000.0 && (gamma - beta).abs() * s.norm().ln().min(1e300) < -0.5 * s.re {
+        return (Complex64::new(0.0, 0.0), 0.0);
+    }
     let ls = s.ln();
     let lead = s + ls * (gamma - beta);
     if gamma == 1.0 {
@@ -613,7 +617,7 @@ fn asymptotic(
         (mz.ln() * (-gamma)).exp()
     };
     // The Stokes-ambiguous exponentials are O(e^{−R} R^{γ−β}).
-    let stokes = if exact {
+    let stokes = if exact || r.is_infinite() {
         0.0
     } else {
         (-r + (gamma - beta) * r.ln()).exp() * alpha.powf(-gamma) * 2.0

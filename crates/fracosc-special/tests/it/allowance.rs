@@ -1,13 +1,10 @@
 //! The one table of allowed errors for the f64 path of `fracosc-special`.
 
-/// Allowed error of the f64 path, in units of the conditioning limit κ·ε·|E|
-/// (κ = max(1, |zE'/E|)), everywhere (every single point).
+/// Allowed error of the f64 Mittag-Leffler family (E_{α,β}, derivatives, Prabhakar), in units
+/// of the conditioning limit κ·ε·|E| (κ = max(1, |zE'/E|)), at every single point: the
+/// functions' documented contract, and the acceptance bound of the f64 series (90). Measured
+/// max 27 over 10⁵ random points (`docs/accuracy.md`).
 pub const ML_MAX: f64 = 100.0;
-/// Allowed error of the f64 derivatives and Prabhakar function (γ ≠ 1 or j > 0) at every
-/// point of the extensive random sweep, in units of κ·ε·|E|: poles of order γ = j + 1 and the
-/// cut segments of non-integer γ make the contour's error model less sharp (measured max: see
-/// `docs/special.md`).
-pub const ML_FAMILY_MAX: f64 = 1.0e4;
 /// Same as `ML_MAX`, at the 99th percentile of a table.
 pub const ML_P99: f64 = 10.0;
 /// Allowed relative error of f64 Γ and 1/Γ, in units of ε.

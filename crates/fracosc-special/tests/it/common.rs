@@ -101,5 +101,5 @@ pub fn repr(r: Result<Complex64, fracosc_special::Error>) -> Option<Complex64> {
 /// Whether |e| lies outside the normal f64 range.
 pub fn out_of_range(e: &Complex) -> bool {
     let n = Float::with_val(P, e.abs_ref());
-    n > f64::MAX || n < f64::MIN_POSITIVE
+    !(f64::MIN_POSITIVE..=f64::MAX).contains(&n)
 }

@@ -57,6 +57,7 @@ fn random_sweep_against_mp() {
     let (mut skipped, mut refused, mut fallback) = (0usize, 0usize, 0usize);
     let (mut t_fb, mut t_other, mut n_other) = (0.0f64, 0.0f64, 0usize);
     let mut worst = (0.0f64, String::new());
+    let mut failures = Vec::new();
     for i in 0..n {
         let a = if rng.next() < 0.5 {
             rng.range(1e-9, 10.0)
@@ -110,7 +111,7 @@ fn random_sweep_against_mp() {
             }
             Ok(Outcome::Skipped) => skipped += 1,
             Ok(Outcome::Refused) => refused += 1,
-            Err(msg) => panic!("a={a:e} b={b:e} g={g:e} j={j} z={z:e}: {msg}"),
+            Err(msg) => failures.push(format!("a={a:e} b={b:e} g={g:e} j={j} z={z:e}: {msg}")),
         }
     }
     println!("extensive sweep: {n} points, seed 0x5eed0f02");
@@ -132,4 +133,12 @@ fn random_sweep_against_mp() {
         1e6 * t_other / n_other.max(1) as f64
     );
     println!("  worst: {:.2} at {}", worst.0, worst.1);
+    for f in failures.iter().take(30) {
+        println!("  FAILED {f}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} points break the contract",
+        failures.len()
+    );
 }

@@ -86,3 +86,22 @@ fn out_of_range_values_are_errors_not_infinities() {
     let v = ml(1.0, 1.0, c(700.0)).expect("e^700 is representable");
     assert!((v.re / 700f64.exp() - 1.0).abs() < 1e-12);
 }
+
+#[test]
+fn found_by_the_sweeps() {
+    // α < 0.05 at |z| ≥ 2 with a principal-sheet root s of modulus beyond f64, Re s → −∞
+    let cases = [(
+        6.410473257022065e-3,
+        8.704118311369804e-1,
+        1.0,
+        0,
+        Complex64::new(7.072801600957537e3, -1.3657385757131445e2),
+    )];
+    for (a, b, g, j, z) in cases {
+        match compare(a, b, g, j, z) {
+            Ok(Outcome::Ratio(r)) => assert!(r.is_finite()),
+            Ok(Outcome::Skipped | Outcome::Refused) => panic!("a={a} b={b} z={z}: no value"),
+            Err(m) => panic!("a={a} b={b} g={g} j={j} z={z}: {m}"),
+        }
+    }
+}
