@@ -223,9 +223,9 @@ fn timing() -> Res {
     let f = CoifletFilter::new(6, Family::Standard, Precision::from_digits(40)?)?;
     let s64 = ScalingFunction::new(&f)?;
     let t = Instant::now();
-    let tab = s64.phi_integral_table(20)?;
+    let tab = s64.phi_integral_table(17)?;
     println!(
-        "f64 φ^f table, level 20, {} points: {:.2} s",
+        "f64 φ^f table, level 17, {} points: {:.2} s",
         tab.len(),
         t.elapsed().as_secs_f64()
     );

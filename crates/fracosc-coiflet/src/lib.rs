@@ -8,7 +8,8 @@
 //!   `M1 = ½ Σ k a_k` is derived from the coefficients.
 //! - [`ScalingFunction`] (f64) and [`ScalingFunctionMp`] (rug): φ and `φ^f(x) = ∫_0^x φ` at
 //!   the integers (eigenvector of the two-scale matrix; the two-scale relation of φ^f), on
-//!   dyadic grids `x = i/2^J`, `J ≤ 20`, and (f64) at any point, all exact up to rounding.
+//!   dyadic grids `x = i/2^J` (`J ≤ 20` and at most 2²² points, checked before allocating), and
+//!   (f64) at any point, all exact up to rounding.
 //! - [`SamplingQuadrature`]: `∫_0^t g ≈ 2^−j Σ_i g((i+M1)/2^j) [φ^f(2^j t − i) − φ^f(−i)]`,
 //!   the paper's Eq. a6 corrected.
 //! - Moments and checks: [`check_filter`], [`scaling_moments_about`], [`wavelet_moments`], …
@@ -53,6 +54,6 @@ pub use paper::{paper_table1_header_m1, paper_table1_printed};
 pub use precision::Precision;
 pub use quadrature::{MAX_RULE_NODES, MAX_SCALE, QuadratureRule, SamplingQuadrature};
 pub use scaling::{
-    DyadicTable, MAX_LEVEL, MAX_TABLE_POINTS_F64, MAX_TABLE_POINTS_MP, ScalingFunction,
-    ScalingFunctionMp,
+    DyadicTable, MAX_LEVEL, MAX_TABLE_BYTES_MP, MAX_TABLE_POINTS_F64, MAX_TABLE_POINTS_MP,
+    ScalingFunction, ScalingFunctionMp,
 };

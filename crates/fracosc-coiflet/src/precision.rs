@@ -9,10 +9,10 @@ use crate::error::{Error, Result};
 ///
 /// # Examples
 /// ```
-/// use fracosc_coiflet::Precision;
+/// use fracosc_coiflet::{Error, Precision};
 /// let p = Precision::from_digits(40)?;
 /// assert!(p.bits() >= 133);
-/// assert!(Precision::from_bits(1 << 30).is_err());
+/// assert!(matches!(Precision::from_bits(1 << 30), Err(Error::PrecisionOutOfRange { .. })));
 /// # Ok::<(), fracosc_coiflet::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]

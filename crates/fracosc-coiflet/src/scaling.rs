@@ -7,12 +7,23 @@ use crate::error::{Error, Result};
 use crate::filter::CoifletFilter;
 use crate::linalg::{solve_f64, solve_refined};
 
-/// Largest dyadic level `J` of a table (`x = i/2^J`).
+/// Largest dyadic level `J` of a table (`x = i/2^J`); the point caps below bind first for
+/// most orders (`(3N − 1)·2^J + 1` points).
 pub const MAX_LEVEL: u32 = 20;
-/// Largest number of points of an f64 table.
-pub const MAX_TABLE_POINTS_F64: u64 = 1 << 27;
-/// Largest number of points of a rug table.
+/// Largest number of points of an f64 table (32 MiB of values; e.g. N = 6 up to J = 17).
+/// Checked before anything is allocated.
+pub const MAX_TABLE_POINTS_F64: u64 = 1 << 22;
+/// Largest number of points of a rug table at any precision.
 pub const MAX_TABLE_POINTS_MP: u64 = 1 << 22;
+/// Largest memory of a rug table's values (256 MiB, counting 32 bytes per `Float` plus its
+/// limbs): at high precision fewer than [`MAX_TABLE_POINTS_MP`] points are allowed. Checked
+/// before anything is allocated.
+pub const MAX_TABLE_BYTES_MP: u64 = 1 << 28;
+
+/// Bytes held by one rug `Float` of `prec` bits.
+fn float_bytes(prec: u32) -> u64 {
+    32 + 8 * u64::from(prec).div_ceil(64)
+}
 
 /// Values at the dyadic points `x_i = i / 2^level`, `i = 0 … (3N − 1)·2^level` (the support).
 #[derive(Debug, Clone, PartialEq)]
@@ -240,7 +251,7 @@ impl ScalingFunction {
     ///
     /// # Errors
     /// [`Error::LevelOutOfRange`] for `level > MAX_LEVEL`; [`Error::TableTooLarge`] beyond
-    /// `MAX_TABLE_POINTS_F64` points.
+    /// `MAX_TABLE_POINTS_F64` points (checked before allocating).
     ///
     /// # Accuracy
     /// Max abs error against `tests/reference/coiflet_tables.json` (25 digits, level 6) is
@@ -573,6 +584,20 @@ impl ScalingFunctionMp {
         })
     }
 
+    /// Largest number of points of a table at this precision: [`MAX_TABLE_POINTS_MP`], or
+    /// fewer where [`MAX_TABLE_BYTES_MP`] binds.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_coiflet::{CoifletFilter, Family, Precision, ScalingFunctionMp, MAX_TABLE_POINTS_MP};
+    /// let f = CoifletFilter::new(2, Family::Standard, Precision::from_digits(30)?)?;
+    /// assert_eq!(ScalingFunctionMp::new(&f)?.max_points(), MAX_TABLE_POINTS_MP);
+    /// # Ok::<(), fracosc_coiflet::Error>(())
+    /// ```
+    pub fn max_points(&self) -> u64 {
+        MAX_TABLE_POINTS_MP.min(MAX_TABLE_BYTES_MP / float_bytes(self.prec))
+    }
+
     /// `φ(n)`, `n = 0 … 3N−1`.
     pub fn phi_integers(&self) -> &[Float] {
         &self.phi_int
@@ -587,7 +612,7 @@ impl ScalingFunctionMp {
     ///
     /// # Errors
     /// [`Error::LevelOutOfRange`] for `level > MAX_LEVEL`; [`Error::TableTooLarge`] beyond
-    /// `MAX_TABLE_POINTS_MP` points.
+    /// [`Self::max_points`] points (checked before allocating).
     ///
     /// # Accuracy
     /// From a 40-digit filter: max abs error against the 25-digit reference tables below
@@ -605,7 +630,7 @@ impl ScalingFunctionMp {
     /// # References
     /// Hong, Kim & Wang (2006), Eq. 32.
     pub fn phi_table(&self, level: u32) -> Result<DyadicTable<Float>> {
-        let points = check_level(level, self.a.len(), MAX_TABLE_POINTS_MP)?;
+        let points = check_level(level, self.a.len(), self.max_points())?;
         Ok(DyadicTable {
             level,
             values: refine_mp(&self.a, &self.phi_int, level, points, false, self.prec),
@@ -633,7 +658,7 @@ impl ScalingFunctionMp {
     /// # References
     /// Hong, Kim & Wang (2006), Eq. a6.
     pub fn phi_integral_table(&self, level: u32) -> Result<DyadicTable<Float>> {
-        let points = check_level(level, self.a.len(), MAX_TABLE_POINTS_MP)?;
+        let points = check_level(level, self.a.len(), self.max_points())?;
         Ok(DyadicTable {
             level,
             values: refine_mp(&self.a, &self.phif_int, level, points, true, self.prec),

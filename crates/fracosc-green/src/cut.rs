@@ -55,6 +55,16 @@ pub(crate) fn damp(x: f64) -> f64 {
     s * (-x).exp()
 }
 
+/// `(sin(πx), cos(πx))` correctly rounded (through MPFR): `(πx).sin()` in f64 has a relative
+/// error of `ε/(1 − x)` near x = 1, which the cut density (∝ sin απ) would inherit.
+pub(crate) fn sin_cos_pi(x: f64) -> (f64, f64) {
+    let v = rug::Float::with_val(128, x);
+    (
+        rug::Float::with_val(128, v.sin_pi_ref()).to_f64(),
+        rug::Float::with_val(128, v.cos_pi_ref()).to_f64(),
+    )
+}
+
 /// Parameters of `P` as plain numbers.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Shape {
@@ -73,9 +83,47 @@ impl Shape {
             c,
             k,
             alpha,
-            sin_ap: (PI * alpha).sin(),
-            cos_ap: (PI * alpha).cos(),
+            sin_ap: sin_cos_pi(alpha).0,
+            cos_ap: sin_cos_pi(alpha).1,
         }
+    }
+
+    /// [`Shape::weights_all`] at 128 bits, correctly rounded: used at the nodes where the real
+    /// part of `Q(r)` cancels (a zero of `P` close to the cut), where f64 would lose digits.
+    pub(crate) fn weights_all_mp(&self, r: f64) -> [f64; 5] {
+        use rug::Float;
+        use rug::ops::Pow;
+        let prec = 128;
+        let f = |x: f64| Float::with_val(prec, x);
+        let (alpha, r) = (f(self.alpha), f(r));
+        let ra = Float::with_val(prec, (&r).pow(&alpha));
+        let mr2k = Float::with_val(prec, r.square_ref()) * self.m + self.k;
+        let sin_ap = Float::with_val(prec, alpha.sin_pi_ref());
+        let cos_ap = Float::with_val(prec, alpha.cos_pi_ref());
+        let cra = Float::with_val(prec, &ra * self.c);
+        let re = Float::with_val(prec, &cra * &cos_ap) + &mr2k;
+        let im = Float::with_val(prec, &cra * &sin_ap);
+        let den = Float::with_val(prec, re.square_ref()) + Float::with_val(prec, im.square_ref());
+        let pi = Float::with_val(prec, rug::float::Constant::Pi);
+        let kk = Float::with_val(prec, &im / &den) / &pi;
+        let h = Float::with_val(prec, &ra / &r) * mr2k * sin_ap / den / pi;
+        let kr = Float::with_val(prec, &kk * &r);
+        [
+            -Float::with_val(prec, &kk / &r).to_f64(),
+            kk.to_f64(),
+            -kr.to_f64(),
+            Float::with_val(prec, &kr * &r).to_f64(),
+            h.to_f64(),
+        ]
+    }
+
+    /// `true` where the f64 [`Shape::weights_all`] loses more than 3 bits to cancellation in
+    /// `Re Q(r) = m r² + k + c r^α cos(απ)`.
+    pub(crate) fn cancels_at(&self, r: f64) -> bool {
+        let ra = r.powf(self.alpha);
+        let mr2k = self.m * r * r + self.k;
+        let cr = self.c * ra * self.cos_ap;
+        mr2k.abs() + cr.abs() > 8.0 * (mr2k + cr).abs()
     }
 
     /// `W_d(r)` for all five kernels at once (in [`Kernel::index`] order).
@@ -243,7 +291,16 @@ impl CutRule {
         let r_lo = u_lo.exp();
         let n = ((u_hi - u_lo) / h).ceil() as usize + 1;
         let r: Vec<f64> = (0..n).map(|i| (u_lo + i as f64 * h).exp()).collect();
-        let wall: Vec<[f64; 5]> = r.iter().map(|&ri| s.weights_all(ri)).collect();
+        let wall: Vec<[f64; 5]> = r
+            .iter()
+            .map(|&ri| {
+                if s.cancels_at(ri) {
+                    s.weights_all_mp(ri)
+                } else {
+                    s.weights_all(ri)
+                }
+            })
+            .collect();
         let mut q_min = SUBTRACT_BELOW;
         let mut kc = vec![None, None, None, None, None];
         for &kern in kernels {
@@ -349,10 +406,11 @@ impl CutRule {
         (h, r_lo.ln(), u_hi)
     }
 
-    /// The cut integral of `kernel` at `t` (`t_min ≤ t ≤ t_max`, checked by the caller).
-    pub(crate) fn eval(&self, kernel: Kernel, t: f64) -> f64 {
+    /// The cut integral of `kernel` at `t` (`t_min ≤ t ≤ t_max`, checked by the caller) and
+    /// the sum of the absolute values of its terms (the scale of its rounding error).
+    pub(crate) fn eval(&self, kernel: Kernel, t: f64) -> (f64, f64) {
         let Some(kc) = &self.kernels[kernel.index()] else {
-            return f64::NAN;
+            return (f64::NAN, f64::NAN);
         };
         let n = self.r.len();
         let idx = |x: f64| -> usize {
@@ -377,14 +435,19 @@ impl CutRule {
             tq *= -t;
         }
         let mut sum = 0.0;
+        let mut abs = 0.0;
         for (w, r) in kc.w[ia..ib].iter().zip(&self.r[ia..ib]) {
-            sum += w * exp_neg(r * t);
+            let x = w * exp_neg(r * t);
+            sum += x;
+            abs += x.abs();
         }
         let mut closed = 0.0;
         for &(bg, a1) in &kc.closed {
-            closed += bg * (t + kc.sigma).powf(-a1);
+            let x = bg * (t + kc.sigma).powf(-a1);
+            closed += x;
+            abs += x.abs();
         }
-        tay + sum + closed
+        (tay + sum + closed, abs + tay.abs())
     }
 }
 

@@ -48,6 +48,25 @@ pub enum Error {
         /// Terms, error estimate and target.
         detail: String,
     },
+    /// The request would cost more than the evaluator's work budget; refused before computing.
+    #[error(
+        "{what} at t = {t} with {digits} digits would need about {estimate:.1e} work units, over the budget of {budget:.1e} (at most about {max_digits} digits fit the budget here)"
+    )]
+    TooExpensive {
+        /// Which computation.
+        what: &'static str,
+        /// The time asked for, as text.
+        t: String,
+        /// Digits asked for.
+        digits: u32,
+        /// Estimated work (quadrature nodes × working-precision limbs², or series terms ×
+        /// limbs²).
+        estimate: f64,
+        /// The budget ([`crate::mp::WORK_BUDGET`]).
+        budget: f64,
+        /// About how many digits would fit the budget at this t.
+        max_digits: u32,
+    },
     /// The working precision needed exceeds the cap.
     #[error("the working precision needed ({needed} bits) exceeds the cap of {cap} bits")]
     PrecisionCap {
@@ -59,7 +78,9 @@ pub enum Error {
 }
 
 impl Error {
-    /// `true` for errors caused by the input (bad parameter, time or digits), `false` for a computation that could not meet its target.
+    /// `true` for errors caused by the input (bad parameter, time or digits, or a request
+    /// refused up front because it exceeds the work budget), `false` for a computation that
+    /// could not meet its target.
     ///
     /// # Examples
     /// ```
@@ -69,7 +90,10 @@ impl Error {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            Error::InvalidParameter { .. } | Error::InvalidTime(_) | Error::InvalidDigits { .. }
+            Error::InvalidParameter { .. }
+                | Error::InvalidTime(_)
+                | Error::InvalidDigits { .. }
+                | Error::TooExpensive { .. }
         )
     }
 }

@@ -2,6 +2,7 @@
 //! integral, the double series for small `t`, and closed forms for `c = 0`.
 
 use crate::cut::{CutRule, Shape};
+use crate::pole::Pole;
 use crate::roots::{self, Zeros};
 use crate::series::SeriesF64;
 use crate::{Error, Kernel, Parallelism, Params};
@@ -9,6 +10,22 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 use rug::Float;
 use std::f64::consts::PI;
+
+/// Largest ratio of `Σ |parts|` (residues, pole at zero, cut terms) to
+/// `max(|value|, max |value|/100)` (the scale of the f64 contract) accepted in f64; beyond it
+/// the rounding of the parts could exceed the contract and the value is recomputed at raised
+/// precision.
+const CANCEL_LIMIT: f64 = 20.0;
+
+/// Below this [`Green::cut_strip`] (a zero of `P` close to the cut: α near 1 with heavy
+/// damping) the f64 cut rule misses the contract (measured: 1.1e-14 at 0.15, 8.8e-14 at
+/// 0.003, ≤ 5.2e-15 from 0.28 up, relative to `max(|G|, max|G|/100)`); values at `t ≥ 1/s₊`
+/// then come from the arbitrary-precision path at 17 digits.
+const STRIP_F64: f64 = 0.2;
+
+/// Largest phase `√(k/m)·t` of the classical oscillator (c = 0) evaluated in f64: the
+/// double-double phase is good to ~1e-16 rad up to here.
+const MAX_PHASE: f64 = 1e16;
 
 /// Largest number of nodes of the f64 cut rule (memory ≈ 100 bytes per node and kernel).
 const MAX_NODES: usize = 400_000;
@@ -43,11 +60,15 @@ pub struct Green {
     shape: Shape,
     /// Principal-sheet zeros `s` in the upper half-plane.
     zeros: Vec<Complex64>,
+    /// The same zeros as double-doubles.
+    poles: Vec<Pole>,
     /// `s^d / P'(s)` per kernel and zero.
     residues: Vec<Vec<Complex64>>,
     /// Contribution of a pole at `s = 0` per kernel.
     zero_pole: [f64; 5],
     cut: Option<CutRule>,
+    /// Largest |value| of each kernel on the poles + cut range, computed on first use.
+    peak: std::sync::OnceLock<[f64; 5]>,
     /// Series rows, built on first use (their Γ values cost more than the rest of `new`).
     series: std::sync::OnceLock<Vec<SeriesF64>>,
     t_switch: f64,
@@ -101,9 +122,11 @@ impl Green {
                 params: p,
                 shape,
                 zeros: Vec::new(),
+                poles: Vec::new(),
                 residues: vec![Vec::new(); 5],
                 zero_pole,
                 cut: None,
+                peak: std::sync::OnceLock::new(),
                 series,
                 t_switch,
                 s_plus,
@@ -131,21 +154,19 @@ impl Green {
         for zz in &z.next_sheet {
             strip = strip.min(zz.im - PI);
         }
-        let zeros: Vec<Complex64> = z.principal.iter().map(|zz| zz.exp()).collect();
-        let residues = Kernel::ALL
-            .iter()
-            .map(|&kern| {
-                let d = kern.exponent(alpha);
-                z.principal
-                    .iter()
-                    .map(|&zz| {
-                        let s = zz.exp();
-                        let dp = 2.0 * m * s + c * alpha * ((alpha - 1.0) * zz).exp();
-                        (d * zz).exp() / dp
-                    })
-                    .collect()
-            })
-            .collect();
+        // zeros and residues from the zero refined at 128 bits: the zero as a double-double
+        // (the phase Im(s)·t is reduced in double-double), the residues correctly rounded
+        let pm = crate::mp::ParamsMp::from_f64(&p);
+        let mut poles = Vec::with_capacity(z.principal.len());
+        let mut residues: Vec<Vec<Complex64>> = (0..5).map(|_| Vec::new()).collect();
+        for zz in &z.principal {
+            let (pole, res) = crate::mp::pole_f64(&pm, *zz)?;
+            poles.push(pole);
+            for (r, a) in residues.iter_mut().zip(res) {
+                r.push(a);
+            }
+        }
+        let zeros: Vec<Complex64> = poles.iter().map(Pole::value).collect();
         let kernels: Vec<Kernel> = if c == 0.0 {
             vec![Kernel::CaputoH]
         } else {
@@ -165,9 +186,11 @@ impl Green {
             params: p,
             shape,
             zeros,
+            poles,
             residues,
             zero_pole,
             cut: Some(cut),
+            peak: std::sync::OnceLock::new(),
             series,
             t_switch,
             s_plus,
@@ -227,11 +250,16 @@ impl Green {
     ///
     /// # Errors
     /// [`Error::InvalidTime`] for `t < 0` or non-finite `t`; [`Error::TimeTooLarge`] beyond
-    /// [`Green::t_max`].
+    /// [`Green::t_max`] (and, for c = 0, beyond a phase `√(k/m)·t` of 10¹⁶); errors of
+    /// [`crate::mp::eval`] where it is used.
     ///
     /// # Accuracy
-    /// Paper case (m=1, c=20, k=400, α=π/4), t ∈ [0, 50]: `|G − G_ref| ≤ 1e-16·max|G|` while G
-    /// oscillates and ≤ 1e-15 relative in the tail (measured, docs/green.md).
+    /// `|error| ≤ 1e-14 · max(|G(t)|, max|G|/100)` for every accepted parameter set and
+    /// `t ≤ 50` (checked to t = 1000; differential tests against [`crate::mp::eval`]). Where
+    /// f64 cannot hold that (a zero close to the cut, [`Green::cut_strip`] < 0.2, or heavy
+    /// cancellation between the residues and the cut) the value is computed by
+    /// [`crate::mp::eval`] at 17 digits (slower). Paper case (m=1, c=20, k=400, α=π/4),
+    /// t ∈ [0, 50]: ≤ 6e-16·max|G| while G oscillates, ≤ 2e-15 relative in the tail.
     ///
     /// # Examples
     /// ```
@@ -239,7 +267,7 @@ impl Green {
     /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
     /// let tail = g.eval(50.0, Kernel::G)?;
     /// assert!((tail / 2.145439264048592103295226846752260234421e-8 - 1.0).abs() < 1e-14);
-    /// assert!(g.eval(-1.0, Kernel::G).is_err());
+    /// assert!(matches!(g.eval(-1.0, Kernel::G), Err(fracosc_green::Error::InvalidTime(_))));
     /// # Ok::<(), fracosc_green::Error>(())
     /// ```
     ///
@@ -254,7 +282,16 @@ impl Green {
             return Ok(if kernel == Kernel::DG { 1.0 / m } else { 0.0 });
         }
         if c == 0.0 && kernel != Kernel::CaputoH {
-            return Ok(classical(m, k, t, kernel));
+            // the double-double phase √(k/m)·t is exact to ~1e-16 rad up to 1e16 rad
+            if let Some(p) = self.poles.first()
+                && p.im.hi * t > MAX_PHASE
+            {
+                return Err(Error::TimeTooLarge {
+                    t,
+                    max: MAX_PHASE / p.im.hi,
+                });
+            }
+            return Ok(classical(m, k, t, kernel, self.poles.first()));
         }
         if c == 0.0 && k == 0.0 {
             return Ok(t.powf(2.0 - alpha) / (m * gamma_f64(3.0 - alpha)));
@@ -270,14 +307,15 @@ impl Green {
         if t > cut.t_max {
             return Err(Error::TimeTooLarge { t, max: cut.t_max });
         }
-        let zp = self.zero_pole[kernel.index()];
-        let mut v = zp;
-        for (s, a) in self.zeros.iter().zip(&self.residues[kernel.index()]) {
-            v += 2.0 * (a * (s * t).exp()).re;
-        }
-        let v = v + cut.eval(kernel, t);
-        if zp.abs() > 100.0 * v.abs() {
-            // ∫G with a small k: 1/k cancels against the cut; redo at raised precision
+        let (v, abs) = self.poles_cut(t, kernel, cut);
+        let peak = self.peak.get_or_init(|| self.peaks());
+        if self.strip < STRIP_F64
+            || abs.is_nan()
+            || abs > CANCEL_LIMIT * v.abs().max(peak[kernel.index()] / 100.0)
+        {
+            // a zero close to the cut (the f64 rule is then off by up to 1e-13 relative), or
+            // the residues and the cut cancel (∫G with a small k): f64 cannot hold the
+            // contract; redo at raised precision
             let pm = crate::mp::ParamsMp::from_f64(&self.params);
             let tt = Float::with_val(53, t);
             return Ok(
@@ -287,6 +325,46 @@ impl Green {
             );
         }
         Ok(v)
+    }
+
+    /// Residues + pole at zero + cut at `t ≥ t_switch`, and the sum of the absolute values of
+    /// the parts.
+    fn poles_cut(&self, t: f64, kernel: Kernel, cut: &CutRule) -> (f64, f64) {
+        let zp = self.zero_pole[kernel.index()];
+        let mut v = zp;
+        let mut abs = zp.abs();
+        for (s, a) in self.poles.iter().zip(&self.residues[kernel.index()]) {
+            let x = s.term(*a, t);
+            v += x;
+            abs += 2.0 * a.norm() * (s.re.hi * t).exp();
+        }
+        let (cv, ca) = cut.eval(kernel, t);
+        (v + cv, abs + ca)
+    }
+
+    /// `max |value|` per kernel over a log grid of `t ∈ [t_switch, 10⁴ t_switch]` (poles + cut
+    /// without the cancellation check), the scale the cancellation check compares with.
+    fn peaks(&self) -> [f64; 5] {
+        let mut out = [0.0; 5];
+        let Some(cut) = &self.cut else {
+            return out;
+        };
+        let t0 = self.t_switch.min(cut.t_max);
+        for kern in Kernel::ALL {
+            let mut best = 0.0f64;
+            for i in 0..=64 {
+                let t = t0 * 10f64.powf(f64::from(i) / 16.0);
+                if t > cut.t_max {
+                    break;
+                }
+                let (v, _) = self.poles_cut(t, kern, cut);
+                if v.is_finite() {
+                    best = best.max(v.abs());
+                }
+            }
+            out[kern.index()] = best;
+        }
+        out
     }
 
     /// Evaluates `kernel` at every `t` of `ts`.
@@ -327,20 +405,21 @@ impl Green {
     }
 }
 
-/// Classical oscillator (`c = 0`) in closed form.
-fn classical(m: f64, k: f64, t: f64, kernel: Kernel) -> f64 {
-    if k == 0.0 {
+/// Classical oscillator (`c = 0`) in closed form; `pole` is the zero `i√(k/m)` as a
+/// double-double, whose phase `√(k/m)·t` is reduced modulo 2π in double-double.
+fn classical(m: f64, k: f64, t: f64, kernel: Kernel, pole: Option<&Pole>) -> f64 {
+    let Some(pole) = pole.filter(|_| k > 0.0) else {
         return match kernel {
             Kernel::IntegralG => t * t / (2.0 * m),
             Kernel::G => t / m,
             Kernel::DG => 1.0 / m,
             _ => 0.0,
         };
-    }
-    let w = (k / m).sqrt();
-    let (sn, cs) = (w * t).sin_cos();
+    };
+    let w = pole.im.hi;
+    let ((sn, cs), (sh, _)) = pole.sin_cos_phase(t);
     match kernel {
-        Kernel::IntegralG => 2.0 * (0.5 * w * t).sin().powi(2) / k,
+        Kernel::IntegralG => 2.0 * sh * sh / k,
         Kernel::G => sn / (m * w),
         Kernel::DG => cs / m,
         _ => -w * sn / m,

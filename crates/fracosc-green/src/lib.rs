@@ -14,13 +14,17 @@
 //!   `k = 0`), with `W_0 = c r^α sin(απ) / (π |m r² + c r^α e^{iαπ} + k|²)`.
 //!
 //! [`Green`] is the f64 evaluator (series for `t < 1/s₊`, poles + cut beyond, closed forms for
-//! `c = 0`); [`mp::eval`] gives any number of digits with either representation and an error
+//! `c = 0`, the arbitrary-precision path where f64 cannot meet its contract); [`mp::eval`] gives any number of digits with either representation and an error
 //! estimate. docs/green.md has the derivations and the measured accuracy and speed.
 //!
 //! # Accuracy
-//! f64, paper's case, t ∈ [0, 50]: ≤ 6e-16·max|G| while G oscillates, ≤ 1e-15 relative in the
-//! tail (against `tests/reference/green.json`); arbitrary precision: the requested digits, with
-//! the two representations agreeing to 50 digits in the tests.
+//! f64 contract: for every accepted parameter set and t ≤ 50 (checked to t = 1000),
+//! `|error| ≤ 1e-14 · max(|G(t)|, max|G|/100)` or a typed error (seeded differential tests
+//! against the arbitrary-precision path over the whole domain; docs/green.md). Paper's case:
+//! ≤ 6e-16·max|G| while G oscillates, ≤ 2e-15 relative in the tail (against
+//! `tests/reference/green.json`). Arbitrary precision: the requested digits (the series by a
+//! rounding bound, poles + cut by two step sizes and, after cancellation, two precisions), or
+//! an error; requests beyond [`mp::WORK_BUDGET`] are refused before computing.
 //!
 //! ```
 //! use fracosc_green::{Green, Kernel, Params};
@@ -37,6 +41,7 @@ mod error;
 mod green;
 pub mod mp;
 mod params;
+mod pole;
 mod roots;
 mod series;
 

@@ -62,7 +62,10 @@ impl ParamsMp {
     /// use fracosc_green::mp::ParamsMp;
     /// use rug::Float;
     /// let f = |x: f64| Float::with_val(53, x);
-    /// assert!(ParamsMp::new(f(1.0), f(1.0), f(1.0), f(1.0)).is_err());
+    /// assert!(matches!(
+    ///     ParamsMp::new(f(1.0), f(1.0), f(1.0), f(1.0)),
+    ///     Err(fracosc_green::Error::InvalidParameter { name: "alpha", .. })
+    /// ));
     /// ```
     ///
     /// # References
@@ -200,8 +203,15 @@ impl MpValue {
     }
 }
 
+/// Bits for `digits` decimal digits plus 16 guard bits (saturating: a huge or infinite digit
+/// count gives `u32::MAX`, which every caller refuses as above [`MAX_BITS`]).
 fn bits_for(digits: f64) -> u32 {
-    (digits * LOG2_10).ceil() as u32 + 16
+    let b = (digits * LOG2_10).ceil() + 16.0;
+    if b.is_nan() || b >= f64::from(u32::MAX) {
+        u32::MAX
+    } else {
+        b.max(16.0) as u32
+    }
 }
 
 fn fl<T>(prec: u32, v: T) -> Float
@@ -221,6 +231,7 @@ where
 /// # Errors
 /// [`Error::InvalidTime`], [`Error::InvalidDigits`] (allowed 1..=[`MAX_DIGITS`]),
 /// [`Error::PrecisionCap`] when more than [`MAX_BITS`] would be needed,
+/// [`Error::TooExpensive`] when the estimated work exceeds [`WORK_BUDGET`] (before computing),
 /// [`Error::NotConverged`] if the target is not met after several precision raises.
 ///
 /// # Accuracy
@@ -396,14 +407,38 @@ fn series_mp(
         .ok()
         .filter(|v| v.is_finite() && *v != 0.0)
         .map(|v| v.abs().log2() - 12.0);
+    let mut spent = 0.0;
     for attempt in 1..=6 {
-        let prec64 = bits_for(f64::from(digits) + 1.0) as u64 + lost_bits.ceil() as u64 + 24;
-        if prec64 > MAX_BITS {
+        let prec_f = f64::from(bits_for(f64::from(digits) + 1.0)) + lost_bits.ceil() + 24.0;
+        if prec_f.is_nan() || prec_f > MAX_BITS as f64 {
             return Err(Error::PrecisionCap {
-                needed: prec64,
+                needed: if prec_f.is_finite() {
+                    prec_f as u64
+                } else {
+                    u64::MAX
+                },
                 cap: MAX_BITS,
             });
         }
+        let prec64 = prec_f as u64;
+        // terms ≈ 1.5 (s₊t)² (+ a few hundred at small s₊t), each a few operations
+        let work = series_work(sp * tf, prec64 as f64);
+        if spent + work > WORK_BUDGET {
+            let extra = prec64 as f64 - bits_for(f64::from(digits) + 1.0) as f64;
+            let fits = |d: u32| {
+                series_work(sp * tf, bits_for(f64::from(d) + 1.0) as f64 + extra) <= WORK_BUDGET
+            };
+            let max_digits = (0..digits).rev().find(|&d| fits(d)).unwrap_or(0);
+            return Err(Error::TooExpensive {
+                what: "the double series",
+                t: t.to_f64().to_string(),
+                digits,
+                estimate: spent + work,
+                budget: WORK_BUDGET,
+                max_digits,
+            });
+        }
+        spent += work;
         let prec = prec64 as u32;
         let s = sum_series(p, t, kernel, prec, tol, result_log2)?;
         let ratio_log2 = s.abs_sum_log2 - log2_abs(&s.sum);
@@ -664,15 +699,43 @@ fn poles_cut_mp(
         .max(0.0);
     let mut h_div = 1.0;
     let mut previous: Option<Float> = None;
+    let mut spent = 0.0;
+    let work = |dd: f64, h_div: f64| {
+        let bits = bits_for(dd) as f64 + 32.0;
+        cut_plan(&shape, kernel, tf, dd, strip, h_div).nf * cut_work_per_node(bits)
+    };
     for attempt in 1..=8 {
         let dd = f64::from(digits) + extra_digits;
-        let prec64 = bits_for(dd) as u64 + 32;
+        let prec64 = u64::from(bits_for(dd)) + 32;
         if prec64 > MAX_BITS {
             return Err(Error::PrecisionCap {
                 needed: prec64,
                 cap: MAX_BITS,
             });
         }
+        let this = work(dd, h_div);
+        if spent + this > WORK_BUDGET {
+            // the largest digit count whose first attempt fits half the budget
+            let extra = dd - f64::from(digits);
+            let (mut lo, mut hi) = (0u32, digits);
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                if work(f64::from(mid) + extra, 1.0) <= 0.5 * WORK_BUDGET {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Err(Error::TooExpensive {
+                what: "the poles + branch-cut quadrature",
+                t: t.to_f64().to_string(),
+                digits,
+                estimate: spent + this,
+                budget: WORK_BUDGET,
+                max_digits: lo,
+            });
+        }
+        spent += this;
         let prec = prec64 as u32;
         // residues
         let mut res = fl(prec, 0u32);
@@ -759,6 +822,40 @@ fn poles_cut_mp(
     })
 }
 
+/// A principal-sheet zero for the f64 evaluator: `s = e^z` refined at 128 bits and split into
+/// double-doubles, and the residue factors `s^d / P'(s)` of the five kernels, correctly rounded.
+pub(crate) fn pole_f64(
+    p: &ParamsMp,
+    z0: num_complex::Complex64,
+) -> Result<(crate::pole::Pole, [num_complex::Complex64; 5]), Error> {
+    let prec = 128;
+    let z = refine_zero(p, z0, prec)?;
+    let split = |x: &Float| {
+        let hi = x.to_f64();
+        let lo = Float::with_val(prec, x - hi).to_f64();
+        crate::pole::Dd { hi, lo }
+    };
+    let s = Complex::with_val(prec, z.exp_ref());
+    let pole = crate::pole::Pole {
+        re: split(s.real()),
+        im: split(s.imag()),
+    };
+    let mut res = [num_complex::Complex64::new(0.0, 0.0); 5];
+    for (r, kern) in res.iter_mut().zip(Kernel::ALL) {
+        let (a, _) = residue_coef(p, &z, kern, prec);
+        *r = num_complex::Complex64::new(a.real().to_f64(), a.imag().to_f64());
+    }
+    if !(pole.re.hi.is_finite()
+        && pole.im.hi.is_finite()
+        && res.iter().all(|a| a.norm().is_finite()))
+    {
+        return Err(Error::RootFinding(format!(
+            "the zero {z0} or its residue is outside the f64 range"
+        )));
+    }
+    Ok((pole, res))
+}
+
 /// Newton's method for `f(z) = m e^{2z} + c e^{αz} + k` at precision `prec` from an f64 zero.
 fn refine_zero(p: &ParamsMp, z0: num_complex::Complex64, prec: u32) -> Result<Complex, Error> {
     let m = fl(prec, &p.m);
@@ -843,38 +940,21 @@ fn cut_mp(
     let tf = t.to_f64();
     let af = shape.alpha;
     let d_f = kernel.exponent(af);
-    // expansion terms (f64 planning) and the subtracted set
-    let all_terms = cut::expansion_terms(shape, d_f, SUBTRACT_BELOW + 2.5);
-    let sub_count = all_terms
-        .iter()
-        .filter(|(_, a)| a + 1.0 < SUBTRACT_BELOW)
-        .count();
-    let q = {
-        let first_unsub = all_terms
-            .iter()
-            .filter(|(_, a)| a + 1.0 >= SUBTRACT_BELOW)
-            .map(|(_, a)| a + 1.0)
-            .fold(SUBTRACT_BELOW + 2.5, f64::min);
-        let first_sub = all_terms
-            .first()
-            .filter(|(_, a)| a + 1.0 < SUBTRACT_BELOW)
-            .map_or(f64::INFINITY, |(_, a)| a + f64::from(cut::SUB_ORDER) + 2.0);
-        first_unsub.min(first_sub).max(0.5)
-    };
+    let plan = cut_plan(shape, kernel, tf, dd, strip, h_div);
+    let CutPlan {
+        all_terms,
+        sub_count,
+        h,
+        u_lo,
+        nf,
+    } = plan;
     let sigma = cut::subtraction_sigma(shape);
-    let y = (0.9 * strip).min(1.3);
-    let h =
-        2.0 * std::f64::consts::PI * y / ((dd + 1.0) * LN_10 - 4.0 * y.cos().ln() + 3.0) / h_div;
-    let r_lo = 10f64.powf(-(dd + 1.0) / q) * (1.0 / tf).min(1.0 / sigma);
-    let r_lo = r_lo.min(1e-6 / sigma);
-    let r_hi = ((dd + 1.0) * LN_10 + 40.0) / tf;
-    let u_lo = r_lo.ln();
-    let nf = ((r_hi.ln() - u_lo) / h).ceil() + 2.0;
-    if nf.is_nan() || nf > 2e7 {
+    let _ = d_f;
+    if nf.is_nan() || nf > MAX_CUT_NODES {
         return Err(Error::NotConverged {
             what: "branch-cut quadrature",
             detail: format!(
-                "a zero lies within {strip:.1e} of the cut: more than 2e7 nodes needed"
+                "a zero lies within {strip:.1e} of the cut: more than {MAX_CUT_NODES:e} nodes needed"
             ),
         });
     }
@@ -883,13 +963,23 @@ fn cut_mp(
     // small r: carry the bits that this cancellation costs
     let cancel_bits = match all_terms.first() {
         Some(&(_, a0)) if a0 + 1.0 < 0.0 => {
-            (-(a0 + 1.0) * (1.0 / (r_lo * tf.max(1.0 / sigma).min(1.0 / r_lo)).max(1.0)).log2())
-                .ceil() as u32
+            // log2 of 1/(r_lo · min(max(t, 1/σ), 1/r_lo)), at least 0
+            let x = u_lo + tf.max(1.0 / sigma).ln().min(-u_lo);
+            (-(a0 + 1.0) * (-x).max(0.0) / LN_2)
+                .ceil()
+                .min(MAX_BITS as f64) as u32
                 + 8
         }
         _ => 0,
     };
-    let gp = prec + 16 + (64 - n.leading_zeros()) + cancel_bits;
+    let gp64 = u64::from(prec) + 16 + u64::from(64 - n.leading_zeros()) + u64::from(cancel_bits);
+    if gp64 > MAX_BITS {
+        return Err(Error::PrecisionCap {
+            needed: gp64,
+            cap: MAX_BITS,
+        });
+    }
+    let gp = gp64 as u32;
     let m = fl(gp, &p.m);
     let c = fl(gp, &p.c);
     let k = fl(gp, &p.k);
@@ -1031,6 +1121,79 @@ fn cut_mp(
         nodes: n,
         converged,
     })
+}
+
+/// Work budget of one arbitrary-precision evaluation, in units of `series terms × limbs²` (a
+/// limb is 64 bits; a cut-rule node counts 26 terms): about 15 s on one core of the reference
+/// machine (the series at t = 50, 30 digits, for the paper's case is 2.5·10⁹). Requests estimated beyond it are
+/// refused with [`Error::TooExpensive`] before the quadrature runs.
+pub const WORK_BUDGET: f64 = 3e9;
+
+/// Estimated work of the double series at `s₊t = x` and `bits` working bits: about
+/// `1.5 x² + 300` terms (measured: 3.7·10³ terms at x = 25.6, 2·10⁶ at x = 1280), each a few
+/// multiplications.
+fn series_work(x: f64, bits: f64) -> f64 {
+    let limbs = bits / 64.0 + 1.0;
+    (1.5 * x * x + 300.0) * limbs * limbs
+}
+
+/// Work of one cut-rule node at `bits` working bits, in the units of [`series_work`] (measured:
+/// a node costs about 26 series terms; both grow like the square of the limb count here).
+fn cut_work_per_node(bits: f64) -> f64 {
+    let limbs = bits / 64.0 + 1.0;
+    26.0 * limbs * limbs
+}
+
+/// Largest number of nodes of one arbitrary-precision cut rule.
+const MAX_CUT_NODES: f64 = 2e7;
+
+/// The grid of one arbitrary-precision cut rule, planned in f64.
+struct CutPlan {
+    all_terms: Vec<(f64, f64)>,
+    sub_count: usize,
+    h: f64,
+    /// `ln r_lo`, the lowest node.
+    u_lo: f64,
+    /// Number of nodes.
+    nf: f64,
+}
+
+fn cut_plan(shape: &Shape, kernel: Kernel, tf: f64, dd: f64, strip: f64, h_div: f64) -> CutPlan {
+    let d_f = kernel.exponent(shape.alpha);
+    // expansion terms (f64 planning) and the subtracted set
+    let all_terms = cut::expansion_terms(shape, d_f, SUBTRACT_BELOW + 2.5);
+    let sub_count = all_terms
+        .iter()
+        .filter(|(_, a)| a + 1.0 < SUBTRACT_BELOW)
+        .count();
+    let q = {
+        let first_unsub = all_terms
+            .iter()
+            .filter(|(_, a)| a + 1.0 >= SUBTRACT_BELOW)
+            .map(|(_, a)| a + 1.0)
+            .fold(SUBTRACT_BELOW + 2.5, f64::min);
+        let first_sub = all_terms
+            .first()
+            .filter(|(_, a)| a + 1.0 < SUBTRACT_BELOW)
+            .map_or(f64::INFINITY, |(_, a)| a + f64::from(cut::SUB_ORDER) + 2.0);
+        first_unsub.min(first_sub).max(0.5)
+    };
+    let sigma = cut::subtraction_sigma(shape);
+    let y = (0.9 * strip).min(1.3);
+    let h =
+        2.0 * std::f64::consts::PI * y / ((dd + 1.0) * LN_10 - 4.0 * y.cos().ln() + 3.0) / h_div;
+    // ln r_lo (in logarithms: r_lo underflows f64 beyond a few hundred digits)
+    let u_lo =
+        (-(dd + 1.0) / q * LN_10 + (1.0 / tf).min(1.0 / sigma).ln()).min((1e-6 / sigma).ln());
+    let r_hi = ((dd + 1.0) * LN_10 + 40.0) / tf;
+    let nf = ((r_hi.ln() - u_lo) / h).ceil() + 2.0;
+    CutPlan {
+        all_terms,
+        sub_count,
+        h,
+        u_lo,
+        nf,
+    }
 }
 
 /// The first `count` terms `(b, a)` of the small-`r` expansion of `W_d`, in the order of

@@ -11,7 +11,10 @@ use crate::Error;
 /// use fracosc_green::Params;
 /// let p = Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
 /// assert_eq!(p.k(), 400.0);
-/// assert!(Params::new(0.0, 1.0, 1.0, 0.5).is_err());
+/// assert!(matches!(
+///     Params::new(0.0, 1.0, 1.0, 0.5),
+///     Err(fracosc_green::Error::InvalidParameter { name: "m", .. })
+/// ));
 /// # Ok::<(), fracosc_green::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,8 +1,8 @@
 //! Typed errors, never panics, for bad input.
 
 use fracosc_coiflet::{
-    CoifletFilter, Error, Family, MAX_LEVEL, Precision, SamplingQuadrature, ScalingFunction,
-    ScalingFunctionMp,
+    CoifletFilter, Error, Family, MAX_LEVEL, MAX_TABLE_BYTES_MP, MAX_TABLE_POINTS_F64,
+    MAX_TABLE_POINTS_MP, Precision, SamplingQuadrature, ScalingFunction, ScalingFunctionMp,
 };
 
 use crate::common::filter;
@@ -37,8 +37,18 @@ fn unreachable_precision() {
         assert!(matches!(e, Error::PrecisionOutOfRange { .. }));
         assert!(e.to_string().contains(&bits.to_string()));
     }
-    assert!(Precision::from_digits(100_000).is_err());
-    assert!(Precision::from_digits(0).is_ok());
+    assert!(matches!(
+        Precision::from_digits(100_000),
+        Err(Error::PrecisionOutOfRange {
+            min: Precision::MIN_BITS,
+            max: Precision::MAX_BITS,
+            ..
+        })
+    ));
+    assert_eq!(
+        Precision::from_digits(0).map(Precision::bits),
+        Ok(Precision::MIN_BITS)
+    );
 }
 
 #[test]
@@ -53,7 +63,13 @@ fn bad_levels_and_arguments() {
             max: MAX_LEVEL
         }
     );
-    assert!(phi.phi_integral_table(99).is_err());
+    assert_eq!(
+        phi.phi_integral_table(99).err(),
+        Some(Error::LevelOutOfRange {
+            level: 99,
+            max: MAX_LEVEL
+        })
+    );
     let mp = ScalingFunctionMp::new(f).expect("mp");
     assert!(matches!(mp.phi_table(20), Err(Error::TableTooLarge { .. })));
     assert!(matches!(phi.phi(f64::NAN), Err(Error::BadArgument { .. })));
@@ -71,4 +87,52 @@ fn bad_levels_and_arguments() {
         let e = q.integrate(t, |x| x).expect_err("bad t");
         assert!(matches!(e, Error::BadArgument { name: "t", .. }), "{e}");
     }
+}
+
+/// `fracosc coiflet --n 6 --tabulate phi --level 20` once ran out of memory: a table beyond
+/// the point cap is refused before anything is allocated, at every level and order.
+#[test]
+fn tables_beyond_the_caps_are_refused_before_allocating() {
+    let phi = ScalingFunction::new(filter(6, Family::Standard)).expect("f64");
+    for level in 18..=MAX_LEVEL {
+        let points = 17 * (1u64 << level) + 1;
+        for e in [
+            phi.phi_table(level).expect_err("too large"),
+            phi.phi_integral_table(level).expect_err("too large"),
+        ] {
+            assert_eq!(
+                e,
+                Error::TableTooLarge {
+                    points,
+                    max: MAX_TABLE_POINTS_F64
+                }
+            );
+        }
+    }
+    // the largest accepted level for N = 6 is 17
+    assert_eq!(phi.phi_table(17).map(|t| t.len()), Ok(17 * (1 << 17) + 1));
+    // rug: the cap follows the precision (256 MiB of values)
+    let f = CoifletFilter::new(
+        2,
+        Family::Standard,
+        Precision::from_bits(Precision::MAX_BITS).expect("bits"),
+    )
+    .expect("filter");
+    let mp = ScalingFunctionMp::new(&f).expect("mp");
+    let max = mp.max_points();
+    assert!(
+        max < MAX_TABLE_POINTS_MP && max * (32 + 8 * 257) <= MAX_TABLE_BYTES_MP,
+        "{max}"
+    );
+    assert_eq!(
+        mp.phi_table(15).err(),
+        Some(Error::TableTooLarge {
+            points: 5 * (1 << 15) + 1,
+            max
+        })
+    );
+    assert_eq!(
+        mp.phi_integral_table(14).map(|t| t.len()),
+        Ok(5 * (1 << 14) + 1)
+    );
 }

@@ -47,6 +47,7 @@ fn series_and_poles_cut_agree() {
 #[test]
 fn f64_agrees_with_arbitrary_precision() {
     let ts = [0.001, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0, 50.0, 300.0];
+    let mut worst = 0.0f64;
     for &(m, c, k, a) in &SETS {
         let p = Params::new(m, c, k, a).unwrap();
         let g = Green::new(p).unwrap();
@@ -67,15 +68,19 @@ fn f64_agrees_with_arbitrary_precision() {
                 .collect();
             let max = vals.iter().map(|v| v.2.abs()).fold(0.0, f64::max);
             for (t, v, r) in vals {
-                let e = ((v - r) / r).abs().min((v - r).abs() / max);
+                // the f64 contract: relative to max(|G(t)|, max|G|/100)
+                let e = (v - r).abs() / r.abs().max(max / 100.0);
+                let allowed = if t <= 50.0 { F64_CONTRACT } else { F64_LONG_T };
+                worst = worst.max(e);
                 assert!(
-                    e <= F64_VS_MP_GRID,
-                    "{m} {c} {k} {a} {} t={t}: {v:e} vs {r:e}",
+                    e <= allowed,
+                    "{m} {c} {k} {a} {} t={t}: {v:e} vs {r:e}: {e:e} > {allowed:e}",
                     kern.name()
                 );
             }
         }
     }
+    eprintln!("f64 vs rug on the grid: worst {worst:.1e} of max(|G|, max|G|/100)");
 }
 
 #[test]

@@ -4,7 +4,9 @@
 #![allow(clippy::unwrap_used)]
 
 mod agreement;
+mod differential;
 mod errors;
 mod properties;
 mod reference;
+mod regressions;
 mod tolerance;

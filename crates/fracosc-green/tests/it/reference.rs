@@ -51,10 +51,12 @@ fn f64_matches_reference() {
             .map(|(t, v)| (t.parse().unwrap(), v[ki].parse().unwrap()))
             .collect();
         let maxabs = refs.iter().map(|(_, v)| v.abs()).fold(0.0, f64::max);
+        let (mut wo, mut wt) = (0.0f64, 0.0f64);
         for &(t, r) in &refs {
             let v = g.eval(t, kern).unwrap();
             if t <= 2.0 {
                 let e = (v - r).abs() / maxabs;
+                wo = wo.max(e);
                 assert!(
                     e <= F64_OSC_ABS_OVER_MAX,
                     "{} t={t}: {v:e} vs {r:e}, err/max {e:e}",
@@ -62,6 +64,7 @@ fn f64_matches_reference() {
                 );
             } else {
                 let e = (v - r).abs() / r.abs();
+                wt = wt.max(e);
                 assert!(
                     e <= F64_TAIL_REL,
                     "{} t={t}: {v:e} vs {r:e}, rel {e:e}",
@@ -69,6 +72,10 @@ fn f64_matches_reference() {
                 );
             }
         }
+        eprintln!(
+            "{}: oscillation {wo:.1e} of max, tail {wt:.1e} relative",
+            kern.name()
+        );
     }
 }
 

@@ -4,9 +4,10 @@
 pub const F64_OSC_ABS_OVER_MAX: f64 = 1e-15;
 /// f64 vs reference in the tail (t ≥ 3): relative.
 pub const F64_TAIL_REL: f64 = 1e-14;
-/// f64 vs the arbitrary-precision path on a parameter grid: `min(relative, |v − r|/max|r|)`.
-/// Includes the conditioning of an undamped oscillation at t = 300 (`ω t ε ≈ 4e-14`).
-pub const F64_VS_MP_GRID: f64 = 1e-13;
+/// The f64 contract for t ≤ 50: `|v − r| ≤ F64_CONTRACT · max(|r|, max|r|/100)`.
+pub const F64_CONTRACT: f64 = 1e-14;
+/// The same measure for 50 < t ≤ 1000.
+pub const F64_LONG_T: f64 = 1e-14;
 /// Arbitrary precision at D digits: relative error allowed (estimate target is 10^{−D}/10).
 pub fn mp_rel(digits: u32) -> f64 {
     10f64.powi(-(digits as i32))
