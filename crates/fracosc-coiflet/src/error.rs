@@ -49,6 +49,22 @@ pub enum Error {
         /// Why the root was rejected.
         reason: String,
     },
+    /// Building the filter would cost more than the work budget; refused before computing.
+    #[error(
+        "the n = {n} coiflet at {bits} bits would need about {estimate:.1e} work units, over the budget of {budget:.1e} (at most about {max_bits} bits fit for n = {n})"
+    )]
+    TooExpensive {
+        /// The filter order.
+        n: u32,
+        /// Bits of precision requested.
+        bits: u32,
+        /// Estimated work (`(3n)³ · limbs² · log2(bits)`, limbs of 64 bits).
+        estimate: f64,
+        /// The budget ([`crate::FILTER_WORK_BUDGET`]).
+        budget: f64,
+        /// About how many bits would fit the budget for this order.
+        max_bits: u32,
+    },
     /// A linear system that must be regular was numerically singular.
     #[error("singular linear system in {0}")]
     Singular(&'static str),

@@ -77,6 +77,20 @@ pub struct CoifletFilter {
 /// Largest order `N` of the standard family this crate builds.
 pub const MAX_STANDARD_N: u32 = 32;
 
+/// Work budget of [`CoifletFilter::new`], in units of `(3N)³ · limbs² · log2(bits)` of the
+/// working precision (Gaussian elimination per Newton step, steps ∝ log2 bits). Measured for
+/// N = 32 on the reference machine: 40 digits 3.7·10⁸ units in 0.7 s, 200 digits 2.1·10⁹ in
+/// 1.9 s, 400 digits 6.3·10⁹ in 4.4 s; the budget admits N = 32 up to about 650 digits (the
+/// model overestimates the growth, so that is well under 15 s).
+pub const FILTER_WORK_BUDGET: f64 = 1.2e10;
+
+/// Estimated work of the Newton solve for order `n` at `wbits` working bits.
+fn filter_work(n: u32, wbits: u32) -> f64 {
+    let l = 3.0 * f64::from(n);
+    let limbs = f64::from(wbits) / 64.0 + 1.0;
+    l * l * l * limbs * limbs * f64::from(wbits).log2()
+}
+
 impl CoifletFilter {
     /// Builds the Coiflet filter of order `n` (3n taps) of `family`, correct to `precision`.
     ///
@@ -97,7 +111,9 @@ impl CoifletFilter {
     /// # Errors
     /// [`Error::OddOrder`] for odd `n`; [`Error::OrderOutOfRange`] for `n = 0`, `n >
     /// MAX_STANDARD_N` (standard) or `n ∉ {2, 4, 6}` (paper); [`Error::NotConverged`] or
-    /// [`Error::WrongRoot`] if the iteration fails (not observed for any supported `n`).
+    /// [`Error::WrongRoot`] if the iteration fails (not observed for any supported `n`);
+    /// [`Error::TooExpensive`] when the estimated work exceeds [`FILTER_WORK_BUDGET`] (checked
+    /// before computing; e.g. N = 32 beyond about 650 digits).
     ///
     /// # Accuracy
     /// Agrees with `tests/reference/coiflet_filters.json` (40 digits, computed outside this
@@ -123,6 +139,21 @@ impl CoifletFilter {
         }
         let bits = precision.bits();
         let wbits = bits + 64 + 6 * n;
+        let estimate = filter_work(n, wbits);
+        if estimate > FILTER_WORK_BUDGET {
+            let max_bits = (Precision::MIN_BITS..bits)
+                .rev()
+                .step_by(16)
+                .find(|&b| filter_work(n, b + 64 + 6 * n) <= FILTER_WORK_BUDGET)
+                .unwrap_or(Precision::MIN_BITS);
+            return Err(Error::TooExpensive {
+                n,
+                bits,
+                estimate,
+                budget: FILTER_WORK_BUDGET,
+                max_bits,
+            });
+        }
         let (start, m1) = match family {
             Family::Standard => {
                 if n == 0 || n > MAX_STANDARD_N {

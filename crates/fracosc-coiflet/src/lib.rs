@@ -45,7 +45,7 @@ mod quadrature;
 mod scaling;
 
 pub use error::{Error, Result};
-pub use filter::{CoifletFilter, Family, MAX_STANDARD_N, NewtonInfo};
+pub use filter::{CoifletFilter, FILTER_WORK_BUDGET, Family, MAX_STANDARD_N, NewtonInfo};
 pub use moments::{
     FilterChecks, check_filter, filter_moments_about, orthonormality_defects, scaling_moments,
     scaling_moments_about, sum_defect, wavelet_moments,

@@ -136,3 +136,29 @@ fn tables_beyond_the_caps_are_refused_before_allocating() {
         Ok(5 * (1 << 14) + 1)
     );
 }
+
+/// A filter whose Newton solve would take minutes is refused before computing, naming the
+/// budget and the precision that fits.
+#[test]
+fn filters_beyond_the_work_budget_are_refused_up_front() {
+    let p = Precision::from_bits(Precision::MAX_BITS).expect("bits");
+    match CoifletFilter::new(32, Family::Standard, p) {
+        Err(Error::TooExpensive {
+            n: 32,
+            bits,
+            estimate,
+            budget,
+            max_bits,
+        }) => {
+            assert_eq!(bits, Precision::MAX_BITS);
+            assert!(estimate > budget && budget == fracosc_coiflet::FILTER_WORK_BUDGET);
+            assert!(
+                (1000..Precision::MAX_BITS).contains(&max_bits),
+                "{max_bits}"
+            );
+            // a small order at the same precision is cheap and built
+            assert!(CoifletFilter::new(2, Family::Standard, p).is_ok_and(|f| f.n() == 2));
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -208,7 +208,7 @@ pub fn check_mp(p: Params, kernel: Kernel, t: f64, digits: u32) -> Result<(), Te
 }
 
 proptest! {
-    #![proptest_config(config(160, 4000, 0x6733_0001))]
+    #![proptest_config(config(160, 1000, 0x6733_0001))]
 
     #[test]
     fn f64_within_contract_or_typed_error(p in params(), kernel in kernel(), t in time()) {
@@ -217,7 +217,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(60, 1500, 0x6733_0002))]
+    #![proptest_config(config(60, 300, 0x6733_0002))]
 
     #[test]
     fn rug_agrees_with_itself_at_ten_more_digits(
