@@ -181,7 +181,7 @@ fn bench(c: &mut Criterion) {
                 (-6.0 * x).exp() + 1e-3 * ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
             })
             .collect();
-        let force = Force::Sampled(Samples::new(ts, fs).unwrap());
+        let force = Force::sampled(Samples::new(ts, fs).unwrap());
         let m = Method::Convolution(
             ConvolutionOptions::new(fracosc_response::MIN_CONVOLUTION_STEPS).unwrap(),
         );
@@ -214,7 +214,7 @@ fn green_table(osc: &Oscillator, grid: &[f64]) -> Vec<f64> {
     solve(
         osc,
         &ic,
-        &Force::None,
+        &Force::none(),
         &Method::ClosedForm,
         grid,
         Parallelism::Sequential,

@@ -5,7 +5,7 @@
 //! `φ₂(x) = (e^x−1−x)/x²`. Cost `O(N · modes)`, any grid; second order in the step.
 
 use crate::error::Error;
-use crate::force::Force;
+use crate::force::Scaled;
 use crate::kernel::{ExpSum, exprel};
 use crate::options::Parallelism;
 use num_complex::Complex64;
@@ -65,6 +65,9 @@ fn phi12_complex(z: Complex64) -> (Complex64, Complex64) {
     }
 }
 
+/// Most mode updates (steps × modes) one convolution may take.
+pub(crate) const MAX_WORK: f64 = 3e9;
+
 /// The forced response at the query times `t` from samples `(ts, fs)`, `ts[0] = 0`.
 pub(crate) fn convolve_samples(
     es: &ExpSum,
@@ -78,6 +81,16 @@ pub(crate) fn convolve_samples(
         return Err(Error::MethodNotApplicable {
             method: "convolution",
             reason: format!("sampled force must start at t = 0, starts at t = {}", ts[0]),
+        });
+    }
+    let work = n as f64 * (es.r.len() + 3) as f64;
+    if work > MAX_WORK {
+        return Err(Error::TooExpensive {
+            what: "the convolution",
+            needed: work,
+            unit: "mode updates (steps × kernel modes)",
+            limit: MAX_WORK,
+            hint: "use fewer steps or samples",
         });
     }
     let t_last = ts[n - 1];
@@ -297,7 +310,7 @@ fn sweep_pole(
 /// sampled on `steps` uniform steps over `[0, max t]`.
 pub(crate) fn solve(
     es: &ExpSum,
-    force: &Force,
+    force: &Scaled<'_>,
     t: &[f64],
     steps: usize,
     par: Parallelism,
@@ -311,9 +324,9 @@ pub(crate) fn solve(
             work: 0,
         });
     }
-    match force {
-        Force::Sampled(s) => convolve_samples(es, s.times(), s.values(), t, par),
-        _ => {
+    match force.samples() {
+        Some((ts, fs)) => convolve_samples(es, &ts, &fs, t, par),
+        None => {
             let horizon = t.iter().copied().fold(0.0, f64::max);
             if horizon == 0.0 {
                 return Ok(ConvOut {

@@ -120,6 +120,39 @@ pub enum Error {
         /// what went wrong
         reason: String,
     },
+    /// A result exceeds the f64 range although the inputs are valid.
+    #[error(
+        "{quantity} at t = {t} exceeds the f64 range (about 1.8e308); the arbitrary-precision path (--digits, solve_mp) computes it"
+    )]
+    Overflow {
+        /// which quantity (`y`, `ydot`, or an error estimate)
+        quantity: &'static str,
+        /// where
+        t: f64,
+    },
+    /// A request would exceed the work limit of a method; refused before computing.
+    #[error("{what} needs about {needed:e} {unit}, more than the limit {limit:e}; {hint}")]
+    TooExpensive {
+        /// which computation
+        what: &'static str,
+        /// the estimated work
+        needed: f64,
+        /// the unit of work (panels, steps × modes, ...)
+        unit: &'static str,
+        /// the limit
+        limit: f64,
+        /// what to do instead
+        hint: &'static str,
+    },
+    /// The oscillator's damping ratio `ε = c ω₀^α / k` (`ω₀ = √(k/m)`) is outside the range
+    /// where the Green's function is represented to its accuracy contract.
+    #[error("damping ratio c (k/m)^(alpha/2) / k = {ratio:e} is not supported: {allowed}")]
+    DampingRatio {
+        /// the ratio of the given parameters
+        ratio: f64,
+        /// what is allowed
+        allowed: &'static str,
+    },
     /// An error from the Coiflet crate.
     #[error("coiflet: {0}")]
     Coiflet(#[from] fracosc_coiflet::Error),

@@ -317,9 +317,35 @@ impl Samples {
     }
 }
 
-/// A force `f(t)` acting on the oscillator.
+/// A force `f(t)` acting on the oscillator, validated when built.
+///
+/// Built by [`Force::none`], [`Force::exp`], [`Force::harmonic`], [`Force::formula`] or
+/// [`Force::sampled`]; read back through [`Force::kind`]. The representation is private so
+/// that every force a solver sees has passed its constructor's checks.
 #[derive(Debug, Clone)]
-pub enum Force {
+pub struct Force(Repr);
+
+#[derive(Debug, Clone)]
+enum Repr {
+    None,
+    Exp {
+        h: f64,
+        v: f64,
+        theta: f64,
+    },
+    Harmonic {
+        kind: HarmonicKind,
+        omega: f64,
+        amplitude: f64,
+    },
+    Formula(Box<Formula>),
+    Sampled(Samples),
+}
+
+/// A read-only view of a [`Force`]: which kind it is and its (validated) parameters.
+#[derive(Debug, Clone, Copy)]
+#[non_exhaustive]
+pub enum ForceKind<'a> {
     /// `f = 0`: free vibration.
     None,
     /// `f = h^(v t + θ)` with `h > 0` (closed form, paper Eq. 29–30).
@@ -341,12 +367,83 @@ pub enum Force {
         amplitude: f64,
     },
     /// A formula in `t`.
-    Formula(Box<Formula>),
+    Formula(&'a Formula),
     /// Sampled data, linearly interpolated.
-    Sampled(Samples),
+    Sampled(&'a Samples),
 }
 
 impl Force {
+    /// `f = 0`: free vibration.
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Force::none();
+    /// assert!(matches!(f.kind(), fracosc_response::ForceKind::None));
+    /// ```
+    pub fn none() -> Force {
+        Force(Repr::None)
+    }
+
+    /// Sampled data `(t_i, f_i)`, linearly interpolated (validated by [`Samples::new`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::{Force, Samples};
+    /// let f = Force::sampled(Samples::new(vec![0.0, 1.0], vec![0.0, 2.0])?);
+    /// assert_eq!(f.eval(0.5)?, 1.0);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn sampled(samples: Samples) -> Force {
+        Force(Repr::Sampled(samples))
+    }
+
+    /// Which kind of force this is, with its parameters.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::{Force, ForceKind};
+    /// let f = Force::exp(2.0, -1.0, 0.5)?;
+    /// assert!(matches!(f.kind(), ForceKind::Exp { h, .. } if h == 2.0));
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn kind(&self) -> ForceKind<'_> {
+        match &self.0 {
+            Repr::None => ForceKind::None,
+            Repr::Exp { h, v, theta } => ForceKind::Exp {
+                h: *h,
+                v: *v,
+                theta: *theta,
+            },
+            Repr::Harmonic {
+                kind,
+                omega,
+                amplitude,
+            } => ForceKind::Harmonic {
+                kind: *kind,
+                omega: *omega,
+                amplitude: *amplitude,
+            },
+            Repr::Formula(f) => ForceKind::Formula(f),
+            Repr::Sampled(s) => ForceKind::Sampled(s),
+        }
+    }
+
+    /// Whether the force has a closed form (none, exponential, harmonic).
+    pub(crate) fn is_closed_form(&self) -> bool {
+        matches!(
+            self.0,
+            Repr::None | Repr::Exp { .. } | Repr::Harmonic { .. }
+        )
+    }
+
+    /// The samples, for a sampled force.
+    pub(crate) fn samples(&self) -> Option<&Samples> {
+        match &self.0 {
+            Repr::Sampled(s) => Some(s),
+            _ => None,
+        }
+    }
+
     /// `f = h^(v t + θ)`.
     ///
     /// # Errors
@@ -383,7 +480,7 @@ impl Force {
                 allowed: "h^theta finite and non-zero",
             });
         }
-        Ok(Force::Exp { h, v, theta })
+        Ok(Force(Repr::Exp { h, v, theta }))
     }
 
     /// `f = A sin(ω t)` or `A cos(ω t)`.
@@ -408,11 +505,11 @@ impl Force {
                 });
             }
         }
-        Ok(Force::Harmonic {
+        Ok(Force(Repr::Harmonic {
             kind,
             omega,
             amplitude,
-        })
+        }))
     }
 
     /// A formula in `t`; see [`Formula::parse`].
@@ -427,15 +524,15 @@ impl Force {
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     pub fn formula(text: &str) -> Result<Force, Error> {
-        Ok(Force::Formula(Box::new(Formula::parse(text)?)))
+        Ok(Force(Repr::Formula(Box::new(Formula::parse(text)?))))
     }
 
     /// A human-readable description.
     pub fn describe(&self) -> String {
-        match self {
-            Force::None => "0".to_string(),
-            Force::Exp { h, v, theta } => format!("{h}^({v} t + {theta})"),
-            Force::Harmonic {
+        match &self.0 {
+            Repr::None => "0".to_string(),
+            Repr::Exp { h, v, theta } => format!("{h}^({v} t + {theta})"),
+            Repr::Harmonic {
                 kind,
                 omega,
                 amplitude,
@@ -443,8 +540,8 @@ impl Force {
                 HarmonicKind::Sin => format!("{amplitude} sin({omega} t)"),
                 HarmonicKind::Cos => format!("{amplitude} cos({omega} t)"),
             },
-            Force::Formula(f) => f.text().to_string(),
-            Force::Sampled(s) => format!("{} samples", s.len()),
+            Repr::Formula(f) => f.text().to_string(),
+            Repr::Sampled(s) => format!("{} samples", s.len()),
         }
     }
 
@@ -455,14 +552,14 @@ impl Force {
     ///
     /// # Examples
     /// ```
-    /// assert_eq!(fracosc_response::Force::None.eval(1.0)?, 0.0);
+    /// assert_eq!(fracosc_response::Force::none().eval(1.0)?, 0.0);
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     pub fn eval(&self, t: f64) -> Result<f64, Error> {
-        let v = match self {
-            Force::None => 0.0,
-            Force::Exp { h, v, theta } => h.powf(v * t + theta),
-            Force::Harmonic {
+        let v = match &self.0 {
+            Repr::None => 0.0,
+            Repr::Exp { h, v, theta } => h.powf(v * t + theta),
+            Repr::Harmonic {
                 kind,
                 omega,
                 amplitude,
@@ -470,8 +567,8 @@ impl Force {
                 HarmonicKind::Sin => amplitude * (omega * t).sin(),
                 HarmonicKind::Cos => amplitude * (omega * t).cos(),
             },
-            Force::Formula(f) => return f.eval(t),
-            Force::Sampled(s) => s.interpolate(t),
+            Repr::Formula(f) => return f.eval(t),
+            Repr::Sampled(s) => s.interpolate(t),
         };
         if !v.is_finite() {
             return Err(Error::NonFiniteForce {
@@ -489,10 +586,10 @@ impl Force {
     /// [`Error::FormulaDerivative`] for a formula without derivative,
     /// [`Error::MethodNotApplicable`] for sampled data.
     pub fn derivative(&self, t: f64) -> Result<f64, Error> {
-        let v = match self {
-            Force::None => 0.0,
-            Force::Exp { h, v, theta } => h.powf(v * t + theta) * v * h.ln(),
-            Force::Harmonic {
+        let v = match &self.0 {
+            Repr::None => 0.0,
+            Repr::Exp { h, v, theta } => h.powf(v * t + theta) * v * h.ln(),
+            Repr::Harmonic {
                 kind,
                 omega,
                 amplitude,
@@ -500,8 +597,8 @@ impl Force {
                 HarmonicKind::Sin => amplitude * omega * (omega * t).cos(),
                 HarmonicKind::Cos => -amplitude * omega * (omega * t).sin(),
             },
-            Force::Formula(f) => return f.derivative(t),
-            Force::Sampled(_) => {
+            Repr::Formula(f) => return f.derivative(t),
+            Repr::Sampled(_) => {
                 return Err(Error::MethodNotApplicable {
                     method: "wavelet",
                     reason: "sampled forces have no derivative".to_string(),
@@ -520,13 +617,13 @@ impl Force {
 
     /// The force as `Σ a_i e^{λ_i t}` when it has that form (closed forms): `(a_i, λ_i)`.
     pub(crate) fn exponentials(&self) -> Option<Vec<(Complex64, Complex64)>> {
-        match self {
-            Force::None => Some(Vec::new()),
-            Force::Exp { h, v, theta } => Some(vec![(
+        match &self.0 {
+            Repr::None => Some(Vec::new()),
+            Repr::Exp { h, v, theta } => Some(vec![(
                 Complex64::new(h.powf(*theta), 0.0),
                 Complex64::new(v * h.ln(), 0.0),
             )]),
-            Force::Harmonic {
+            Repr::Harmonic {
                 kind,
                 omega,
                 amplitude,
@@ -546,7 +643,50 @@ impl Force {
                     ],
                 })
             }
-            Force::Formula(_) | Force::Sampled(_) => None,
+            Repr::Formula(_) | Repr::Sampled(_) => None,
         }
+    }
+}
+
+/// A force in normalised time `τ = t / T` and units of `K`: `f̃(τ) = f(T τ) / K`, with `T`
+/// and `K` powers of two (so that `T τ`, `λ T` and `a / K` are exact barring over/underflow).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Scaled<'a> {
+    /// the force in the caller's units
+    pub force: &'a Force,
+    /// the time unit `T`
+    pub t: f64,
+    /// the force unit `K`
+    pub k: f64,
+}
+
+impl Scaled<'_> {
+    /// `f̃(τ)`.
+    pub(crate) fn eval(&self, tau: f64) -> Result<f64, Error> {
+        Ok(self.force.eval(self.t * tau)? / self.k)
+    }
+
+    /// `f̃'(τ) = T f'(T τ) / K`.
+    pub(crate) fn derivative(&self, tau: f64) -> Result<f64, Error> {
+        Ok(self.force.derivative(self.t * tau)? * (self.t / self.k))
+    }
+
+    /// `f̃` as `Σ (a_i / K) e^{λ_i T τ}` for the closed forms.
+    pub(crate) fn exponentials(&self) -> Option<Vec<(Complex64, Complex64)>> {
+        self.force.exponentials().map(|v| {
+            v.into_iter()
+                .map(|(a, l)| (a / self.k, l * self.t))
+                .collect()
+        })
+    }
+
+    /// The samples `(t_i / T, f_i / K)` of a sampled force.
+    pub(crate) fn samples(&self) -> Option<(Vec<f64>, Vec<f64>)> {
+        self.force.samples().map(|s| {
+            (
+                s.times().iter().map(|x| x / self.t).collect(),
+                s.values().iter().map(|x| x / self.k).collect(),
+            )
+        })
     }
 }

@@ -288,6 +288,12 @@ pub(crate) struct ExpSum {
     pub wh: Vec<f64>,
     /// lump of `H`
     pub lump_h: f64,
+    /// bound of the error of `lump_h` (its closed-form end correction)
+    lump_h_error: f64,
+    /// bound of the error of `s₁` (Newton residual plus rounding)
+    pub s1_error: f64,
+    /// `|P''(s₁)/P'(s₁)|`: relative change of the residue per unit change of `s₁`
+    pub res_sensitivity: f64,
     /// lattice step in `ln r`
     h: f64,
     /// `ln r` of the last node
@@ -315,6 +321,7 @@ impl ExpSum {
         let mut lump = 0.0;
         let mut wh = Vec::new();
         let mut lump_h = 0.0;
+        let mut lump_h_error = 0.0;
         let res_h = s1.powf(osc.alpha - 1.0) * res;
         let mut h = 1.0;
         let mut u_last = 0.0;
@@ -392,7 +399,26 @@ impl ExpSum {
                     };
                     let r0 = (u + 0.5 * h).exp();
                     lump += a * r0.powf(p + 1.0) / (p + 1.0) / PI;
-                    lump_h += b * r0.powf(qq + 1.0) / (qq + 1.0) / PI;
+                    if osc.k > 0.0 {
+                        // J's mass below r0 in closed form (m r² underflows there): with
+                        // x = c r^α / k, ∫ J dr = (1/(α c)) ∫ sin θ dx / (1 + 2x cos θ + x²),
+                        // θ = απ; its leading power B r^α/α alone is off by O(r0^α), which is
+                        // not small for small α
+                        // (Euler–Maclaurin at the lowest node u_lo = u + h, where the
+                        // lattice's terms behave like e^{αu}: Σ_{q≥lo} = ∫_{u_lo} + T/2 − αhT/12)
+                        let theta = osc.alpha * PI;
+                        let u_lo = u + h;
+                        let x0 = osc.c * u_lo.exp().powf(osc.alpha) / osc.k;
+                        let (st, ct) = theta.sin_cos();
+                        let mass = ((x0 + ct) / st).atan() - (PI / 2.0 - theta);
+                        let t_lo = term_h(u_lo);
+                        lump_h += mass / (osc.alpha * osc.c) / PI - t_lo / 2.0
+                            + osc.alpha * h * t_lo / 12.0;
+                        // the neglected higher Euler–Maclaurin terms, generously
+                        lump_h_error = t_lo.abs() * (osc.alpha * h).powi(2);
+                    } else {
+                        lump_h += b * r0.powf(qq + 1.0) / (qq + 1.0) / PI;
+                    }
                     break;
                 }
                 lo -= 1;
@@ -417,15 +443,22 @@ impl ExpSum {
                 lump_h += 1.0 / osc.c;
             }
         }
+        let dp = osc.dp(s1);
+        let d2p = 2.0 * osc.m + osc.c * osc.alpha * (osc.alpha - 1.0) * s1.powf(osc.alpha - 2.0);
+        let s1_error = osc.p(s1).norm() / dp.norm() + 4.0 * f64::EPSILON * s1.norm();
+        let res_sensitivity = (d2p / dp).norm();
         Ok(ExpSum {
             s1,
             res,
+            s1_error,
+            res_sensitivity,
             r,
             w,
             lump,
             res_h,
             wh,
             lump_h,
+            lump_h_error,
             h,
             u_last,
             osc: *osc,
@@ -555,6 +588,63 @@ impl ExpSum {
             v += w * (-r * t).exp();
         }
         v
+    }
+
+    /// A bound of the rounding and representation error of [`ExpSum::eval`] at `t`: the
+    /// pole pair's phase `|s₁| t eps` and position error, each cut weight's relative error
+    /// `eps (8 + |ln r|)`, and the summation (`eps` per term, worst case).
+    pub(crate) fn eval_bound(&self, t: f64, d: Deriv) -> f64 {
+        let eps = f64::EPSILON;
+        if t == 0.0 {
+            return 0.0;
+        }
+        let p = match d {
+            Deriv::G => 0,
+            Deriv::D1 => 1,
+            Deriv::D2 => 2,
+        };
+        let s = self.s1.norm();
+        let pole = 2.0 * self.res.norm() * (self.s1.re * t).exp() * s.powi(p);
+        let mut err = pole
+            * (eps * (8.0 + s * t) + self.s1_error * (t + self.res_sensitivity + f64::from(p) / s));
+        let mut abs = pole;
+        if d == Deriv::G {
+            abs += self.lump.abs();
+            err += 16.0 * eps * self.lump.abs();
+        }
+        for (&r, &w) in self.r.iter().zip(&self.w) {
+            let v = w.abs() * r.powi(p) * (-r * t).exp();
+            abs += v;
+            err += v * eps * (8.0 + r.ln().abs() + r * t);
+        }
+        let n = (self.r.len() + 3) as f64;
+        let mut bound = err + eps * n * abs;
+        if d == Deriv::D2 {
+            // the lattice's upward extension stops at 1e-19 of the sum
+            bound += 1e-18 * abs;
+        }
+        bound
+    }
+
+    /// The same for the Caputo kernel [`ExpSum::eval_h`].
+    pub(crate) fn eval_h_bound(&self, t: f64) -> f64 {
+        let eps = f64::EPSILON;
+        if t == 0.0 {
+            return 0.0;
+        }
+        let s = self.s1.norm();
+        let pole = 2.0 * self.res_h.norm() * (self.s1.re * t).exp();
+        let sens = self.res_sensitivity + (1.0 - self.osc.alpha) / s;
+        let mut err = pole * (eps * (8.0 + s * t) + self.s1_error * (t + sens));
+        let mut abs = pole + self.lump_h.abs();
+        err += 16.0 * eps * self.lump_h.abs() + self.lump_h_error;
+        for (&r, &w) in self.r.iter().zip(&self.wh) {
+            let v = w.abs() * (-r * t).exp();
+            abs += v;
+            err += v * eps * (8.0 + r.ln().abs() + r * t);
+        }
+        let n = (self.r.len() + 3) as f64;
+        err + eps * n * abs
     }
 
     /// Number of exponential modes (for cost reports).

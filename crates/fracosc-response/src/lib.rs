@@ -49,11 +49,11 @@ mod solve;
 mod wavelet;
 
 pub use error::Error;
-pub use force::{Force, Formula, HarmonicKind, Samples};
+pub use force::{Force, ForceKind, Formula, HarmonicKind, Samples};
 pub use kernel::Oscillator;
 pub use mp::{ForceMp, MAX_DIGITS, OscillatorMp, ResponseMp, solve_mp};
 pub use options::{
-    CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS,
-    Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
+    CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MAX_CONVOLUTION_STEPS,
+    MIN_CONVOLUTION_STEPS, Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
 };
 pub use solve::{Response, solve};

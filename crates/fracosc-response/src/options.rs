@@ -114,6 +114,10 @@ impl QuadratureOptions {
 /// and the interpolation-error estimate needs interior samples to see the force at all.
 pub const MIN_CONVOLUTION_STEPS: usize = 16;
 
+/// Most steps the convolution takes (each step advances every mode of the kernel, a few
+/// hundred; 10⁷ steps take seconds).
+pub const MAX_CONVOLUTION_STEPS: usize = 10_000_000;
+
 /// Options of the convolution method.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConvolutionOptions {
@@ -125,7 +129,8 @@ impl ConvolutionOptions {
     /// (sampled forces use their own grid and ignore this).
     ///
     /// # Errors
-    /// [`Error::Option`] unless `16 ≤ steps ≤ 10⁸` ([`MIN_CONVOLUTION_STEPS`]).
+    /// [`Error::Option`] unless `16 ≤ steps ≤ 10⁷` ([`MIN_CONVOLUTION_STEPS`],
+    /// [`MAX_CONVOLUTION_STEPS`]).
     ///
     /// # Examples
     /// ```
@@ -133,11 +138,11 @@ impl ConvolutionOptions {
     /// assert!(fracosc_response::ConvolutionOptions::new(2).is_err());
     /// ```
     pub fn new(steps: usize) -> Result<ConvolutionOptions, Error> {
-        if !(MIN_CONVOLUTION_STEPS..=100_000_000).contains(&steps) {
+        if !(MIN_CONVOLUTION_STEPS..=MAX_CONVOLUTION_STEPS).contains(&steps) {
             return Err(Error::Option {
                 name: "steps",
                 value: steps as f64,
-                allowed: "16 <= steps <= 1e8 (fewer steps cannot resolve the force)",
+                allowed: "16 <= steps <= 1e7 (fewer steps cannot resolve the force; more take minutes)",
             });
         }
         Ok(ConvolutionOptions { steps })

@@ -25,6 +25,40 @@ const GRADING: f64 = 0.25;
 /// At most this many panels per point.
 const MAX_PANELS: usize = 20_000;
 
+/// Most panels of width `3/|s₁|` the fixed panel set may hold (about `|s₁| t / 3`, the
+/// kernel's oscillations over the horizon); beyond it the adaptive refinement has no room
+/// left under [`MAX_PANELS`] and the work grows without bound, so the request is refused.
+pub(crate) const MAX_BASE_PANELS: usize = 8_000;
+/// Most panel evaluations over all time points (points × panels up to each point).
+pub(crate) const MAX_PANEL_WORK: f64 = 4e6;
+
+/// Refuses, before any work, requests whose panel count exceeds the limits.
+pub(crate) fn check_budget(es: &ExpSum, t: &[f64]) -> Result<(), Error> {
+    let h = 3.0 / es.s1.norm();
+    let horizon = t.iter().copied().fold(0.0, f64::max);
+    let base = horizon / h;
+    if base > MAX_BASE_PANELS as f64 {
+        return Err(Error::TooExpensive {
+            what: "the duhamel quadrature",
+            needed: base,
+            unit: "panels (|s1| t / 3 for the kernel's pole s1)",
+            limit: MAX_BASE_PANELS as f64,
+            hint: "use the convolution method (--method convolution), whose cost grows linearly with t",
+        });
+    }
+    let work: f64 = t.iter().map(|&x| x / h + 40.0).sum();
+    if work > MAX_PANEL_WORK {
+        return Err(Error::TooExpensive {
+            what: "the duhamel quadrature",
+            needed: work,
+            unit: "panel evaluations (time points × panels up to each)",
+            limit: MAX_PANEL_WORK,
+            hint: "ask for fewer time points, or use the convolution method (--method convolution), which computes all points in one sweep",
+        });
+    }
+    Ok(())
+}
+
 /// Nodes of one panel with `G`, `G'` at them: the whole-panel rule and the two halves' rule.
 #[derive(Debug, Clone)]
 pub(crate) struct PanelNodes {
@@ -84,7 +118,7 @@ impl PanelSet {
         bounds.push(edge);
         bounds.push(0.0);
         bounds.reverse();
-        let n_base = ((horizon / h).floor() as usize).min(1_000_000);
+        let n_base = ((horizon / h).floor() as usize).min(MAX_BASE_PANELS + 1);
         for i in 2..=n_base {
             bounds.push(h * i as f64);
         }

@@ -6,8 +6,8 @@
 
 use crate::convolution;
 use crate::error::Error;
-use crate::force::Force;
-use crate::kernel::{Deriv, ExpSum, Oscillator, exp_conv};
+use crate::force::{Force, Scaled};
+use crate::kernel::{Deriv, ExpSum, Oscillator, exp_conv, exprel};
 use crate::options::{
     ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS, Method, MethodUsed,
     Parallelism, QuadratureOptions,
@@ -85,13 +85,35 @@ pub fn solve(
             });
         }
     }
-    let horizon = t.iter().copied().fold(0.0, f64::max);
-    let es = ExpSum::new(osc, horizon)?;
     let resolved = resolve(method, force)?;
+    let units = Units::of(osc)?;
+    if units.scaled() && matches!(resolved, Method::Wavelet(_)) {
+        return Err(Error::MethodNotApplicable {
+            method: "wavelet",
+            reason: format!(
+                "the oscillator's time scale {:e} (sqrt(m/k), or (m/c)^(1/(2-alpha)) for k = 0) is \
+                 far from 1 while the wavelet step 2^-scale is in units of t; use the quadrature \
+                 or convolution method",
+                scale2(1.0, units.nt)
+            ),
+        });
+    }
+    let nosc = units.oscillator(osc)?;
+    // normalised time τ = t / T (exact: T is a power of two)
+    let tau: Vec<f64> = t.iter().map(|&x| scale2(x, -units.nt)).collect();
+    let horizon = tau.iter().copied().fold(0.0, f64::max);
+    let es = ExpSum::new(&nosc, horizon)?;
+    let sf = Scaled {
+        force,
+        t: scale2(1.0, units.nt),
+        k: scale2(1.0, units.nk),
+    };
+    let t_in = t;
+    let t = &tau[..];
     // forced part
     let (fy, fyd, fye, fyde, method_used, work) = match resolved {
         Method::ClosedForm => {
-            let exps = force
+            let exps = sf
                 .exponentials()
                 .ok_or_else(|| Error::MethodNotApplicable {
                     method: "closed-form",
@@ -106,15 +128,16 @@ pub fn solve(
             (a, b, c, d, MethodUsed::ClosedForm, n)
         }
         Method::Quadrature(opts) => {
-            if let Force::Sampled(_) = force {
+            if force.samples().is_some() {
                 return Err(Error::MethodNotApplicable {
                     method: "quadrature",
                     reason: "sampled forces are integrated by the convolution method".to_string(),
                 });
             }
+            quadrature::check_budget(&es, t)?;
             let set = quadrature::PanelSet::new(&es, horizon);
             let rows = map_points(t, par, |ti| {
-                quadrature::duhamel(&es, &set, &|x| force.eval(x), ti, opts.rtol())
+                quadrature::duhamel(&es, &set, &|x| sf.eval(x), ti, opts.rtol())
             })?;
             let mut work = set.evaluations();
             let mut a = Vec::with_capacity(t.len());
@@ -131,7 +154,7 @@ pub fn solve(
             (a, b, c, d, MethodUsed::Quadrature, work)
         }
         Method::Convolution(opts) => {
-            let out = convolution::solve(&es, force, t, opts.steps(), par)?;
+            let out = convolution::solve(&es, &sf, t, opts.steps(), par)?;
             (
                 out.y,
                 out.ydot,
@@ -142,7 +165,7 @@ pub fn solve(
             )
         }
         Method::Wavelet(opts) => {
-            let out = wavelet::solve(&es, osc, force, t, &opts, par)?;
+            let out = wavelet::solve(&es, &nosc, &sf, t, &opts, par)?;
             (
                 out.y,
                 out.ydot,
@@ -154,22 +177,47 @@ pub fn solve(
         }
         Method::Auto => unreachable_auto()?,
     };
-    // initial conditions
+    // initial conditions (in normalised time: Y'(0) = T ẏ(0))
     let mut y = fy;
     let mut ydot = fyd;
     let mut y_error = fye;
     let mut ydot_error = fyde;
-    if ic.y0() != 0.0 || ic.y1() != 0.0 {
+    let nic = InitialConditions::new(ic.y0(), scale2(ic.y1(), units.nt), ic.derivative()).map_err(
+        |_| Error::Overflow {
+            quantity: "the initial velocity in the oscillator's time unit",
+            t: 0.0,
+        },
+    )?;
+    if nic.y0() != 0.0 || nic.y1() != 0.0 {
         for (i, &ti) in t.iter().enumerate() {
-            let (a, b, ea, eb) = ic_terms(&es, osc, ic, ti);
+            let (a, b, ea, eb) = ic_terms(&es, &nosc, &nic, ti);
             y[i] += a;
             ydot[i] += b;
             y_error[i] += ea;
             ydot_error[i] += eb;
         }
     }
+    // back to the caller's time unit: ẏ = Y'(τ) / T; the final roundings
+    for i in 0..t.len() {
+        ydot[i] = scale2(ydot[i], -units.nt);
+        ydot_error[i] = scale2(ydot_error[i], -units.nt);
+        y_error[i] += 2.0 * f64::EPSILON * y[i].abs();
+        ydot_error[i] += 2.0 * f64::EPSILON * ydot[i].abs();
+    }
+    for (i, &ti) in t_in.iter().enumerate() {
+        for (quantity, v) in [
+            ("y", y[i]),
+            ("ydot", ydot[i]),
+            ("the error estimate of y", y_error[i]),
+            ("the error estimate of ydot", ydot_error[i]),
+        ] {
+            if !v.is_finite() {
+                return Err(Error::Overflow { quantity, t: ti });
+            }
+        }
+    }
     Ok(Response {
-        t: t.to_vec(),
+        t: t_in.to_vec(),
         y,
         ydot,
         y_error,
@@ -177,6 +225,94 @@ pub fn solve(
         method: method_used,
         work,
     })
+}
+
+/// `x · 2^e` without intermediate overflow of `2^e`.
+pub(crate) fn scale2(x: f64, e: i32) -> f64 {
+    let mut x = x;
+    let mut e = e;
+    while e > 1000 {
+        x *= 2f64.powi(1000);
+        e -= 1000;
+    }
+    while e < -1000 {
+        x *= 2f64.powi(-1000);
+        e += 1000;
+    }
+    x * 2f64.powi(e)
+}
+
+/// Units of time `T = 2^nt` and force `K = 2^nk` in which the oscillator's coefficients are
+/// of order one (`m/(T² K) ≈ k/K ≈ 1`; `k = 0`: `m/(T² K) ≈ c/(T^α K) ≈ 1`). The equation in
+/// `τ = t/T`, `m/(T²K) Y'' + c/(T^α K) D^α Y + k/K Y = f(Tτ)/K`, has the same solution
+/// `Y(τ) = y(Tτ)`; powers of two keep `t/T`, `f/K` and the force's rates exact.
+#[derive(Debug, Clone, Copy)]
+struct Units {
+    nt: i32,
+    nk: i32,
+}
+
+/// Moderate scales are left alone (the kernel is accurate there); beyond these exponents the
+/// problem is normalised.
+const UNSCALED_NT: i32 = 10;
+const UNSCALED_NK: i32 = 30;
+
+/// Damping ratios `ε = c ω₀^α / k` the kernel represents to its contract.
+pub(crate) const MIN_DAMPING_RATIO: f64 = 1e-12;
+/// Largest accepted damping ratio.
+pub(crate) const MAX_DAMPING_RATIO: f64 = 1e12;
+
+impl Units {
+    fn of(osc: &Oscillator) -> Result<Units, Error> {
+        let (m, c, k, a) = (osc.m(), osc.c(), osc.k(), osc.alpha());
+        let (lt, lk) = if k > 0.0 {
+            let lt = 0.5 * (m.log2() - k.log2());
+            (lt, k.log2())
+        } else {
+            let lt = (m.log2() - c.log2()) / (2.0 - a);
+            (lt, m.log2() - 2.0 * lt)
+        };
+        if k > 0.0 && c > 0.0 {
+            let ratio = (c.log2() - a * lt - k.log2()).exp2();
+            if !(MIN_DAMPING_RATIO..=MAX_DAMPING_RATIO).contains(&ratio) {
+                return Err(Error::DampingRatio {
+                    ratio,
+                    allowed: "1e-12 <= c (k/m)^(alpha/2) / k <= 1e12 (use c = 0 for an undamped oscillator)",
+                });
+            }
+        }
+        let nt = lt.round() as i32;
+        let nk = lk.round() as i32;
+        if nt.abs() > 1000 || nk.abs() > 1000 {
+            return Err(Error::Parameter {
+                name: "m",
+                value: m,
+                allowed: "a time scale sqrt(m/k) (k = 0: (m/c)^(1/(2-alpha))) and a force scale k (k = 0: c^(2/(2-alpha)) m^(-alpha/(2-alpha))) between 2^-1000 and 2^1000",
+            });
+        }
+        if nt.abs() <= UNSCALED_NT && nk.abs() <= UNSCALED_NK {
+            return Ok(Units { nt: 0, nk: 0 });
+        }
+        Ok(Units { nt, nk })
+    }
+
+    fn scaled(&self) -> bool {
+        self.nt != 0 || self.nk != 0
+    }
+
+    /// The oscillator in these units.
+    fn oscillator(&self, osc: &Oscillator) -> Result<Oscillator, Error> {
+        if !self.scaled() {
+            return Ok(*osc);
+        }
+        let a = osc.alpha();
+        let m = scale2(osc.m(), -2 * self.nt - self.nk);
+        let k = scale2(osc.k(), -self.nk);
+        // c / T^α / K, with 2^{−α nt} in two halves (no overflow)
+        let half = (-a * f64::from(self.nt) / 2.0).exp2();
+        let c = scale2(osc.c() * half * half, -self.nk);
+        Oscillator::new(m, c, k, a)
+    }
 }
 
 type Forced = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, MethodUsed, usize);
@@ -191,14 +327,16 @@ fn unreachable_auto() -> Result<Forced, Error> {
 /// Picks the method `auto` stands for.
 pub(crate) fn resolve(method: &Method, force: &Force) -> Result<Method, Error> {
     Ok(match method {
-        Method::Auto => match force {
-            Force::None | Force::Exp { .. } | Force::Harmonic { .. } => Method::ClosedForm,
-            Force::Formula(_) => Method::Quadrature(QuadratureOptions::new(1e-15)?),
-            // Sampled forces use their own grid; the step count is not used.
-            Force::Sampled(_) => {
+        Method::Auto => {
+            if force.is_closed_form() {
+                Method::ClosedForm
+            } else if force.samples().is_some() {
+                // Sampled forces use their own grid; the step count is not used.
                 Method::Convolution(ConvolutionOptions::new(MIN_CONVOLUTION_STEPS)?)
+            } else {
+                Method::Quadrature(QuadratureOptions::new(1e-15)?)
             }
-        },
+        }
         m => *m,
     })
 }
@@ -230,66 +368,164 @@ fn unzip4(rows: Vec<Row>) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
     (a, b, c, d)
 }
 
-/// Closed form at one point: `Σ_force a_i Σ_modes w μ^d (e^{μt} − e^{λ_i t})/(μ − λ_i)`.
-fn closed_form_point(es: &ExpSum, exps: &[(Complex64, Complex64)], t: f64) -> Row {
-    let mut y = Complex64::new(0.0, 0.0);
-    let mut yd = Complex64::new(0.0, 0.0);
-    let mut abs_y = 0.0;
-    let mut abs_yd = 0.0;
-    for &(a, lambda) in exps {
-        for (w, mu) in es.poles() {
-            let v = a * w * exp_conv(mu, lambda, t);
-            y += v;
-            yd += v * mu;
-            abs_y += v.norm();
-            abs_yd += (v * mu).norm();
-        }
-        // lump mode μ = 0
-        let v = a * es.lump * exp_conv(Complex64::new(0.0, 0.0), lambda, t);
-        y += v;
-        abs_y += v.norm();
-        for (&r, &w) in es.r.iter().zip(&es.w) {
-            let mu = Complex64::new(-r, 0.0);
-            let v = a * w * exp_conv(mu, lambda, t);
-            y += v;
-            yd += v * mu;
-            abs_y += v.norm();
-            abs_yd += (v * mu).norm();
-        }
+/// `∫_0^t e^{μ(t−τ)} e^{λτ} dτ` with a bound of its rounding error (absolute), including the
+/// loss of the exponentials' arguments `μt`, `λt` (relative error `eps·|x|` in `e^x`), and the
+/// factor `e^{λt}` split off when `Re λ > 0` (the rest is then bounded: `Re μ ≤ 0`).
+/// Returns `(value / e^{λt}, error / |e^{λt}|)` when `scaled`, else `(value, error)`.
+fn exp_conv_bound(mu: Complex64, lambda: Complex64, t: f64, scaled: bool) -> (Complex64, f64) {
+    let eps = f64::EPSILON;
+    let z = (mu - lambda) * t;
+    if scaled {
+        // t · exprel(z), Re z < 0
+        let v = exprel(z) * t;
+        let err = if z.norm() <= 1.0 {
+            eps * v.norm() * (6.0 + 2.0 * z.norm())
+        } else {
+            eps * t * ((3.0 + z.norm()) * z.re.exp() + 2.0) / z.norm() + 2.0 * eps * v.norm()
+        };
+        // the factor e^{λt} applied later carries eps (2 + |λt|) relative
+        (v, err + eps * v.norm() * (2.0 + (lambda * t).norm()))
+    } else {
+        let v = exp_conv(mu, lambda, t);
+        let err = if z.norm() <= 1.0 {
+            eps * v.norm() * (8.0 + 2.0 * z.norm() + (lambda * t).norm())
+        } else {
+            let em = (mu.re * t).exp();
+            let el = (lambda.re * t).exp();
+            eps * ((3.0 + (mu * t).norm()) * em + (3.0 + (lambda * t).norm()) * el)
+                / (mu - lambda).norm()
+                + 2.0 * eps * v.norm()
+        };
+        (v, err)
     }
-    let eps = 8.0 * f64::EPSILON;
-    (y.re, yd.re, eps * abs_y, eps * abs_yd)
 }
 
-/// Initial-condition terms `(y, ẏ, err y, err ẏ)` at `t`.
+/// `z · e^{λt}` for `Re λ > 0` without overflow of `e^{λt}` where the product is finite.
+fn times_exp(z: Complex64, lambda: Complex64, t: f64) -> Complex64 {
+    let x = lambda * t;
+    if x.re < 700.0 {
+        z * x.exp()
+    } else {
+        let half = (x * 0.5).exp();
+        z * half * half
+    }
+}
+
+/// Closed form at one point: `Σ_force a_i Σ_modes w μ^d (e^{μt} − e^{λ_i t})/(μ − λ_i)`.
+///
+/// The error bound adds, per mode, the rounding of the mode's convolution integral
+/// ([`exp_conv_bound`]), the representation error of the mode's weight (relative
+/// `eps (8 + |ln r|)` for the cut, from the pole's position for the pole pair), and the
+/// summation's rounding (`eps` per term, times the count of terms in the worst case).
+fn closed_form_point(es: &ExpSum, exps: &[(Complex64, Complex64)], t: f64) -> Row {
+    let eps = f64::EPSILON;
+    let mut y_total = 0.0;
+    let mut yd_total = 0.0;
+    let mut ey_total = 0.0;
+    let mut eyd_total = 0.0;
+    let n_modes = (es.r.len() + 3) as f64;
+    for &(a, lambda) in exps {
+        let scaled = lambda.re > 0.0;
+        let mut y = Complex64::new(0.0, 0.0);
+        let mut yd = Complex64::new(0.0, 0.0);
+        let mut abs_y = 0.0;
+        let mut abs_yd = 0.0;
+        let mut ey = 0.0;
+        let mut eyd = 0.0;
+        for (w, mu) in es.poles() {
+            let (c, ec) = exp_conv_bound(mu, lambda, t, scaled);
+            let v = a * w * c;
+            y += v;
+            yd += v * mu;
+            abs_y += v.norm();
+            abs_yd += (v * mu).norm();
+            // the pole's position error δs moves e^{μ(t−τ)} by ≤ δs t and the residue by
+            // ≤ δs |P''/P'|, relative
+            let pole = es.s1_error * (t + es.res_sensitivity);
+            let e = (a * w).norm() * ec + v.norm() * pole;
+            ey += e;
+            eyd += e * mu.norm() + v.norm() * es.s1_error;
+        }
+        // lump mode μ = 0
+        let (c, ec) = exp_conv_bound(Complex64::new(0.0, 0.0), lambda, t, scaled);
+        let v = a * es.lump * c;
+        y += v;
+        abs_y += v.norm();
+        ey += (a * es.lump).norm() * ec + v.norm() * eps * 16.0;
+        for (&r, &w) in es.r.iter().zip(&es.w) {
+            let mu = Complex64::new(-r, 0.0);
+            let (c, ec) = exp_conv_bound(mu, lambda, t, scaled);
+            let v = a * w * c;
+            y += v;
+            yd += v * mu;
+            abs_y += v.norm();
+            abs_yd += (v * mu).norm();
+            let rep = eps * (8.0 + r.ln().abs());
+            let e = (a * w).norm() * ec + v.norm() * rep;
+            ey += e;
+            eyd += e * r;
+        }
+        ey += eps * n_modes * abs_y;
+        eyd += eps * n_modes * abs_yd;
+        if scaled {
+            y = times_exp(y, lambda, t);
+            yd = times_exp(yd, lambda, t);
+            let re = Complex64::new(lambda.re, 0.0);
+            ey = times_exp(Complex64::new(ey, 0.0), re, t).re;
+            eyd = times_exp(Complex64::new(eyd, 0.0), re, t).re;
+        }
+        y_total += y.re;
+        yd_total += yd.re;
+        ey_total += ey;
+        eyd_total += eyd;
+    }
+    let n = exps.len() as f64;
+    (
+        y_total,
+        yd_total,
+        ey_total + eps * n * y_total.abs(),
+        eyd_total + eps * n * yd_total.abs(),
+    )
+}
+
+/// Initial-condition terms `(y, ẏ, err y, err ẏ)` at `t`, with the kernel's error bounds
+/// ([`ExpSum::eval_bound`]) carried through.
 fn ic_terms(es: &ExpSum, osc: &Oscillator, ic: &InitialConditions, t: f64) -> Row {
+    let eps = f64::EPSILON;
     let m = osc.m();
     let g = es.eval(t, Deriv::G);
     let dg = es.eval(t, Deriv::D1);
-    let mut y = m * ic.y1() * g;
-    let mut yd = m * ic.y1() * dg;
-    let mut scale_y = (m * ic.y1()).abs() * (g.abs() + 1.0 / m);
-    let mut scale_yd = (m * ic.y1()).abs() * (dg.abs() + 1.0 / m);
-    if ic.y0() != 0.0 {
+    let eg = es.eval_bound(t, Deriv::G);
+    let edg = es.eval_bound(t, Deriv::D1);
+    let (y0, y1) = (ic.y0(), ic.y1());
+    let mut y = m * y1 * g;
+    let mut yd = m * y1 * dg;
+    let mut ey = (m * y1).abs() * (eg + 2.0 * eps * g.abs());
+    let mut eyd = (m * y1).abs() * (edg + 2.0 * eps * dg.abs());
+    if y0 != 0.0 {
         match ic.derivative() {
             Derivative::RiemannLiouville => {
                 let d2g = es.eval(t, Deriv::D2);
-                y += m * ic.y0() * dg;
-                yd += m * ic.y0() * d2g;
-                scale_y += (m * ic.y0()).abs() * (1.0 / m);
-                let s1 = es.s1.norm();
-                scale_yd += (m * ic.y0()).abs() * (2.0 * (es.res * es.s1 * es.s1).norm() + s1 / m);
+                let ed2g = es.eval_bound(t, Deriv::D2);
+                y += m * y0 * dg;
+                yd += m * y0 * d2g;
+                ey += (m * y0).abs() * (edg + 2.0 * eps * dg.abs());
+                eyd += (m * y0).abs() * (ed2g + 2.0 * eps * d2g.abs());
             }
             Derivative::Caputo => {
                 // y = m y0 G' + c y0 H (no cancellation, unlike y0 (1 − k ∫G)); ẏ = −k y0 G
-                let hv = if osc.c() > 0.0 { es.eval_h(t) } else { 0.0 };
-                y += m * ic.y0() * dg + osc.c() * ic.y0() * hv;
-                yd -= ic.y0() * osc.k() * g;
-                scale_y += ic.y0().abs() * (dg.abs() + osc.c() * hv.abs() + 1.0 / m);
-                scale_yd += (ic.y0() * osc.k()).abs() * (1.0 / m);
+                let (hv, ehv) = if osc.c() > 0.0 {
+                    (es.eval_h(t), es.eval_h_bound(t))
+                } else {
+                    (0.0, 0.0)
+                };
+                y += m * y0 * dg + osc.c() * y0 * hv;
+                yd -= y0 * osc.k() * g;
+                ey += (m * y0).abs() * (edg + 2.0 * eps * dg.abs())
+                    + (osc.c() * y0).abs() * (ehv + 2.0 * eps * hv.abs());
+                eyd += (y0 * osc.k()).abs() * (eg + 2.0 * eps * g.abs());
             }
         }
     }
-    let eps = 16.0 * f64::EPSILON;
-    (y, yd, eps * scale_y, eps * scale_yd)
+    (y, yd, ey + 2.0 * eps * y.abs(), eyd + 2.0 * eps * yd.abs())
 }

@@ -8,11 +8,16 @@
 
 use crate::convolution::ConvOut;
 use crate::error::Error;
-use crate::force::Force;
+use crate::force::Scaled;
 use crate::kernel::{ExpSum, Oscillator};
 use crate::options::{CoifletFamily, Parallelism, WaveletOptions};
 use fracosc_coiflet::{CoifletFilter, Family, Precision, SamplingQuadrature};
 use rayon::prelude::*;
+
+/// Most node evaluations over all time points.
+const MAX_NODE_EVALUATIONS: f64 = 2e8;
+/// Most nodes in the table of `G`, `G'` (memory).
+const MAX_TABLE: f64 = 2e7;
 
 /// `G`, `G'` at the rule's nodes `τ_i = (i + M1)/2^j ≥ 0`, computed once for all `t`.
 struct NodeTable {
@@ -47,7 +52,7 @@ fn point(
     table: &NodeTable,
     es: &ExpSum,
     m: f64,
-    force: &Force,
+    force: &Scaled<'_>,
     t: f64,
 ) -> Result<(f64, f64, usize), Error> {
     if t == 0.0 {
@@ -87,12 +92,12 @@ fn point(
 pub(crate) fn solve(
     es: &ExpSum,
     osc: &Oscillator,
-    force: &Force,
+    force: &Scaled<'_>,
     t: &[f64],
     opts: &WaveletOptions,
     par: Parallelism,
 ) -> Result<ConvOut, Error> {
-    if let Force::Sampled(_) = force {
+    if force.force.samples().is_some() {
         return Err(Error::MethodNotApplicable {
             method: "wavelet",
             reason: "the wavelet method needs f and f' at any argument; sampled forces use the convolution method".to_string(),
@@ -110,6 +115,20 @@ pub(crate) fn solve(
         None
     };
     let horizon = t.iter().copied().fold(0.0, f64::max);
+    let per_unit = 2f64.powi(opts.scale() as i32);
+    let nodes: f64 = t
+        .iter()
+        .map(|&x| 1.5 * (x * per_unit + 3.0 * opts.n() as f64))
+        .sum();
+    if nodes > MAX_NODE_EVALUATIONS || horizon * per_unit > MAX_TABLE {
+        return Err(Error::TooExpensive {
+            what: "the wavelet quadrature",
+            needed: nodes.max(horizon * per_unit),
+            unit: "node evaluations (2^scale t per time point, at two scales)",
+            limit: MAX_NODE_EVALUATIONS.min(MAX_TABLE),
+            hint: "use a smaller --scale, fewer or shorter times, or the convolution method",
+        });
+    }
     let table_fine = NodeTable::new(&fine, es, horizon)?;
     let table_coarse = match &coarse {
         Some(c) => Some(NodeTable::new(c, es, horizon)?),

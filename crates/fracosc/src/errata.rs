@@ -172,7 +172,7 @@ pub fn rl_vs_caputo(t: f64) -> Result<(f64, f64), Error> {
         let r = solve(
             &osc,
             &ic,
-            &Force::None,
+            &Force::none(),
             &Method::Auto,
             &[t],
             Parallelism::Sequential,

@@ -52,9 +52,9 @@ pub use fracosc_special as special;
 
 pub use fracosc_green::Kernel;
 pub use fracosc_response::{
-    CoifletFamily, ConvolutionOptions, Derivative, Force as Forcing, Formula, HarmonicKind,
-    InitialConditions, Method, MethodUsed, Oscillator, Parallelism, QuadratureOptions, Response,
-    Samples, WaveletOptions,
+    CoifletFamily, ConvolutionOptions, Derivative, Force as Forcing, ForceKind, Formula,
+    HarmonicKind, InitialConditions, Method, MethodUsed, Oscillator, Parallelism,
+    QuadratureOptions, Response, Samples, WaveletOptions,
 };
 
 /// The response `y(t)`, `ẏ(t)` at the times `t`, with per-point error estimates.

@@ -6,8 +6,8 @@
 
 use crate::Error;
 use fracosc_response::{
-    CoifletFamily, Force, InitialConditions, Method, Oscillator, Parallelism, QuadratureOptions,
-    WaveletOptions, solve,
+    CoifletFamily, Force, ForceKind, InitialConditions, Method, Oscillator, Parallelism,
+    QuadratureOptions, WaveletOptions, solve,
 };
 
 /// What a curve is.
@@ -69,8 +69,8 @@ fn grid(n: usize) -> Vec<f64> {
 }
 
 fn accurate(osc: &Oscillator, force: &Force, t: &[f64]) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    let method = match force {
-        Force::Formula(_) => Method::Quadrature(QuadratureOptions::new(1e-13)?),
+    let method = match force.kind() {
+        ForceKind::Formula(_) => Method::Quadrature(QuadratureOptions::new(1e-13)?),
         _ => Method::ClosedForm,
     };
     let r = solve(

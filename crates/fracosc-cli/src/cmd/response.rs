@@ -6,7 +6,7 @@ use crate::common::{self, Format, Num, OscArgs, Table, TimeArgs, check_digits, f
 use crate::error::{CliError, CliResult};
 use clap::{Args, ValueEnum};
 use fracosc::response::{
-    self, CoifletFamily, ConvolutionOptions, Derivative, Force, ForceMp, HarmonicKind,
+    self, CoifletFamily, ConvolutionOptions, Derivative, Force, ForceKind, ForceMp, HarmonicKind,
     InitialConditions, Method, Oscillator, OscillatorMp, Parallelism, QuadratureOptions, Samples,
     WaveletOptions, solve_mp,
 };
@@ -174,7 +174,7 @@ fn read_force(a: &ResponseArgs) -> CliResult<Force> {
     if let Some(path) = &a.force_csv {
         return read_csv(path);
     }
-    Ok(Force::None)
+    Ok(Force::none())
 }
 
 fn read_csv(path: &std::path::Path) -> CliResult<Force> {
@@ -216,7 +216,7 @@ fn read_csv(path: &std::path::Path) -> CliResult<Force> {
         fs.push(num(&rec[1], "f")?);
     }
     let s = Samples::new(ts, fs).map_err(|e| bad(e.to_string()))?;
-    Ok(Force::Sampled(s))
+    Ok(Force::sampled(s))
 }
 
 fn read_method(a: &ResponseArgs) -> CliResult<Method> {
@@ -323,9 +323,9 @@ fn run_mp(
         )));
     }
     let prec = common::flag_precision(digits);
-    let fm = match force {
-        Force::None => ForceMp::None,
-        Force::Exp { .. } => {
+    let fm = match force.kind() {
+        ForceKind::None => ForceMp::None,
+        ForceKind::Exp { .. } => {
             let src = a.force_exp.as_deref().unwrap_or_default();
             let parts: Vec<&str> = src.split(',').collect();
             ForceMp::Exp {
@@ -334,11 +334,11 @@ fn run_mp(
                 theta: common::num_mp("--force-exp", parts[2].trim(), prec)?,
             }
         }
-        Force::Harmonic { kind, .. } => {
+        ForceKind::Harmonic { kind, .. } => {
             let src = a.force_harmonic.as_deref().unwrap_or_default();
             let parts: Vec<&str> = src.split(',').collect();
             ForceMp::Harmonic {
-                kind: *kind,
+                kind,
                 omega: common::num_mp("--force-harmonic", parts[1].trim(), prec)?,
                 amplitude: match parts.get(2) {
                     Some(s) => common::num_mp("--force-harmonic", s.trim(), prec)?,

@@ -57,7 +57,7 @@ fn bad_parameters_are_rejected() {
     let e = solve(
         &osc,
         &ic,
-        &Force::None,
+        &Force::none(),
         &Method::Auto,
         &[-1.0],
         Parallelism::Sequential,

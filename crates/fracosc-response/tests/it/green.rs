@@ -9,7 +9,7 @@ fn mine(osc: &Oscillator, t: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let a = solve(
         osc,
         &InitialConditions::new(0.0, 1.0 / osc.m(), Derivative::RiemannLiouville).unwrap(),
-        &Force::None,
+        &Force::none(),
         &Method::ClosedForm,
         t,
         Parallelism::Sequential,
@@ -18,7 +18,7 @@ fn mine(osc: &Oscillator, t: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let b = solve(
         osc,
         &InitialConditions::new(1.0 / osc.m(), 0.0, Derivative::RiemannLiouville).unwrap(),
-        &Force::None,
+        &Force::none(),
         &Method::ClosedForm,
         t,
         Parallelism::Sequential,
@@ -37,7 +37,7 @@ proptest! {
         let t: Vec<f64> = (0..=200).map(|i| i as f64 * 0.1).collect();
         let (g, dg, d2g) = mine(&osc, &t);
         // Caputo free response from y0 = 1: m G' + c H, H = L⁻¹[s^{α−1}/P]
-        let yc = solve(&osc, &InitialConditions::new(1.0, 0.0, Derivative::Caputo).unwrap(), &Force::None, &Method::ClosedForm, &t, Parallelism::Sequential).unwrap().y;
+        let yc = solve(&osc, &InitialConditions::new(1.0, 0.0, Derivative::Caputo).unwrap(), &Force::none(), &Method::ClosedForm, &t, Parallelism::Sequential).unwrap().y;
         let wc: Vec<f64> = t.iter().map(|&x| m * green.eval(x, Kernel::DG).unwrap() + c * green.eval(x, Kernel::CaputoH).unwrap()).collect();
         let scale = wc.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         for i in 0..t.len() {

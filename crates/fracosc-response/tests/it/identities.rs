@@ -110,8 +110,8 @@ proptest! {
         // superposition: (y0, y1, f) = (y0, 0, 0) + (0, y1, 0) + (0, 0, f)
         for d in [Derivative::RiemannLiouville, Derivative::Caputo] {
             let all = run(y0, y1, d, &f);
-            let p1 = run(y0, 0.0, d, &Force::None);
-            let p2 = run(0.0, y1, d, &Force::None);
+            let p1 = run(y0, 0.0, d, &Force::none());
+            let p2 = run(0.0, y1, d, &Force::none());
             let p3 = run(0.0, 0.0, d, &f);
             let sum = p1.y[0] + p2.y[0] + p3.y[0];
             let scale = p1.y[0].abs() + p2.y[0].abs() + p3.y[0].abs() + 1e-300;
@@ -189,7 +189,7 @@ fn sampled_force_between_samples_and_edge_cases() {
     let n = 4000;
     let ts: Vec<f64> = (0..=n).map(|i| 2.0 * i as f64 / n as f64).collect();
     let fs: Vec<f64> = ts.iter().map(|t| (-6.0 * t).exp()).collect();
-    let force = Force::Sampled(Samples::new(ts, fs).unwrap());
+    let force = Force::sampled(Samples::new(ts, fs).unwrap());
     let q = [0.0123, 1.777, 0.5, 2.0, 0.0];
     let r = solve(&osc, &ic, &force, &Method::Auto, &q, Parallelism::Rayon).unwrap();
     assert_eq!(r.method, MethodUsed::Convolution);

@@ -2,6 +2,8 @@
 #![allow(clippy::unwrap_used)]
 #![allow(clippy::needless_range_loop)]
 
+mod allowance;
+mod differential;
 mod errors;
 mod green;
 mod identities;

@@ -64,7 +64,7 @@ pub(crate) fn cases() -> Vec<Case> {
 /// The forcing as a closed-form force: "0", "1", "exp(V*t)".
 pub(crate) fn closed_force(s: &str) -> Force {
     match s {
-        "0" => Force::None,
+        "0" => Force::none(),
         "1" => Force::exp(std::f64::consts::E, 0.0, 0.0).unwrap(),
         "exp(t)" => Force::exp(std::f64::consts::E, 1.0, 0.0).unwrap(),
         "exp(-t)" => Force::exp(std::f64::consts::E, -1.0, 0.0).unwrap(),
@@ -289,7 +289,7 @@ fn green_function_matches_green_json() {
     let g1 = solve(
         &osc,
         &InitialConditions::new(0.0, 1.0, Derivative::RiemannLiouville).unwrap(),
-        &Force::None,
+        &Force::none(),
         &Method::Auto,
         &t,
         Parallelism::Sequential,
@@ -298,7 +298,7 @@ fn green_function_matches_green_json() {
     let g2 = solve(
         &osc,
         &InitialConditions::new(1.0, 0.0, Derivative::RiemannLiouville).unwrap(),
-        &Force::None,
+        &Force::none(),
         &Method::Auto,
         &t,
         Parallelism::Sequential,
