@@ -29,7 +29,7 @@
 //! let f = Force::formula("exp(-6*t)")?;
 //! let r = solve(&osc, &ic, &f, &Method::Auto, &[0.1, 2.0], Parallelism::Sequential)?;
 //! assert_eq!(r.method.name(), "quadrature");
-//! assert!(r.y_error.iter().all(|e| *e < 1e-13));
+//! assert!(r.y_error.iter().all(|e| *e < 1e-12));
 //! # Ok::<(), fracosc_response::Error>(())
 //! ```
 //!

@@ -122,6 +122,17 @@ pub fn solve(
                         force.describe()
                     ),
                 })?;
+            // beyond |λ t| = 2^52 the f64 phase of e^{λt} has no correct digit left
+            for &(_, lambda) in &exps {
+                for (&ti, &orig) in t.iter().zip(t_in) {
+                    if lambda.im.abs() * ti > MAX_PHASE {
+                        return Err(Error::Time {
+                            value: orig,
+                            allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase; the arbitrary-precision path, --digits, does)",
+                        });
+                    }
+                }
+            }
             let rows = map_points(t, par, |ti| Ok(closed_form_point(&es, &exps, ti)))?;
             let n = es.modes() * t.len();
             let (a, b, c, d) = unzip4(rows);
@@ -226,6 +237,10 @@ pub fn solve(
         work,
     })
 }
+
+/// Largest phase `|Im λ| t` of a closed-form force (`2^52`: the rounding of `λ t` reaches
+/// one radian there).
+const MAX_PHASE: f64 = 4_503_599_627_370_496.0;
 
 /// `x · 2^e` without intermediate overflow of `2^e`.
 pub(crate) fn scale2(x: f64, e: i32) -> f64 {

@@ -3,8 +3,9 @@
 //! with `g(t, τ) = G(τ) f(t−τ)` for `τ ≥ 0` and the extension (a5)
 //! `g(t, τ) = f(t) τ/m − f'(t) τ²/m` for `τ < 0`; for `ẏ` the kernel `G'(τ) f(t−τ)`, extended
 //! by `f(t)/m − f'(t) τ/m`. Nodes past `τ = t` sample `f` at small negative arguments (its
-//! analytic continuation). The error estimate is the difference from scale `j − 1` divided by
-//! `2^{4−α} − 1` (the method's order is `4 − α`).
+//! analytic continuation). The error estimate is twice the largest difference from scale `j − 1`
+//! over the requested points (plus the point's own difference): the method's order `4 − α` is
+//! not reached uniformly, and a pointwise difference vanishes where the two scales cross.
 
 use crate::convolution::ConvOut;
 use crate::error::Error;
@@ -135,17 +136,12 @@ pub(crate) fn solve(
         None => None,
     };
     let m = osc.m();
-    let order_factor = 2f64.powf(4.0 - osc.alpha()) - 1.0;
     let one = |ti: f64| -> Result<(f64, f64, f64, f64, usize), Error> {
         let (y, yd, n) = point(&fine, &table_fine, es, m, force, ti)?;
         let (ey, eyd, n2) = match (&coarse, &table_coarse) {
             (Some(c), Some(tc)) => {
                 let (y2, yd2, n2) = point(c, tc, es, m, force, ti)?;
-                (
-                    (y - y2).abs() / order_factor,
-                    (yd - yd2).abs() / order_factor,
-                    n2,
-                )
+                ((y - y2).abs(), (yd - yd2).abs(), n2)
             }
             _ => (y.abs(), yd.abs(), 0),
         };
@@ -163,11 +159,16 @@ pub(crate) fn solve(
         ydot_error: Vec::with_capacity(t.len()),
         work: table_fine.values.len() + table_coarse.as_ref().map_or(0, |c| c.values.len()),
     };
+    // The pointwise difference between the scales vanishes where the two curves cross, and the
+    // asymptotic order (4 − α for y, lower for ẏ near τ = 0) is not reached uniformly, so
+    // each point is given the largest difference over all points, undivided, twice.
+    let max_ey = rows.iter().map(|r| r.2).fold(0.0, f64::max);
+    let max_eyd = rows.iter().map(|r| r.3).fold(0.0, f64::max);
     for (y, yd, ey, eyd, n) in rows {
         out.y.push(y);
         out.ydot.push(yd);
-        out.y_error.push(ey);
-        out.ydot_error.push(eyd);
+        out.y_error.push(ey + 2.0 * max_ey);
+        out.ydot_error.push(eyd + 2.0 * max_eyd);
         out.work += n;
     }
     Ok(out)

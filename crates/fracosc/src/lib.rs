@@ -78,8 +78,8 @@ pub use fracosc_response::{
 /// // Free vibration from y0 = 1 under both conventions.
 /// let rl = InitialConditions::new(1.0, 0.0, Derivative::RiemannLiouville)?;
 /// let cap = InitialConditions::new(1.0, 0.0, Derivative::Caputo)?;
-/// let a = fracosc::solve(&osc, &rl, &Forcing::None, &Method::Auto, &[0.1], Parallelism::Sequential)?;
-/// let b = fracosc::solve(&osc, &cap, &Forcing::None, &Method::Auto, &[0.1], Parallelism::Sequential)?;
+/// let a = fracosc::solve(&osc, &rl, &Forcing::none(), &Method::Auto, &[0.1], Parallelism::Sequential)?;
+/// let b = fracosc::solve(&osc, &cap, &Forcing::none(), &Method::Auto, &[0.1], Parallelism::Sequential)?;
 /// assert!((a.y[0] + 0.4511).abs() < 1e-4 && (b.y[0] + 0.0719).abs() < 1e-4);
 /// # Ok::<(), fracosc::Error>(())
 /// ```
@@ -196,21 +196,21 @@ pub fn solve_to(
     // f64 inputs are exact binary numbers: carry them over without rounding.
     let prec = 64;
     let fl = |x: f64| rug::Float::with_val(prec, x);
-    let fm = match forcing {
-        Forcing::None => fracosc_response::ForceMp::None,
-        Forcing::Exp { h, v, theta } => fracosc_response::ForceMp::Exp {
-            h: fl(*h),
-            v: fl(*v),
-            theta: fl(*theta),
+    let fm = match forcing.kind() {
+        ForceKind::None => fracosc_response::ForceMp::None,
+        ForceKind::Exp { h, v, theta } => fracosc_response::ForceMp::Exp {
+            h: fl(h),
+            v: fl(v),
+            theta: fl(theta),
         },
-        Forcing::Harmonic {
+        ForceKind::Harmonic {
             kind,
             omega,
             amplitude,
         } => fracosc_response::ForceMp::Harmonic {
-            kind: *kind,
-            omega: fl(*omega),
-            amplitude: fl(*amplitude),
+            kind,
+            omega: fl(omega),
+            amplitude: fl(amplitude),
         },
         _ => {
             return Err(Error::Accuracy(format!(

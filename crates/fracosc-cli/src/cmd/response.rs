@@ -124,7 +124,7 @@ fn map_err(e: response::Error) -> CliError {
     use response::Error as E;
     match e {
         E::NotConverged { .. } | E::Root { .. } => CliError::Compute(e.to_string()),
-        E::Coiflet(_) => CliError::Compute(e.to_string()),
+        E::Coiflet(_) | E::Overflow { .. } => CliError::Compute(e.to_string()),
         other => CliError::BadInput(other.to_string()),
     }
 }

@@ -9,3 +9,4 @@ mod green;
 mod identities;
 mod mp;
 mod reference;
+mod regressions;
