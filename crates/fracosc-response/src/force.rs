@@ -242,7 +242,8 @@ impl Samples {
     /// ```
     /// let s = fracosc_response::Samples::new(vec![0.0, 0.5, 1.0], vec![1.0, 2.0, 3.0])?;
     /// assert_eq!(s.len(), 3);
-    /// assert!(fracosc_response::Samples::new(vec![0.0, 0.0], vec![1.0, 2.0]).is_err());
+    /// assert!(matches!(fracosc_response::Samples::new(vec![0.0, 0.0], vec![1.0, 2.0]),
+    ///     Err(fracosc_response::Error::Samples { .. })));
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     pub fn new(t: Vec<f64>, f: Vec<f64>) -> Result<Samples, Error> {

@@ -28,7 +28,8 @@ impl Oscillator {
     /// ```
     /// let osc = fracosc_response::Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
     /// assert_eq!(osc.k(), 400.0);
-    /// assert!(fracosc_response::Oscillator::new(1.0, 20.0, 400.0, 1.5).is_err());
+    /// assert!(matches!(fracosc_response::Oscillator::new(1.0, 20.0, 400.0, 1.5),
+    ///     Err(fracosc_response::Error::Parameter { name: "alpha", .. })));
     /// # Ok::<(), fracosc_response::Error>(())
     /// ```
     pub fn new(m: f64, c: f64, k: f64, alpha: f64) -> Result<Oscillator, Error> {

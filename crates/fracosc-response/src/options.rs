@@ -92,7 +92,8 @@ impl QuadratureOptions {
     /// # Examples
     /// ```
     /// assert!(fracosc_response::QuadratureOptions::new(1e-15).is_ok());
-    /// assert!(fracosc_response::QuadratureOptions::new(0.0).is_err());
+    /// assert!(matches!(fracosc_response::QuadratureOptions::new(0.0),
+    ///     Err(fracosc_response::Error::Option { name: "rtol", .. })));
     /// ```
     pub fn new(rtol: f64) -> Result<QuadratureOptions, Error> {
         if !(1e-16..=1e-2).contains(&rtol) {
@@ -135,7 +136,8 @@ impl ConvolutionOptions {
     /// # Examples
     /// ```
     /// assert!(fracosc_response::ConvolutionOptions::new(4096).is_ok());
-    /// assert!(fracosc_response::ConvolutionOptions::new(2).is_err());
+    /// assert!(matches!(fracosc_response::ConvolutionOptions::new(2),
+    ///     Err(fracosc_response::Error::Option { name: "steps", .. })));
     /// ```
     pub fn new(steps: usize) -> Result<ConvolutionOptions, Error> {
         if !(MIN_CONVOLUTION_STEPS..=MAX_CONVOLUTION_STEPS).contains(&steps) {
@@ -182,7 +184,8 @@ impl WaveletOptions {
     /// ```
     /// use fracosc_response::{CoifletFamily, WaveletOptions};
     /// assert!(WaveletOptions::new(6, CoifletFamily::Paper, 8).is_ok());
-    /// assert!(WaveletOptions::new(8, CoifletFamily::Paper, 8).is_err());
+    /// assert!(matches!(WaveletOptions::new(8, CoifletFamily::Paper, 8),
+    ///     Err(fracosc_response::Error::Option { name: "coiflet-n", .. })));
     /// ```
     pub fn new(n: usize, family: CoifletFamily, scale: u32) -> Result<WaveletOptions, Error> {
         let ok_n = match family {

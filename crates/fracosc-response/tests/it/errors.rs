@@ -45,13 +45,30 @@ fn formula_errors_are_clear() {
 
 #[test]
 fn bad_parameters_are_rejected() {
-    assert!(Oscillator::new(0.0, 1.0, 1.0, 0.5).is_err());
-    assert!(Oscillator::new(1.0, -1.0, 1.0, 0.5).is_err());
-    assert!(Oscillator::new(1.0, 1.0, f64::NAN, 0.5).is_err());
-    assert!(Oscillator::new(1.0, 1.0, 1.0, 1.0).is_err());
-    assert!(Force::exp(-2.0, 1.0, 0.0).is_err());
-    assert!(Samples::new(vec![0.0, 1.0, 0.5], vec![1.0, 2.0, 3.0]).is_err());
-    assert!(Samples::new(vec![0.0, 1.0], vec![1.0, f64::INFINITY]).is_err());
+    for (osc, name) in [
+        (Oscillator::new(0.0, 1.0, 1.0, 0.5), "m"),
+        (Oscillator::new(1.0, -1.0, 1.0, 0.5), "c"),
+        (Oscillator::new(1.0, 1.0, f64::NAN, 0.5), "k"),
+        (Oscillator::new(1.0, 1.0, 1.0, 1.0), "alpha"),
+    ] {
+        let e = osc.unwrap_err();
+        assert!(
+            matches!(e, Error::Parameter { name: n, .. } if n == name),
+            "{e}"
+        );
+    }
+    let e = Force::exp(-2.0, 1.0, 0.0).unwrap_err();
+    assert!(matches!(e, Error::ForceParameter { name: "h", .. }), "{e}");
+    let e = Samples::new(vec![0.0, 1.0, 0.5], vec![1.0, 2.0, 3.0]).unwrap_err();
+    assert!(
+        matches!(e, Error::Samples { ref reason } if reason.contains("increase")),
+        "{e}"
+    );
+    let e = Samples::new(vec![0.0, 1.0], vec![1.0, f64::INFINITY]).unwrap_err();
+    assert!(
+        matches!(e, Error::Samples { ref reason } if reason.contains("not finite")),
+        "{e}"
+    );
     let osc = Oscillator::new(1.0, 20.0, 400.0, 0.5).unwrap();
     let ic = InitialConditions::rest();
     let e = solve(

@@ -1,6 +1,6 @@
 //! The exponential-sum Green's function used here against `fracosc-green`'s evaluator.
 
-use crate::reference::ALLOWANCE_GREEN;
+use crate::allowance::ALLOWANCE_GREEN;
 use fracosc_green::{Green, Kernel, Params};
 use fracosc_response::*;
 use proptest::prelude::*;

@@ -1,5 +1,6 @@
 //! Cross-checks between methods and identities (proptest).
 
+use crate::allowance::MP30;
 use fracosc_response::*;
 use proptest::prelude::*;
 use rug::Float;
@@ -35,14 +36,14 @@ fn harmonic_closed_form_agrees_with_quadrature_and_mp() {
         let dscale = cf.ydot.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         for i in 0..ts.len() {
             assert!(
-                (cf.y[i] - q.y[i]).abs() <= 1e-14 * scale,
+                (cf.y[i] - q.y[i]).abs() <= cf.y_error[i] + q.y_error[i],
                 "{text} t={} {} {}",
                 ts[i],
                 cf.y[i],
                 q.y[i]
             );
             assert!(
-                (cf.ydot[i] - q.ydot[i]).abs() <= 1e-14 * dscale,
+                (cf.ydot[i] - q.ydot[i]).abs() <= cf.ydot_error[i] + q.ydot_error[i],
                 "{text} t={}",
                 ts[i]
             );
@@ -78,12 +79,12 @@ fn harmonic_closed_form_agrees_with_quadrature_and_mp() {
         .unwrap();
         for (q, &i) in [3usize, 11, 20].iter().enumerate() {
             assert!(
-                (r.y[q].to_f64() - cf.y[i]).abs() <= 2e-15 * scale,
+                (r.y[q].to_f64() - cf.y[i]).abs() <= cf.y_error[i] + MP30 * scale,
                 "mp {text} t={}",
                 ts[i]
             );
             assert!(
-                (r.ydot[q].to_f64() - cf.ydot[i]).abs() <= 2e-15 * dscale,
+                (r.ydot[q].to_f64() - cf.ydot[i]).abs() <= cf.ydot_error[i] + MP30 * dscale,
                 "mp {text} t={}",
                 ts[i]
             );
@@ -114,16 +115,15 @@ proptest! {
             let p2 = run(0.0, y1, d, &Force::none());
             let p3 = run(0.0, 0.0, d, &f);
             let sum = p1.y[0] + p2.y[0] + p3.y[0];
-            let scale = p1.y[0].abs() + p2.y[0].abs() + p3.y[0].abs() + 1e-300;
-            prop_assert!((all.y[0] - sum).abs() <= 1e-14 * scale);
+            let bound = all.y_error[0] + p1.y_error[0] + p2.y_error[0] + p3.y_error[0];
+            prop_assert!((all.y[0] - sum).abs() <= bound);
         }
         // quadrature of the same force agrees with the closed form
         let g = Force::formula("exp(-t)").unwrap();
         let ic = InitialConditions::new(y0, y1, Derivative::Caputo).unwrap();
         let cf = solve(&osc, &ic, &f, &Method::ClosedForm, &[t], Parallelism::Sequential).unwrap();
         let q = solve(&osc, &ic, &g, &Method::Quadrature(QuadratureOptions::new(1e-15).unwrap()), &[t], Parallelism::Sequential).unwrap();
-        let scale = y0.abs() + y1.abs() + 1.0 / k + t;
-        prop_assert!((cf.y[0] - q.y[0]).abs() <= 1e-13 * scale, "{} {}", cf.y[0], q.y[0]);
+        prop_assert!((cf.y[0] - q.y[0]).abs() <= cf.y_error[0] + q.y_error[0], "{} {}", cf.y[0], q.y[0]);
     }
 
     /// The classical limit c = 0: G = sin(ω t)/(m ω), y for f = 1 is (1 − cos ω t)/k.
@@ -134,7 +134,9 @@ proptest! {
         let r = solve(&osc, &InitialConditions::new(0.0, 1.0, Derivative::RiemannLiouville).unwrap(), &f, &Method::ClosedForm, &[t], Parallelism::Sequential).unwrap();
         let w = k.sqrt();
         let want = (w * t).sin() / w + (1.0 - (w * t).cos()) / k;
-        prop_assert!((r.y[0] - want).abs() <= 1e-14 * (1.0 / w + 2.0 / k));
+        // the exact value in f64 carries the rounding of w t and of its terms
+        let exact_err = 4.0 * f64::EPSILON * (1.0 + w * t) * (1.0 / w + 2.0 / k);
+        prop_assert!((r.y[0] - want).abs() <= r.y_error[0] + exact_err);
     }
 }
 
@@ -205,7 +207,7 @@ fn sampled_force_between_samples_and_edge_cases() {
     for i in 0..q.len() {
         let err = (r.y[i] - exact.y[i]).abs();
         assert!(
-            err <= r.y_error[i] + 1e-15,
+            err <= r.y_error[i] + exact.y_error[i],
             "t={} err {err:e} est {:e}",
             q[i],
             r.y_error[i]
@@ -257,7 +259,7 @@ fn sampled_force_between_samples_and_edge_cases() {
     )
     .unwrap();
     assert!(
-        (a.y[0] - b.y[0]).abs() <= 1e-12 * a.y[0].abs(),
+        (a.y[0] - b.y[0]).abs() <= a.y_error[0] + b.y_error[0],
         "{} {}",
         a.y[0],
         b.y[0]

@@ -1,5 +1,6 @@
 //! Comparisons with `tests/reference/response.json` (mpmath, 40 digits).
 
+use crate::allowance::{ALLOWANCE, GREEN_JSON_MAX_RELATIVE, GREEN_JSON_TAIL_RELATIVE};
 use fracosc_response::*;
 use serde_json::Value;
 
@@ -99,16 +100,6 @@ pub(crate) fn errors(case: &Case, r: &Response) -> (f64, f64) {
     (ey, eyp)
 }
 
-/// Allowed `max|error| / max|reference|` per method — the one tolerance table of this crate.
-pub(crate) const ALLOWANCE: [(MethodUsed, f64); 3] = [
-    (MethodUsed::ClosedForm, 2e-14),
-    (MethodUsed::Quadrature, 2e-14),
-    (MethodUsed::Convolution, 1e-7),
-];
-
-/// Allowed `max|G_here − G_green| / max|G_green|` against `fracosc-green` (both f64).
-pub(crate) const ALLOWANCE_GREEN: f64 = 1e-13;
-
 fn allowance(m: MethodUsed) -> f64 {
     ALLOWANCE
         .iter()
@@ -144,11 +135,10 @@ fn check(method: Method, force_of: impl Fn(&Case) -> Force) {
             case.id,
             r.method.name()
         );
-        // the error estimates cover the error
+        // the error estimates cover the error (the reference's own 40 digits aside)
         for i in 0..case.t.len() {
-            let scale_y = case.y.iter().fold(0.0f64, |a, x| a.max(x.abs()));
             assert!(
-                (r.y[i] - case.y[i]).abs() <= r.y_error[i] + 1e-15 * scale_y,
+                (r.y[i] - case.y[i]).abs() <= r.y_error[i] + 1e-30 * case.y[i].abs(),
                 "{} t={} err {} est {}",
                 case.id,
                 case.t[i],
@@ -317,9 +307,9 @@ fn green_function_matches_green_json() {
         ] {
             let err = (got - want).abs();
             let (bound, what) = if tail {
-                (1e-9 * want.abs(), "relative")
+                (GREEN_JSON_TAIL_RELATIVE * want.abs(), "relative")
             } else {
-                (2e-15 * scale, "max-relative")
+                (GREEN_JSON_MAX_RELATIVE * scale, "max-relative")
             };
             println!(
                 "t={:>8} {name:>4} err {:.2e} ({what} {:.2e})",
