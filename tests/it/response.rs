@@ -37,7 +37,7 @@ fn forcing(expr: &str) -> (Forcing, Option<Forcing>) {
         "1" => Some(Forcing::exp(std::f64::consts::E, 0.0, 0.0)),
         "exp(t)" => Some(Forcing::exp(std::f64::consts::E, 1.0, 0.0)),
         "exp(-t)" => Some(Forcing::exp(std::f64::consts::E, -1.0, 0.0)),
-        "0" => Some(Ok(Forcing::None)),
+        "0" => Some(Ok(Forcing::none())),
         s => s
             .strip_prefix("exp(")
             .and_then(|r| r.strip_suffix("*t)"))
@@ -103,7 +103,10 @@ fn every_reference_case_by_every_applicable_method() {
         if let Some(e) = &exp {
             check(case, "closed-form", e, &Method::ClosedForm);
         }
-        if !matches!(exp, Some(Forcing::None)) {
+        if !exp
+            .as_ref()
+            .is_some_and(|f| matches!(f.kind(), fracosc::response::ForceKind::None))
+        {
             check(case, "quadrature", &formula, &quad);
         }
         if case["id"] == "fig2" {

@@ -60,8 +60,8 @@ fn free_response_rl_and_caputo() {
     let cap = InitialConditions::new(1.0, 0.0, Derivative::Caputo).expect("valid");
     let s = format!(
         "RL\n{}Caputo\n{}",
-        table(&Forcing::None, &rl, &Method::Auto),
-        table(&Forcing::None, &cap, &Method::Auto)
+        table(&Forcing::none(), &rl, &Method::Auto),
+        table(&Forcing::none(), &cap, &Method::Auto)
     );
     insta::assert_snapshot!(s);
 }

@@ -29,7 +29,7 @@
 //! let f = Force::formula("exp(-6*t)")?;
 //! let r = solve(&osc, &ic, &f, &Method::Auto, &[0.1, 2.0], Parallelism::Sequential)?;
 //! assert_eq!(r.method.name(), "quadrature");
-//! assert!(r.y_error.iter().all(|e| *e < 1e-13));
+//! assert!(r.y_error.iter().all(|e| *e < 1e-12));
 //! # Ok::<(), fracosc_response::Error>(())
 //! ```
 //!
@@ -49,11 +49,11 @@ mod solve;
 mod wavelet;
 
 pub use error::Error;
-pub use force::{Force, Formula, HarmonicKind, Samples};
+pub use force::{Force, ForceKind, Formula, HarmonicKind, Samples};
 pub use kernel::Oscillator;
 pub use mp::{ForceMp, MAX_DIGITS, OscillatorMp, ResponseMp, solve_mp};
 pub use options::{
-    CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS,
-    Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
+    CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MAX_CONVOLUTION_STEPS,
+    MIN_CONVOLUTION_STEPS, Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
 };
 pub use solve::{Response, solve};

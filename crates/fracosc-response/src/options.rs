@@ -92,7 +92,8 @@ impl QuadratureOptions {
     /// # Examples
     /// ```
     /// assert!(fracosc_response::QuadratureOptions::new(1e-15).is_ok());
-    /// assert!(fracosc_response::QuadratureOptions::new(0.0).is_err());
+    /// assert!(matches!(fracosc_response::QuadratureOptions::new(0.0),
+    ///     Err(fracosc_response::Error::Option { name: "rtol", .. })));
     /// ```
     pub fn new(rtol: f64) -> Result<QuadratureOptions, Error> {
         if !(1e-16..=1e-2).contains(&rtol) {
@@ -114,6 +115,10 @@ impl QuadratureOptions {
 /// and the interpolation-error estimate needs interior samples to see the force at all.
 pub const MIN_CONVOLUTION_STEPS: usize = 16;
 
+/// Most steps the convolution takes (each step advances every mode of the kernel, a few
+/// hundred; 10⁷ steps take seconds).
+pub const MAX_CONVOLUTION_STEPS: usize = 10_000_000;
+
 /// Options of the convolution method.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConvolutionOptions {
@@ -125,19 +130,21 @@ impl ConvolutionOptions {
     /// (sampled forces use their own grid and ignore this).
     ///
     /// # Errors
-    /// [`Error::Option`] unless `16 ≤ steps ≤ 10⁸` ([`MIN_CONVOLUTION_STEPS`]).
+    /// [`Error::Option`] unless `16 ≤ steps ≤ 10⁷` ([`MIN_CONVOLUTION_STEPS`],
+    /// [`MAX_CONVOLUTION_STEPS`]).
     ///
     /// # Examples
     /// ```
     /// assert!(fracosc_response::ConvolutionOptions::new(4096).is_ok());
-    /// assert!(fracosc_response::ConvolutionOptions::new(2).is_err());
+    /// assert!(matches!(fracosc_response::ConvolutionOptions::new(2),
+    ///     Err(fracosc_response::Error::Option { name: "steps", .. })));
     /// ```
     pub fn new(steps: usize) -> Result<ConvolutionOptions, Error> {
-        if !(MIN_CONVOLUTION_STEPS..=100_000_000).contains(&steps) {
+        if !(MIN_CONVOLUTION_STEPS..=MAX_CONVOLUTION_STEPS).contains(&steps) {
             return Err(Error::Option {
                 name: "steps",
                 value: steps as f64,
-                allowed: "16 <= steps <= 1e8 (fewer steps cannot resolve the force)",
+                allowed: "16 <= steps <= 1e7 (fewer steps cannot resolve the force; more take minutes)",
             });
         }
         Ok(ConvolutionOptions { steps })
@@ -177,7 +184,8 @@ impl WaveletOptions {
     /// ```
     /// use fracosc_response::{CoifletFamily, WaveletOptions};
     /// assert!(WaveletOptions::new(6, CoifletFamily::Paper, 8).is_ok());
-    /// assert!(WaveletOptions::new(8, CoifletFamily::Paper, 8).is_err());
+    /// assert!(matches!(WaveletOptions::new(8, CoifletFamily::Paper, 8),
+    ///     Err(fracosc_response::Error::Option { name: "coiflet-n", .. })));
     /// ```
     pub fn new(n: usize, family: CoifletFamily, scale: u32) -> Result<WaveletOptions, Error> {
         let ok_n = match family {

@@ -124,7 +124,7 @@ fn map_err(e: response::Error) -> CliError {
     use response::Error as E;
     match e {
         E::NotConverged { .. } | E::Root { .. } => CliError::Compute(e.to_string()),
-        E::Coiflet(_) => CliError::Compute(e.to_string()),
+        E::Coiflet(_) | E::Overflow { .. } => CliError::Compute(e.to_string()),
         other => CliError::BadInput(other.to_string()),
     }
 }
@@ -180,7 +180,7 @@ fn read_force(a: &ResponseArgs) -> CliResult<Force> {
     if let Some(path) = &a.force_csv {
         return read_csv(path);
     }
-    Ok(Force::None)
+    Ok(Force::none())
 }
 
 /// Largest `--force-csv` file read, in bytes (64 MiB).
@@ -279,7 +279,7 @@ fn read_csv(path: &std::path::Path) -> CliResult<Force> {
         fs.push(num(&rec[1], "f")?);
     }
     let s = Samples::new(ts, fs).map_err(|e| bad(e.to_string()))?;
-    Ok(Force::Sampled(s))
+    Ok(Force::sampled(s))
 }
 
 fn read_method(a: &ResponseArgs) -> CliResult<Method> {

@@ -2,8 +2,11 @@
 #![allow(clippy::unwrap_used)]
 #![allow(clippy::needless_range_loop)]
 
+mod allowance;
+mod differential;
 mod errors;
 mod green;
 mod identities;
 mod mp;
 mod reference;
+mod regressions;
