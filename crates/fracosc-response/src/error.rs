@@ -114,6 +114,20 @@ pub enum Error {
         /// what is allowed
         allowed: &'static str,
     },
+    /// An arbitrary-precision request whose plan exceeds a documented limit
+    /// ([`crate::MAX_WORKING_BITS`], [`crate::MAX_TERMS`], [`crate::MAX_WORK`]); refused before
+    /// computing.
+    #[error(
+        "the arbitrary-precision request needs {what} = {planned:.3e}, over the limit {limit:.3e}; ask for fewer digits or a smaller t (the series cancels about 0.4343 max(s+, |rate|) t digits)"
+    )]
+    Budget {
+        /// which quantity of the plan
+        what: &'static str,
+        /// the planned amount
+        planned: f64,
+        /// the limit
+        limit: f64,
+    },
     /// The characteristic function has no zero where one was expected.
     #[error("cannot locate the complex zero of m s^2 + c s^alpha + k: {reason}")]
     Root {

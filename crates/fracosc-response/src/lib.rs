@@ -43,6 +43,7 @@ mod force;
 mod gauss;
 mod kernel;
 mod mp;
+mod mp_series;
 mod options;
 mod quadrature;
 mod solve;
@@ -51,7 +52,9 @@ mod wavelet;
 pub use error::Error;
 pub use force::{Force, Formula, HarmonicKind, Samples};
 pub use kernel::Oscillator;
-pub use mp::{ForceMp, MAX_DIGITS, OscillatorMp, ResponseMp, solve_mp};
+pub use mp::{
+    ForceMp, MAX_DIGITS, MAX_TERMS, MAX_WORK, MAX_WORKING_BITS, OscillatorMp, ResponseMp, solve_mp,
+};
 pub use options::{
     CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS,
     Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,

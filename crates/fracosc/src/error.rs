@@ -19,6 +19,17 @@ pub enum Error {
     /// The paper has Figures 1 to 4 only.
     #[error("figure {0} does not exist: the paper has figures 1, 2, 3 and 4")]
     NoSuchFigure(u32),
+    /// More than 15 digits were asked for a force or method that has no arbitrary-precision
+    /// path (a bad request, not a failed computation).
+    #[error("{digits} digits are not available for {what}: {supported}")]
+    DigitsUnsupported {
+        /// the digits asked for
+        digits: u32,
+        /// what was asked for
+        what: &'static str,
+        /// what has an arbitrary-precision path
+        supported: &'static str,
+    },
     /// The accuracy asked for is not available for this computation.
     #[error("{0}")]
     Accuracy(String),

@@ -111,7 +111,8 @@ pub enum Accuracy {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
     /// The response in f64, with per-point error estimates (for `Digits(D > 15)` the f64
-    /// values are the rounded arbitrary-precision ones and the estimates `|y|·10^{−D}`).
+    /// values are the rounded arbitrary-precision ones and the estimates the verified bound
+    /// of the arbitrary-precision value plus the rounding to f64).
     pub response: Response,
     /// The digits asked for (15 for [`Accuracy::F64`]).
     pub digits: u32,
@@ -135,9 +136,12 @@ fn decimal(x: &rug::Float, digits: u32) -> String {
 /// exact binary numbers they are.
 ///
 /// # Errors
-/// As [`solve`]; [`Error::Accuracy`] when more than 15 digits are asked for a force or method
-/// that is computed in f64 only (formula and sampled forces, the wavelet, quadrature and
-/// convolution methods); [`Error::Response`] when the precision plan fails.
+/// As [`solve`]; [`Error::DigitsUnsupported`] when more than 15 digits are asked for a force or
+/// method that is computed in f64 only (formula and sampled forces, the wavelet, quadrature and
+/// convolution methods); [`Error::Response`] wrapping [`response::Error::Budget`] when the
+/// request's plan exceeds the arbitrary-precision limits ([`response::MAX_WORKING_BITS`],
+/// [`response::MAX_TERMS`], [`response::MAX_WORK`]), and wrapping
+/// [`response::Error::NotConverged`] when the digits cannot be verified.
 ///
 /// # Accuracy
 /// `Digits(D)`: agrees with `tests/reference/response.json` to all 40 reference digits.
@@ -153,9 +157,11 @@ fn decimal(x: &rug::Float, digits: u32) -> String {
 /// // nearest π/4, so digits past the 16th differ from y(0.5) at α = π/4 exactly
 /// // (2.04394430879609677227…e-4); use `fracosc::response::solve_mp` for exact parameters.
 /// assert_eq!(s.y_decimal[0], "2.04394430879609693983650262975e-4");
+/// assert!(s.response.y_error[0] < 3e-20); // the f64 rounding of the verified value
 /// let formula = Forcing::formula("exp(-6*t)")?;
-/// assert!(fracosc::solve_to(&osc, &InitialConditions::rest(), &formula, &Method::Auto,
-///     Accuracy::Digits(30), &[0.5], Parallelism::Sequential).is_err());
+/// assert!(matches!(fracosc::solve_to(&osc, &InitialConditions::rest(), &formula, &Method::Auto,
+///     Accuracy::Digits(30), &[0.5], Parallelism::Sequential),
+///     Err(fracosc::Error::DigitsUnsupported { digits: 30, .. })));
 /// # Ok::<(), fracosc::Error>(())
 /// ```
 ///
@@ -189,33 +195,29 @@ pub fn solve_to(
         });
     }
     if !matches!(method, Method::Auto | Method::ClosedForm) {
-        return Err(Error::Accuracy(format!(
-            "{digits} digits need the closed form (method auto or closed-form); the other methods are computed in f64"
-        )));
+        return Err(Error::DigitsUnsupported {
+            digits,
+            what: "this method",
+            supported: DIGITS_SUPPORTED,
+        });
     }
     // f64 inputs are exact binary numbers: carry them over without rounding.
     let prec = 64;
     let fl = |x: f64| rug::Float::with_val(prec, x);
     let fm = match forcing {
-        Forcing::None => fracosc_response::ForceMp::None,
-        Forcing::Exp { h, v, theta } => fracosc_response::ForceMp::Exp {
-            h: fl(*h),
-            v: fl(*v),
-            theta: fl(*theta),
-        },
+        Forcing::None => fracosc_response::ForceMp::none(),
+        Forcing::Exp { h, v, theta } => fracosc_response::ForceMp::exp(fl(*h), fl(*v), fl(*theta))?,
         Forcing::Harmonic {
             kind,
             omega,
             amplitude,
-        } => fracosc_response::ForceMp::Harmonic {
-            kind: *kind,
-            omega: fl(*omega),
-            amplitude: fl(*amplitude),
-        },
+        } => fracosc_response::ForceMp::harmonic(*kind, fl(*omega), fl(*amplitude))?,
         _ => {
-            return Err(Error::Accuracy(format!(
-                "{digits} digits are available for closed-form forces only (none, exponential, harmonic); formula and sampled forces are computed in f64"
-            )));
+            return Err(Error::DigitsUnsupported {
+                digits,
+                what: "formula and sampled forces",
+                supported: DIGITS_SUPPORTED,
+            });
         }
     };
     let om = fracosc_response::OscillatorMp::new(
@@ -236,21 +238,38 @@ pub fn solve_to(
     )?;
     let y: Vec<f64> = r.y.iter().map(rug::Float::to_f64).collect();
     let ydot: Vec<f64> = r.ydot.iter().map(rug::Float::to_f64).collect();
-    let tol = 10f64.powi(-(digits.min(300) as i32));
     Ok(Solution {
         y_decimal: r.y.iter().map(|v| decimal(v, digits)).collect(),
         ydot_decimal: r.ydot.iter().map(|v| decimal(v, digits)).collect(),
         digits,
         response: Response {
             t: t.to_vec(),
-            y_error: y.iter().map(|v| v.abs() * tol).collect(),
-            ydot_error: ydot.iter().map(|v| v.abs() * tol).collect(),
+            y_error: f64_bound(&r.y, &y, &r.y_error),
+            ydot_error: f64_bound(&r.ydot, &ydot, &r.ydot_error),
             y,
             ydot,
             method: MethodUsed::ClosedForm,
-            work: r.terms.iter().sum(),
+            work: r.terms.iter().fold(0usize, |acc, &n| {
+                acc.saturating_add(usize::try_from(n).unwrap_or(usize::MAX))
+            }),
         },
     })
+}
+
+/// What `solve_to` computes beyond 15 digits.
+const DIGITS_SUPPORTED: &str = "more than 15 digits are computed for the closed-form forces (none, exponential h^(v t + theta), harmonic A sin/cos(omega t)) with method auto or closed-form";
+
+/// The error bound of the f64 value `v` of the verified `x` (error bound `e`): `e` plus the
+/// rounding `|x − v|`, rounded up to an f64.
+fn f64_bound(x: &[rug::Float], v: &[f64], e: &[rug::Float]) -> Vec<f64> {
+    x.iter()
+        .zip(v)
+        .zip(e)
+        .map(|((x, &v), e)| {
+            let b = rug::Float::with_val(64, x - v).abs() + e;
+            b.to_f64_round(rug::float::Round::Up)
+        })
+        .collect()
 }
 
 /// The Green's function `G`, `G'`, `G''`, `∫_0^t G` or the Caputo kernel `H` at the times `t`,

@@ -324,30 +324,32 @@ fn run_mp(
     }
     let prec = common::flag_precision(digits);
     let fm = match force {
-        Force::None => ForceMp::None,
+        Force::None => ForceMp::none(),
         Force::Exp { .. } => {
             let src = a.force_exp.as_deref().unwrap_or_default();
             let parts: Vec<&str> = src.split(',').collect();
-            ForceMp::Exp {
-                h: common::num_mp("--force-exp", parts[0].trim(), prec)?,
-                v: common::num_mp("--force-exp", parts[1].trim(), prec)?,
-                theta: common::num_mp("--force-exp", parts[2].trim(), prec)?,
-            }
+            ForceMp::exp(
+                common::num_mp("--force-exp", parts[0].trim(), prec)?,
+                common::num_mp("--force-exp", parts[1].trim(), prec)?,
+                common::num_mp("--force-exp", parts[2].trim(), prec)?,
+            )
+            .map_err(|e| CliError::flag("--force-exp", src, e))?
         }
         Force::Harmonic { kind, .. } => {
             let src = a.force_harmonic.as_deref().unwrap_or_default();
             let parts: Vec<&str> = src.split(',').collect();
-            ForceMp::Harmonic {
-                kind: *kind,
-                omega: common::num_mp("--force-harmonic", parts[1].trim(), prec)?,
-                amplitude: match parts.get(2) {
+            ForceMp::harmonic(
+                *kind,
+                common::num_mp("--force-harmonic", parts[1].trim(), prec)?,
+                match parts.get(2) {
                     Some(s) => common::num_mp("--force-harmonic", s.trim(), prec)?,
                     None => rug::Float::with_val(prec, 1),
                 },
-            }
+            )
+            .map_err(|e| CliError::flag("--force-harmonic", src, e))?
         }
         _ => {
-            return Err(CliError::Compute(format!(
+            return Err(CliError::BadInput(format!(
                 "--digits {digits}: more than 15 digits are available for closed-form forces only \
                  (none, --force-exp, --force-harmonic); formula and sampled forces are computed in f64"
             )));
