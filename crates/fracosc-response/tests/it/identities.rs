@@ -56,11 +56,7 @@ fn harmonic_closed_form_agrees_with_quadrature_and_mp() {
             Float::with_val(p, rug::float::Constant::Pi) / 4u32,
         )
         .unwrap();
-        let f = ForceMp::Harmonic {
-            kind,
-            omega: Float::with_val(p, 15),
-            amplitude: Float::with_val(p, 3),
-        };
+        let f = ForceMp::harmonic(kind, Float::with_val(p, 15), Float::with_val(p, 3)).unwrap();
         let tm: Vec<Float> = [3usize, 11, 20]
             .iter()
             .map(|&i| Float::with_val(p, ts[i]))
