@@ -266,7 +266,8 @@ pub(crate) fn series(
             half >>= 1i32;
             row_abs <= half
         };
-        if (past_peak && small && decreasing) || row_abs.is_zero() {
+        // a zero row ends the sum when c = 0 (rows j ≥ 1 vanish); row 0 of G'' vanishes for k = 0
+        if (past_peak && small && decreasing) || (row_abs.is_zero() && j >= 1) {
             tail += &row_abs;
             break;
         }

@@ -6,4 +6,5 @@ mod errors;
 mod green;
 mod identities;
 mod mp;
+mod mp_diff;
 mod reference;

@@ -329,3 +329,31 @@ fn exact_cases_are_exact() {
     assert_eq!((r.y[0].to_f64(), r.ydot[0].to_f64()), (1.5, 0.0));
     assert!(r.y_error[0].is_zero());
 }
+
+#[test]
+fn free_response_without_stiffness_keeps_the_rows_after_a_zero_first_row() {
+    // found by the differential suite: for k = 0 the first row of G'' (RL y0 in ẏ) is zero
+    // and ended the sum; ẏ came out −0.354 instead of −0.616. Reference: mpmath at 100
+    // digits, ẏ = y0 E_{2−α,0}(z)/t + y1 E_{2−α,1}(z), z = −(c/m) t^{2−α}.
+    let o = osc(
+        2.558354304404582,
+        1.9387396928433955,
+        0.0,
+        0.09991956047484066,
+    );
+    let r = solve_mp(
+        &o,
+        &f(64, 0.6704061177908076),
+        &f(64, -0.8751242638455657),
+        Derivative::RiemannLiouville,
+        &ForceMp::none(),
+        &[f(64, 8.228169456606496)],
+        30,
+    )
+    .unwrap();
+    let y = parse(128, "-0.13715423783147290682633673763177735687875");
+    let yd = parse(128, "-0.61644696122428223046603221564009577493082");
+    let tol = |x: &Float| Float::with_val(128, x.abs_ref()) * 1e-30f64;
+    assert!(close(&r.y[0], &y, &tol(&y)), "{}", r.y[0]);
+    assert!(close(&r.ydot[0], &yd, &tol(&yd)), "{}", r.ydot[0]);
+}
