@@ -334,7 +334,8 @@ fn exact_cases_are_exact() {
 fn free_response_without_stiffness_keeps_the_rows_after_a_zero_first_row() {
     // found by the differential suite: for k = 0 the first row of G'' (RL y0 in ẏ) is zero
     // and ended the sum; ẏ came out −0.354 instead of −0.616. Reference: mpmath at 100
-    // digits, ẏ = y0 E_{2−α,0}(z)/t + y1 E_{2−α,1}(z), z = −(c/m) t^{2−α}.
+    // digits at the same binary parameters, ẏ = y0 E_{2−α,0}(z)/t + y1 E_{2−α,1}(z),
+    // z = −(c/m) t^{2−α}.
     let o = osc(
         2.558354304404582,
         1.9387396928433955,
@@ -351,8 +352,8 @@ fn free_response_without_stiffness_keeps_the_rows_after_a_zero_first_row() {
         30,
     )
     .unwrap();
-    let y = parse(128, "-0.13715423783147290682633673763177735687875");
-    let yd = parse(128, "-0.61644696122428223046603221564009577493082");
+    let y = parse(128, "-0.137154237831472975715088652270518730512094");
+    let yd = parse(128, "-0.616446961224282246623090043011519480275028");
     let tol = |x: &Float| Float::with_val(128, x.abs_ref()) * 1e-30f64;
     assert!(close(&r.y[0], &y, &tol(&y)), "{}", r.y[0]);
     assert!(close(&r.ydot[0], &yd, &tol(&yd)), "{}", r.ydot[0]);
