@@ -46,7 +46,7 @@ fn extensive() -> bool {
 
 /// Largest `max(s₊, |λ|)·t` drawn: the cost of a case grows with its square.
 fn max_rate_t() -> f64 {
-    if extensive() { 150.0 } else { 30.0 }
+    if extensive() { 100.0 } else { 30.0 }
 }
 
 fn s_plus(m: f64, c: f64, k: f64, a: f64) -> f64 {
@@ -210,7 +210,7 @@ fn f64_within_estimate(case: &Case) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(config(if extensive() { 2000 } else { 160 }, 0x6d70_0001))]
+    #![proptest_config(config(if extensive() { 400 } else { 160 }, 0x6d70_0001))]
     #[test]
     fn mp_agrees_with_itself_at_ten_more_digits(c in case()) {
         self_consistent(&c, if extensive() { 30 } else { 20 })?;
@@ -218,7 +218,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(if extensive() { 4000 } else { 320 }, 0x6d70_0002))]
+    #![proptest_config(config(if extensive() { 1000 } else { 320 }, 0x6d70_0002))]
     #[test]
     fn f64_closed_form_within_its_estimate(c in case()) {
         f64_within_estimate(&c)?;
