@@ -245,7 +245,7 @@ fn s_plus(m: f64, c: f64, k: f64, alpha: f64) -> f64 {
 /// peak `e^x` (the number of powers a series of growth `x` needs at `b` bits).
 fn powers_needed(x: f64, bits: f64) -> f64 {
     let target = bits * std::f64::consts::LN_2 + x;
-    if !(x > 0.0) {
+    if x.is_nan() || x <= 0.0 {
         return 2.0;
     }
     let mut q = (std::f64::consts::E * x).max(1.0) * 2.0 + 2.0;
@@ -297,7 +297,7 @@ fn check_budget(
     bits: f64,
     series: f64,
 ) -> Result<(), Error> {
-    if !(bits <= f64::from(MAX_WORKING_BITS)) {
+    if bits.is_nan() || bits > f64::from(MAX_WORKING_BITS) {
         return Err(budget(
             "working precision (bits)",
             bits,
@@ -305,10 +305,10 @@ fn check_budget(
         ));
     }
     let n = terms_estimate(osc, rate, t, bits, series);
-    if !(n <= MAX_TERMS as f64) {
+    if n.is_nan() || n > MAX_TERMS as f64 {
         return Err(budget("series terms", n, MAX_TERMS as f64));
     }
-    if !(n * bits <= MAX_WORK) {
+    if n * bits > MAX_WORK {
         return Err(budget("work (terms x bits)", n * bits, MAX_WORK));
     }
     Ok(())
@@ -334,7 +334,7 @@ fn check_budget(
 /// # Accuracy
 /// Every value is verified: the series are summed at a precision `p` where the rounding bound
 /// `2^{2−p} (terms + chain + 64) A` (`A` the sum of the absolute terms) and the truncation
-/// estimate are below a tenth of `10^{−digits} |value|`, then summed again at `p + max(32,
+/// estimate are below `10^{−digits} |value| / 16`, then summed again at `p + max(32,
 /// p/4)` bits with a deeper cutoff; the two must agree within `10^{−digits} |value|` together
 /// with the bounds, else the precision is raised (up to 6 times within the limits) or the call
 /// fails. [`ResponseMp::y_error`] is that verified bound (difference + rounding bound +
@@ -410,7 +410,11 @@ pub fn solve_mp(
     let mut plans = Vec::with_capacity(t.len());
     for ti in t {
         let tf = ti.to_f64();
-        let cancel = rate * tf * std::f64::consts::LOG2_E;
+        let cancel = if tf == 0.0 {
+            0.0
+        } else {
+            rate * tf * std::f64::consts::LOG2_E
+        };
         let bits = f64::from(digits) * std::f64::consts::LOG2_10 + cancel + 48.0;
         check_budget(osc, rate, tf, bits, series_count)?;
         plans.push(Plan { bits, rate });
@@ -698,7 +702,7 @@ fn log2(x: &Float) -> f64 {
     }
     let e = x.get_exp().map_or(0.0, f64::from);
     // x = mant · 2^e with 0.5 ≤ |mant| < 1
-    let mant = Float::with_val(53, x >> e.clone() as i32).abs().to_f64();
+    let mant = Float::with_val(53, x >> e as i32).abs().to_f64();
     e + mant.log2()
 }
 

@@ -323,7 +323,16 @@ fn exact_cases_are_exact() {
     let zero = f(p, 0.0);
     let none = ForceMp::none();
     // t = 0: the initial values; Caputo with k = 0 and y1 = 0: y ≡ y0
-    let r = solve_mp(&o, &y0, &y1, Derivative::Caputo, &none, &[zero.clone()], 25).unwrap();
+    let r = solve_mp(
+        &o,
+        &y0,
+        &y1,
+        Derivative::Caputo,
+        &none,
+        std::slice::from_ref(&zero),
+        25,
+    )
+    .unwrap();
     assert_eq!((r.y[0].to_f64(), r.ydot[0].to_f64()), (1.5, -2.0));
     let r = solve_mp(&o, &y0, &zero, Derivative::Caputo, &none, &[f(p, 3.0)], 25).unwrap();
     assert_eq!((r.y[0].to_f64(), r.ydot[0].to_f64()), (1.5, 0.0));
