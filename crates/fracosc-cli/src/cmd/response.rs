@@ -423,11 +423,12 @@ fn run_mp(
     let fm = if let Some(src) = a.force_exp.as_deref() {
         let parts: Vec<&str> = src.split(',').collect();
         let part = |i: usize| parts.get(i).copied().unwrap_or_default().trim();
-        ForceMp::Exp {
-            h: common::num_mp("--force-exp", part(0), prec)?,
-            v: common::num_mp("--force-exp", part(1), prec)?,
-            theta: common::num_mp("--force-exp", part(2), prec)?,
-        }
+        ForceMp::exp(
+            common::num_mp("--force-exp", part(0), prec)?,
+            common::num_mp("--force-exp", part(1), prec)?,
+            common::num_mp("--force-exp", part(2), prec)?,
+        )
+        .map_err(|e| CliError::flag("--force-exp", src, e))?
     } else if let Some(src) = a.force_harmonic.as_deref() {
         let parts: Vec<&str> = src.split(',').collect();
         let part = |i: usize| parts.get(i).copied().unwrap_or_default().trim();
@@ -436,16 +437,17 @@ fn run_mp(
         } else {
             HarmonicKind::Sin
         };
-        ForceMp::Harmonic {
+        ForceMp::harmonic(
             kind,
-            omega: common::num_mp("--force-harmonic", part(1), prec)?,
-            amplitude: match parts.get(2) {
+            common::num_mp("--force-harmonic", part(1), prec)?,
+            match parts.get(2) {
                 Some(s) => common::num_mp("--force-harmonic", s.trim(), prec)?,
                 None => rug::Float::with_val(prec, 1),
             },
-        }
+        )
+        .map_err(|e| CliError::flag("--force-harmonic", src, e))?
     } else {
-        ForceMp::None
+        ForceMp::none()
     };
     let om = OscillatorMp::new(
         osc.m.mp(prec)?,

@@ -82,21 +82,23 @@ impl Req {
     pub(crate) fn force_mp(&self, p: u32) -> ForceMp {
         let r = Float::with_val(p, self.rate_abs());
         match self.kind {
-            0 => ForceMp::None,
-            1 => ForceMp::Exp {
-                h: Float::with_val(p, 1).exp(),
-                v: r,
-                theta: Float::with_val(p, self.amp.abs()).ln(),
-            },
-            k => ForceMp::Harmonic {
-                kind: if k == 2 {
+            0 => ForceMp::none(),
+            1 => ForceMp::exp(
+                Float::with_val(p, 1).exp(),
+                r,
+                Float::with_val(p, self.amp.abs()).ln(),
+            )
+            .expect("valid exponential force"),
+            k => ForceMp::harmonic(
+                if k == 2 {
                     HarmonicKind::Sin
                 } else {
                     HarmonicKind::Cos
                 },
-                omega: r,
-                amplitude: Float::with_val(p, self.amp),
-            },
+                r,
+                Float::with_val(p, self.amp),
+            )
+            .expect("valid harmonic force"),
         }
     }
 }

@@ -8,5 +8,6 @@ mod errors;
 mod green;
 mod identities;
 mod mp;
+mod mp_diff;
 mod reference;
 mod regressions;
