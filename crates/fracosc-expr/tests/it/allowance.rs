@@ -7,9 +7,14 @@ pub const EPS: f64 = f64::EPSILON;
 /// value. Every entry is exact or one correctly rounded libm call away from it.
 pub const TABLE_ULPS: f64 = 1.0;
 
-/// Error of one libm call (`exp`, `ln`, `powf`, `tanh`, …) in f64, relative, used in the
-/// first-order error bound of the f64-versus-MPFR property test.
+/// Error of one libm call (`exp`, `ln`, `powf`) in f64, relative (below 1 ulp in glibc), used
+/// in the first-order error bound of the f64-versus-MPFR property test.
 pub const LIBM_CALL: f64 = EPS;
+
+/// Error of `tanh` in f64, relative: glibc documents up to 2 ulps. With 1 ulp the bound was
+/// exceeded by 3 % in 40,000 random expressions; with 2 ulps the worst measured error is 0.84
+/// of the bound in 100,000 (worst error 23 eps, in expressions of up to 40 parts).
+pub const LIBM_TANH: f64 = 2.0 * EPS;
 
 /// Error of one IEEE operation or of reading a decimal literal (half an ulp), relative.
 pub const IEEE_OP: f64 = EPS / 2.0;

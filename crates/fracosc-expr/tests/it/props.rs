@@ -8,7 +8,7 @@
 //! - literals read back exactly (f64 and complex), 40-digit literals keep their digits;
 //! - arbitrary text never panics.
 
-use crate::allowance::{DERIVATIVE_VS_DIFFERENCE, EPS, IEEE_OP, LIBM_CALL, MP_BITS};
+use crate::allowance::{DERIVATIVE_VS_DIFFERENCE, EPS, IEEE_OP, LIBM_CALL, LIBM_TANH, MP_BITS};
 use fracosc_expr::{Syntax, complex, number, number_mp, parse};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -241,7 +241,7 @@ fn text(p: &Pos) -> String {
 }
 
 /// (value, relative error bound) of the f64 evaluation, first order: each IEEE operation and
-/// literal adds half an ulp, each libm call `LIBM_CALL`, and an input's error is multiplied
+/// literal adds half an ulp, each libm call `LIBM_CALL` (`LIBM_TANH` for tanh), and an input's error is multiplied
 /// by the condition number of the operation (≤ 1 for +, ·, /; ½ for sqrt; n for ^n; ≤ 1 for
 /// tanh; |tanh x| ≤ 1 for exp∘tanh; 1/ln(2+x) · x/(2+x) ≤ 1/ln 2 for ln(2+x)).
 fn bound(p: &Pos, t: f64) -> (f64, f64) {
@@ -288,12 +288,12 @@ fn bound(p: &Pos, t: f64) -> (f64, f64) {
         }
         Pos::Tanh(x) => {
             let (a, ea) = bound(x, t);
-            (a.tanh(), ea + LIBM_CALL)
+            (a.tanh(), ea + LIBM_TANH)
         }
         Pos::ExpTanh(x) => {
             let (a, ea) = bound(x, t);
             let th = a.tanh();
-            (th.exp(), (ea + LIBM_CALL) * th + LIBM_CALL)
+            (th.exp(), (ea + LIBM_TANH) * th + LIBM_CALL)
         }
     }
 }
