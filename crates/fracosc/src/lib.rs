@@ -141,7 +141,8 @@ fn decimal(x: &rug::Float, digits: u32) -> String {
 /// convolution methods); [`Error::Response`] wrapping [`response::Error::Budget`] when the
 /// request's plan exceeds the arbitrary-precision limits ([`response::MAX_WORKING_BITS`],
 /// [`response::MAX_TERMS`], [`response::MAX_WORK`]), and wrapping
-/// [`response::Error::NotConverged`] when the digits cannot be verified.
+/// [`response::Error::NotConverged`] when the digits cannot be verified; [`Error::Accuracy`]
+/// when a verified value is outside the f64 range of [`Solution::response`].
 ///
 /// # Accuracy
 /// `Digits(D)`: agrees with `tests/reference/response.json` to all 40 reference digits.
@@ -238,6 +239,15 @@ pub fn solve_to(
     )?;
     let y: Vec<f64> = r.y.iter().map(rug::Float::to_f64).collect();
     let ydot: Vec<f64> = r.ydot.iter().map(rug::Float::to_f64).collect();
+    // the f64 columns must hold the verified values: refuse rather than print inf
+    if let Some(i) = (0..t.len()).find(|&i| !(y[i].is_finite() && ydot[i].is_finite())) {
+        return Err(Error::Accuracy(format!(
+            "y = {}, ydot = {} at t = {} are outside the f64 range; fracosc::response::solve_mp returns them in arbitrary precision",
+            decimal(&r.y[i], 6),
+            decimal(&r.ydot[i], 6),
+            t[i]
+        )));
+    }
     Ok(Solution {
         y_decimal: r.y.iter().map(|v| decimal(v, digits)).collect(),
         ydot_decimal: r.ydot.iter().map(|v| decimal(v, digits)).collect(),

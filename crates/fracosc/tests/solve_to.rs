@@ -96,3 +96,24 @@ fn absurd_digit_requests_are_refused_with_the_limit() {
         );
     }
 }
+
+#[test]
+fn verified_values_beyond_the_f64_range_are_refused_not_printed_as_inf() {
+    // y ≈ e^{720}/(λ² + 1) ≈ 1e310 at t = 72 for f = e^{10 t}: verified in arbitrary
+    // precision, not representable in the f64 columns
+    let osc = Oscillator::new(1.0, 0.0, 1.0, 0.5).unwrap();
+    let f = Forcing::exp(10f64.exp(), 1.0, 0.0).unwrap();
+    let r = fracosc::solve_to(
+        &osc,
+        &InitialConditions::rest(),
+        &f,
+        &Method::Auto,
+        Accuracy::Digits(20),
+        &[72.0],
+        Parallelism::Sequential,
+    );
+    assert!(
+        matches!(&r, Err(Error::Accuracy(msg)) if msg.contains("outside the f64 range")),
+        "{r:?}"
+    );
+}
