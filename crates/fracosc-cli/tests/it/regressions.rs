@@ -200,7 +200,7 @@ fn overflow_in_f64_is_exit_1_with_a_message_naming_digits() {
         "--force-exp",
         "e,1,0",
         "--t",
-        "700,710",
+        "700,720",
     ];
     for format in ["csv", "json"] {
         let mut a = args.to_vec();
@@ -209,10 +209,39 @@ fn overflow_in_f64_is_exit_1_with_a_message_naming_digits() {
         assert_eq!(r.code, 1, "{format}: {}", r.stderr);
         assert!(r.stdout.is_empty(), "{format}: {}", r.stdout);
         assert_eq!(r.stderr.lines().count(), 1);
-        for needle in ["overflows the f64 range", "--digits", "t = 7"] {
+        for needle in ["f64 range", "--digits", "t = 720"] {
             assert!(r.stderr.contains(needle), "{}", r.stderr);
         }
     }
+}
+
+#[test]
+fn representable_large_values_are_printed() {
+    // y(710) ≈ e^710 / P(1) ≈ 8.9e307 is representable although e^710 is not.
+    let r = fracosc(&[
+        "response",
+        "--m",
+        "1",
+        "--c",
+        "0.5",
+        "--k",
+        "1",
+        "--alpha",
+        "0.5",
+        "--force-exp",
+        "e,1,0",
+        "--t",
+        "700,710",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let last = r.stdout.lines().last().unwrap_or_default().to_string();
+    let y: f64 = last
+        .split(',')
+        .nth(1)
+        .unwrap_or_default()
+        .parse()
+        .unwrap_or(f64::NAN);
+    assert!(y.is_finite() && y > 8.9e307 && y < 9.0e307, "{last}");
 }
 
 #[test]
