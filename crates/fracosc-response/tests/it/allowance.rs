@@ -6,9 +6,11 @@ pub(crate) mod cases {
     /// closed form vs the rug path
     pub(crate) const DIFF_MP: (u32, u32) = (300, 5000);
     /// closed form vs quadrature
-    pub(crate) const DIFF_QUAD: (u32, u32) = (8, 4000);
+    pub(crate) const DIFF_QUAD: (u32, u32) = (60, 4000);
     /// closed form vs convolution
     pub(crate) const DIFF_CONV: (u32, u32) = (100, 3000);
+    /// closed form vs the rug path at extreme scales
+    pub(crate) const DIFF_EXTREME: (u32, u32) = (200, 5000);
 }
 
 /// Relative error of `e^t / P(1)` at `t ≈ 700` (the phase-loss bound `eps·t` is 1.6e-13).

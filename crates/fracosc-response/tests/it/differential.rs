@@ -150,6 +150,36 @@ pub(crate) fn req(decades: f64, t_max: f64) -> impl Strategy<Value = Req> {
         )
 }
 
+/// Random requests at time scale `10^lt`, force scale `10^lk` (`|lt|, |lk| ≤ decades`) and
+/// damping ratio `10^le` (`|le| ≤ ratio_decades`).
+pub(crate) fn req_scaled(
+    decades: f64,
+    ratio_decades: f64,
+    t_max: f64,
+) -> impl Strategy<Value = Req> {
+    (
+        req(0.5, t_max),
+        -decades..decades,
+        -decades..decades,
+        -ratio_decades..ratio_decades,
+    )
+        .prop_map(|(mut q, lt, lk, le)| {
+            let (tt, kk) = (dec(lt), dec(lk));
+            q.m = kk * tt * tt;
+            if q.k == 0.0 {
+                q.c = kk * tt.powf(q.alpha);
+            } else {
+                q.k = kk;
+                if q.c > 0.0 {
+                    q.c = dec(le) * kk * tt.powf(q.alpha);
+                }
+            }
+            q.amp *= kk;
+            q.y1 /= tt;
+            q
+        })
+}
+
 pub(crate) fn extensive() -> bool {
     std::env::var("FRACOSC_EXTENSIVE").is_ok_and(|v| v == "1")
 }
@@ -239,6 +269,36 @@ fn reference(q: &Req, digits: u32) -> Option<Response> {
     Some(out)
 }
 
+/// Closed form vs the rug path for one request.
+fn vs_rug(q: &Req) -> Result<(), TestCaseError> {
+    // the rug path is a power series: its cost grows like e^x, x the largest of
+    // √(k/m) t, (c/m)^{1/(2−α)} t and |λ| t; keep it cheap
+    let t_max = q.times().into_iter().fold(0.0, f64::max);
+    let x = ((q.k / q.m).sqrt())
+        .max((q.c / q.m).powf(1.0 / (2.0 - q.alpha)))
+        .max(q.rate_abs().abs())
+        * t_max;
+    prop_assume!(x <= 12.0);
+    // the rug path's closed forms are wrong for forcing rates |λ| ≥ √(k/m) (issue 9,
+    // item 2, fixed separately): compare only below
+    prop_assume!(q.kind == 0 || q.rate_abs().abs() < 0.9 * (q.k / q.m).sqrt());
+    // below α = 0.02 the Caputo kernel's small-r end differs from the rug path by up to
+    // 1.5e-10 (α = 0.01, c = 27.6): open, see docs/response.md
+    prop_assume!(q.alpha >= 0.02 || !q.caputo || q.y0 == 0.0);
+    // the rug path panics at some extreme scales (its precision plan overflows a u32,
+    // issue 9, item 10, fixed separately): such cases are skipped, not counted
+    let want = std::panic::catch_unwind(|| reference(q, 22)).ok().flatten();
+    let Some(want) = want else {
+        return Err(TestCaseError::reject(
+            "the rug path does not confirm itself",
+        ));
+    };
+    if let Some(got) = ok_or_limit(run(q, &q.force(), &Method::ClosedForm))? {
+        agree(q, &got, &want, "closed form vs rug")?;
+    }
+    Ok(())
+}
+
 /// Accepts a typed refusal of a request beyond a documented limit; anything else must be Ok.
 fn ok_or_limit(r: Result<Response, Error>) -> Result<Option<Response>, TestCaseError> {
     match r {
@@ -254,25 +314,41 @@ proptest! {
     /// f64 closed form vs the rug path (checked at two precisions).
     #[test]
     fn closed_form_vs_rug(q in req(4.0, 8.0)) {
-        // the rug path is a power series: its cost grows like e^x, x the largest of
-        // √(k/m) t, (c/m)^{1/(2−α)} t and |λ| t; keep it cheap
-        let t_max = q.times().into_iter().fold(0.0, f64::max);
-        let x = ((q.k / q.m).sqrt())
-            .max((q.c / q.m).powf(1.0 / (2.0 - q.alpha)))
-            .max(q.rate_abs().abs())
-            * t_max;
-        prop_assume!(x <= 12.0);
-        // the rug path's closed forms are wrong for forcing rates |λ| ≥ √(k/m) (issue 9,
-        // item 2, fixed separately): compare only below
-        prop_assume!(q.kind == 0 || q.rate_abs().abs() < 0.9 * (q.k / q.m).sqrt());
-        // below α = 0.02 the Caputo kernel's small-r end differs from the rug path by up to
-        // 1.5e-10 (α = 0.01, c = 27.6): open, see docs/response.md
-        prop_assume!(q.alpha >= 0.02 || !q.caputo || q.y0 == 0.0);
-        let Some(want) = reference(&q, 22) else {
-            return Err(TestCaseError::reject("the rug path does not confirm itself"));
-        };
-        if let Some(got) = ok_or_limit(run(&q, &q.force(), &Method::ClosedForm))? {
-            agree(&q, &got, &want, "closed form vs rug")?;
+        vs_rug(&q)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(config(cases::DIFF_EXTREME.0, cases::DIFF_EXTREME.1,
+        "tests/proptest-regressions/differential.txt"))]
+    /// Extreme time and force scales (`T`, `K` up to 1e±100, `m` up to 1e±300) obey the
+    /// scaling law `y(t; K T² m, K T^α c, K k, K f(·/T)) = y(t/T; m, c, k, f)` (`ẏ` over `T`)
+    /// within the printed estimates; the unit-scale side is computed without normalisation.
+    #[test]
+    fn extreme_scales_follow_the_scaling_law(q in req(0.5, 8.0), lt in -100.0f64..100.0, lk in -100.0f64..100.0) {
+        let (tt, kk) = (dec(lt), dec(lk));
+        let mut big = q.clone();
+        big.m = q.m * kk * tt * tt;
+        big.c = q.c * kk * tt.powf(q.alpha);
+        big.k = q.k * kk;
+        big.amp = q.amp * kk;
+        big.y1 = q.y1 / tt;
+        // the same times in units of the time scale, so that big.times() = T q.times()
+        let unit = ok_or_limit(run(&q, &q.force(), &Method::ClosedForm))?;
+        let scaled = ok_or_limit(run(&big, &big.force(), &Method::ClosedForm))?;
+        if let (Some(a), Some(mut b)) = (unit, scaled) {
+            for i in 0..b.t.len() {
+                b.ydot[i] *= tt;
+                b.ydot_error[i] *= tt;
+            }
+            // the scaled problem's parameters and times carry one rounding each (relative
+            // eps), which moves y by at most eps (2 + |ẏ| t / |y|)-ish: added to the estimate
+            for i in 0..a.t.len() {
+                let slack = 8.0 * f64::EPSILON * (a.y[i].abs() + a.ydot[i].abs() * a.t[i]);
+                b.y_error[i] += slack;
+                b.ydot_error[i] += 8.0 * f64::EPSILON * a.ydot[i].abs() * (1.0 + a.t[i]);
+            }
+            agree(&q, &a, &b, "unit scale vs extreme scale")?;
         }
     }
 }
