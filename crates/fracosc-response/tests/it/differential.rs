@@ -150,36 +150,6 @@ pub(crate) fn req(decades: f64, t_max: f64) -> impl Strategy<Value = Req> {
         )
 }
 
-/// Random requests at time scale `10^lt`, force scale `10^lk` (`|lt|, |lk| ≤ decades`) and
-/// damping ratio `10^le` (`|le| ≤ ratio_decades`).
-pub(crate) fn req_scaled(
-    decades: f64,
-    ratio_decades: f64,
-    t_max: f64,
-) -> impl Strategy<Value = Req> {
-    (
-        req(0.5, t_max),
-        -decades..decades,
-        -decades..decades,
-        -ratio_decades..ratio_decades,
-    )
-        .prop_map(|(mut q, lt, lk, le)| {
-            let (tt, kk) = (dec(lt), dec(lk));
-            q.m = kk * tt * tt;
-            if q.k == 0.0 {
-                q.c = kk * tt.powf(q.alpha);
-            } else {
-                q.k = kk;
-                if q.c > 0.0 {
-                    q.c = dec(le) * kk * tt.powf(q.alpha);
-                }
-            }
-            q.amp *= kk;
-            q.y1 /= tt;
-            q
-        })
-}
-
 pub(crate) fn extensive() -> bool {
     std::env::var("FRACOSC_EXTENSIVE").is_ok_and(|v| v == "1")
 }
