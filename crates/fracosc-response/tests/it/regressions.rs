@@ -153,3 +153,43 @@ fn expensive_requests_are_refused_up_front() {
     let r = run(&osc, &f, &cm, &[1e4]).unwrap();
     assert!(r.y[0].is_finite() && r.y_error[0].is_finite());
 }
+
+#[test]
+fn caputo_kernel_small_alpha_mass() {
+    // found by the differential suite: m = c = k = 1, α = 0.01, Caputo y0 = 0.676 was off by
+    // 5.6e-7 (the Caputo kernel's mass below r = e^-700 was its leading power only)
+    let (y0, t) = (0.6759131002154597, 1.4053757224820802);
+    let osc = Oscillator::new(1.0, 1.0, 1.0, 0.01).unwrap();
+    let ic = InitialConditions::new(y0, 0.0, Derivative::Caputo).unwrap();
+    let r = solve(
+        &osc,
+        &ic,
+        &Force::none(),
+        &Method::ClosedForm,
+        &[t],
+        Parallelism::Sequential,
+    )
+    .unwrap();
+    let p = 200;
+    let f = |x: f64| Float::with_val(p, x);
+    let om = OscillatorMp::new(f(1.0), f(1.0), f(1.0), f(0.01)).unwrap();
+    let want = solve_mp(
+        &om,
+        &f(y0),
+        &f(0.0),
+        Derivative::Caputo,
+        &ForceMp::None,
+        &[f(t)],
+        30,
+    )
+    .unwrap()
+    .y[0]
+        .to_f64();
+    let err = (r.y[0] - want).abs();
+    assert!(
+        err <= r.y_error[0],
+        "{} vs {want}: {err:e} > {:e}",
+        r.y[0],
+        r.y_error[0]
+    );
+}
