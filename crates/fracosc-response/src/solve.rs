@@ -128,7 +128,7 @@ pub fn solve(
                     if lambda.im.abs() * ti > MAX_PHASE {
                         return Err(Error::Time {
                             value: orig,
-                            allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase; the arbitrary-precision path, --digits, does)",
+                            allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase)",
                         });
                     }
                 }
