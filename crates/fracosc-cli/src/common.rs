@@ -270,6 +270,9 @@ pub fn fmt_f64(x: f64) -> String {
         "NaN".into()
     } else if x.is_infinite() {
         if x > 0.0 { "inf".into() } else { "-inf".into() }
+    } else if x == 0.0 {
+        // no `-0e0`: a signed zero carries no information a reader of a table wants
+        "0e0".into()
     } else {
         format!("{x:e}")
     }

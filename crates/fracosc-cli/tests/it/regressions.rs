@@ -491,3 +491,12 @@ fn steps_and_digits_caps_are_bad_input() {
         &["--digits"],
     );
 }
+
+#[test]
+fn no_negative_zero_is_printed() {
+    // E_{4.3,0.7} on the negative real axis: the imaginary part is a signed zero
+    let r = fracosc(&["ml", "--alpha", "4.3", "--beta", "0.7", "--z=-20.03"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(!r.stdout.contains("-0e0"), "{}", r.stdout);
+    assert!(r.stdout.contains(",0e0"), "{}", r.stdout);
+}

@@ -251,16 +251,10 @@ fn vs_rug(q: &Req) -> Result<(), TestCaseError> {
         .max(q.rate_abs().abs())
         * t_max;
     prop_assume!(x <= 12.0);
-    // the rug path's closed forms are wrong for forcing rates |λ| ≥ √(k/m) (issue 9,
-    // item 2, fixed separately): compare only below
-    prop_assume!(q.kind == 0 || q.rate_abs().abs() < 0.9 * (q.k / q.m).sqrt());
     // below α = 0.02 the Caputo kernel's small-r end differs from the rug path by up to
     // 1.5e-10 (α = 0.01, c = 27.6): open, see docs/response.md
     prop_assume!(q.alpha >= 0.02 || !q.caputo || q.y0 == 0.0);
-    // the rug path panics at some extreme scales (its precision plan overflows a u32,
-    // issue 9, item 10, fixed separately): such cases are skipped, not counted
-    let want = std::panic::catch_unwind(|| reference(q, 22)).ok().flatten();
-    let Some(want) = want else {
+    let Some(want) = reference(q, 22) else {
         return Err(TestCaseError::reject(
             "the rug path does not confirm itself",
         ));

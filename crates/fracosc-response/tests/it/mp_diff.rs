@@ -32,13 +32,9 @@ pub(crate) struct Case {
     t: f64,
 }
 
-/// Allowances of these suites (measured, see below).
-///
-/// The f64 closed form's printed error estimate is exceeded on about 4 % of the domain (25
-/// of 600 seeded cases, up to 18.5× — Caputo with k = 0 and light damping, `y ≡ y0` exactly,
-/// gives `|error| = 4e-15` against an estimate of `2.2e-16`): a defect of the f64 estimate,
-/// asserted here at the factor it achieves so that anything worse fails.
-const F64_ESTIMATE_EXCEEDED_BY: f64 = 32.0;
+/// Allowances of these suites: the f64 closed form's printed error estimate must hold (factor
+/// 1: the estimate is a bound).
+const F64_ESTIMATE_EXCEEDED_BY: f64 = 1.0;
 
 fn extensive() -> bool {
     std::env::var("FRACOSC_EXTENSIVE").is_ok()

@@ -178,7 +178,7 @@ fn caputo_kernel_small_alpha_mass() {
         &f(y0),
         &f(0.0),
         Derivative::Caputo,
-        &ForceMp::None,
+        &ForceMp::none(),
         &[f(t)],
         30,
     )
