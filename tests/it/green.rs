@@ -1,5 +1,6 @@
 //! G, G', G'' through the facade against `tests/reference/green.json`.
 
+use crate::tolerance::{GREEN_OSC_ABS_OVER_MAX, GREEN_TAIL_REL};
 use fracosc::{Kernel, Oscillator, Parallelism};
 
 fn num(v: &serde_json::Value) -> f64 {
@@ -17,15 +18,21 @@ fn facade_green_matches_the_reference() {
         let got = fracosc::green(&osc, kernel, &t, Parallelism::Rayon).expect("evaluates");
         let want: Vec<f64> = pts.iter().map(|p| num(&p[key])).collect();
         let scale = want.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let (mut osc_worst, mut tail_worst) = (0.0f64, 0.0f64);
         for ((g, w), ti) in got.iter().zip(&want).zip(&t) {
-            // 1e-15 of the scale while G oscillates, 1e-13 relative in the tail.
-            let tol = (1e-15 * scale)
-                .max(1e-13 * w.abs())
-                .min(1e-15 * scale + 1e-13 * w.abs());
+            // absolute against max|G| while G oscillates (t ≤ 2), relative in the tail
+            let (e, allowed) = if *ti <= 2.0 {
+                osc_worst = osc_worst.max((g - w).abs() / scale);
+                ((g - w).abs() / scale, GREEN_OSC_ABS_OVER_MAX)
+            } else {
+                tail_worst = tail_worst.max(((g - w) / w).abs());
+                (((g - w) / w).abs(), GREEN_TAIL_REL)
+            };
             assert!(
-                (g - w).abs() <= tol.max(1e-15 * scale),
-                "{key}({ti}) = {g:e}, want {w:e}"
+                e <= allowed,
+                "{key}({ti}) = {g:e}, want {w:e}: {e:e} > {allowed:e}"
             );
         }
+        eprintln!("{key}: oscillation {osc_worst:.1e} of max, tail {tail_worst:.1e} relative");
     }
 }

@@ -2,6 +2,7 @@
 //! the paper's Eq. 12, `G = (1/m) t E_{2−α,2}(−(c/m) t^{2−α})`, with the Mittag-Leffler
 //! function from fracosc-special; likewise `G' = (1/m) E_{2−α,1}(−(c/m) t^{2−α})`.
 
+use crate::tolerance::{EQ12_DG_ABS_OVER_INV_M, EQ12_G_ABS_OVER_MAX};
 use fracosc::{Kernel, Oscillator, Parallelism};
 use num_complex::Complex64;
 
@@ -27,12 +28,12 @@ fn k_zero_green_is_eq_12() {
                 .re;
             let (g12, dg12) = (ti * e2 / m, e1 / m);
             assert!(
-                (g[i] - g12).abs() <= 1e-13 * gmax,
+                (g[i] - g12).abs() <= EQ12_G_ABS_OVER_MAX * gmax,
                 "G({ti}) = {} vs Eq. 12 {g12}",
                 g[i]
             );
             assert!(
-                (dg[i] - dg12).abs() <= 1e-13 / m,
+                (dg[i] - dg12).abs() <= EQ12_DG_ABS_OVER_INV_M / m,
                 "G'({ti}) = {} vs Eq. 12 {dg12}",
                 dg[i]
             );

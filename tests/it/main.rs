@@ -5,3 +5,4 @@ mod green_k0;
 mod provenance;
 mod response;
 mod snapshots;
+mod tolerance;

@@ -11,19 +11,8 @@ fn num(v: &serde_json::Value) -> f64 {
     v.as_str().expect("decimal string").parse().expect("number")
 }
 
-/// Allowed error relative to max|y| (or max|y'|) per method and quantity. The wavelet rule
-/// converges like h^(4−α) for y and h^(3−α) for y' (G' has a τ^(2−α) term at 0).
-const ALLOWANCE: [(&str, &str, f64); 6] = [
-    ("closed-form", "y", 1e-14),
-    ("closed-form", "yp", 1e-14),
-    ("quadrature", "y", 1e-13),
-    ("quadrature", "yp", 1e-13),
-    ("wavelet-j10", "y", 5e-8),
-    ("wavelet-j10", "yp", 2e-6),
-];
-
 fn allowance(method: &str, key: &str) -> f64 {
-    ALLOWANCE
+    crate::tolerance::RESPONSE
         .iter()
         .find(|(m, k, _)| *m == method && *k == key)
         .map(|(_, _, a)| *a)

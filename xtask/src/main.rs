@@ -3,8 +3,11 @@
 //! ```text
 //! cargo xtask tables [--check]   regenerate (or verify) the committed reference tables
 //! cargo xtask figures            regenerate docs/figures/ (the paper's Figures 1–4)
+//! cargo xtask extensive [PKG…]   run the FRACOSC_EXTENSIVE=1 tests of every package that has
+//!                                them (found by searching the sources) and print a summary
 //! ```
 
+mod extensive;
 mod figures;
 mod tables;
 
@@ -18,7 +21,9 @@ pub fn project_root() -> PathBuf {
 }
 
 fn usage() -> ExitCode {
-    eprintln!("usage: cargo xtask tables [--check] | cargo xtask figures");
+    eprintln!(
+        "usage: cargo xtask tables [--check] | cargo xtask figures | cargo xtask extensive [PACKAGE...]"
+    );
     ExitCode::from(2)
 }
 
@@ -39,6 +44,13 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Some("extensive") => match extensive::run(&args[1..]) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(msg) => {
+                eprintln!("xtask extensive: {msg}");
+                ExitCode::FAILURE
+            }
+        },
         Some("figures") if args.len() == 1 => match figures::run() {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {
