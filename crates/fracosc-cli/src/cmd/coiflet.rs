@@ -57,6 +57,7 @@ fn map_err(e: coiflet::Error) -> CliError {
         }
         E::PrecisionOutOfRange { .. } => CliError::BadInput(format!("--digits: {e}")),
         E::BadArgument { .. } => CliError::BadInput(e.to_string()),
+        E::TooExpensive { .. } => CliError::BadInput(format!("--n/--digits: {e}")),
         other => CliError::Compute(other.to_string()),
     }
 }

@@ -24,11 +24,10 @@ pub struct GreenArgs {
 
 /// Maps a Green's-function error to the CLI's exit-code classes.
 pub fn map_err(e: green::Error) -> CliError {
-    match e {
-        green::Error::InvalidParameter { .. }
-        | green::Error::InvalidTime(_)
-        | green::Error::InvalidDigits { .. } => CliError::BadInput(e.to_string()),
-        other => CliError::Compute(other.to_string()),
+    if e.is_bad_input() {
+        CliError::BadInput(e.to_string())
+    } else {
+        CliError::Compute(e.to_string())
     }
 }
 
