@@ -7,10 +7,14 @@
 //! - Γ ([`gamma`]), 1/Γ ([`rgamma`], zero at the poles), `pFq` ([`hyp_pfq`]);
 //! - the same in arbitrary precision, to a requested number of correct digits, in [`mp`].
 //!
-//! The f64 path picks the power series, the asymptotic expansion or a parabolic-contour
-//! Laplace inversion per point; its error stays within a small multiple of the conditioning
-//! limit κ·ε·|E| with κ = max(1, |zE'/E|) (measured, see `docs/special.md`). The
-//! arbitrary-precision path returns D correct digits or an error.
+//! The f64 path picks per point the power series (accepted only when its first-order
+//! rounding-and-truncation bound is below 90·κ·ε·|E|), the asymptotic expansion (accepted
+//! when its truncation, Stokes and rounding estimates are below the rounding level), the
+//! parabolic-contour Laplace inversion in its certified region (γ = 1, j = 0, 0.2 ≤ α ≤ 2,
+//! −1 ≤ β ≤ 3), and otherwise the arbitrary-precision path at 20 verified digits, rounded. Its
+//! contract: |E − Et| ≤ 100·κ·ε·|Et| with κ = max(1, |zE'/E|) on every accepted input, or a
+//! typed error (parameters outside the documented f64 domain, values outside the f64 range).
+//! The arbitrary-precision path returns D correct digits or an error.
 //!
 //! ```
 //! use num_complex::Complex64;

@@ -1,13 +1,14 @@
 //! The Mittag-Leffler family in f64: `E_{α,β}`, its derivatives and the Prabhakar function.
 //!
 //! All three reduce to the Prabhakar function `E^γ_{α,β}(z) = Σ_k (γ)_k z^k / (k! Γ(αk+β))`
-//! through `d^j/dz^j E^γ_{α,β}(z) = (γ)_j E^{γ+j}_{α,β+jα}(z)`. Three methods, chosen per point:
-//! the power series near 0 and near the positive axis (accepted only when it does not cancel),
-//! the asymptotic expansion far out (accepted only when its error estimate is below the
-//! rounding level), and in between
-//! the inverse Laplace transform of `s^{αγ−β}/(s^α−z)^γ` on a parabolic contour (trapezoidal
-//! rule, parameters chosen per point from the positions of the singularities, residues added
-//! for the poles left outside).
+//! through `d^j/dz^j E^γ_{α,β}(z) = (γ)_j E^{γ+j}_{α,β+jα}(z)`. Four methods, chosen per point,
+//! each accepted only where it is certified: the power series wherever its first-order
+//! rounding-and-truncation bound is below 90·κ·ε·|E|; the asymptotic expansion far out (its
+//! truncation, Stokes and rounding estimates below the rounding level); the inverse Laplace
+//! transform of `s^{αγ−β}/(s^α−z)^γ` on a parabolic contour (trapezoidal rule, parameters
+//! chosen per point from the positions of the singularities, residues added for the poles left
+//! outside) only in its measured region (γ = 1, j = 0, 0.2 ≤ α ≤ 2, −1 ≤ β ≤ 3); and elsewhere
+//! the arbitrary-precision path at 20 verified digits, rounded.
 
 use crate::Error;
 use crate::error::finite;

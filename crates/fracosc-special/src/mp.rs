@@ -3,8 +3,10 @@
 //!
 //! Every function takes the wanted number of digits D, chooses its working precision from the
 //! size of the largest term (series cancel badly for large negative z), evaluates twice at
-//! different precisions and returns the result only if both agree to D digits; a precision
-//! cap turns into [`Error::PrecisionCap`], never a wrong number.
+//! different precisions and returns the result only if both agree to D digits; the series'
+//! truncation uses a rigorous geometric tail bound. A precision or time cap (estimated before
+//! the work is done) turns into [`Error::PrecisionCap`], never a wrong number or minutes of
+//! silent work.
 
 use crate::Error;
 use crate::Precision;
@@ -381,8 +383,12 @@ struct MlParams {
 /// # Errors
 /// [`Error::AlphaOutOfRange`] for α ≤ 0, [`Error::GammaOutOfRange`] for γ ≤ 0,
 /// [`Error::NotFinite`], [`Error::DigitsOutOfRange`], [`Error::PrecisionCap`] when the series
-/// would need more than [`MAX_WORKING_BITS`] bits (or too many terms) and the asymptotic
-/// expansion is not accurate enough, [`Error::NotVerified`].
+/// would need more than [`MAX_WORKING_BITS`] bits or an estimated time above [`MAX_SECONDS`]
+/// (from the number of terms and the measured cost of 1/Γ at the working precision; checked
+/// before summing) and the asymptotic expansion is not accurate enough,
+/// [`Error::NotConverged`] when the series' geometric tail bound does not set in within that
+/// budget, [`Error::NotVerified`] when two precisions disagree, [`Error::NotRepresentable`]
+/// when the value is beyond MPFR's exponent range.
 ///
 /// # Accuracy
 /// `digits` correct significant digits of the larger of the real and imaginary parts (relative

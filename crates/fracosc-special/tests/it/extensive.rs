@@ -2,6 +2,8 @@
 //! 100,000): the f64 Mittag-Leffler family against the arbitrary-precision path at seeded
 //! random points of the differential domain, with the error distribution per region, the
 //! rate of the arbitrary-precision fallback and its cost. The numbers go to `docs/accuracy.md`.
+//! `FRACOSC_EXTENSIVE_SEED` picks the seed (to split a sweep over processes) and
+//! `FRACOSC_EXTENSIVE_DUMP` names a file for every point's region flags and ratio.
 
 use crate::allowance;
 use crate::differential::{Outcome, compare};
@@ -43,7 +45,13 @@ fn random_sweep_against_mp() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(100_000);
-    let mut rng = Lcg(0x5eed_0f02);
+    // FRACOSC_EXTENSIVE_SEED splits a sweep over several processes
+    let seed: u64 = std::env::var("FRACOSC_EXTENSIVE_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x5eed_0f02);
+    let mut rng = Lcg(seed);
+    let mut dump = String::new();
     let names = [
         "|z| <= 1",
         "1 < |z| <= 100",
@@ -105,6 +113,13 @@ fn random_sweep_against_mp() {
                     put(4);
                 }
                 put(if family { 6 } else { 5 });
+                dump.push_str(&format!(
+                    "{} {} {} {} {q:e}\n",
+                    u8::from(az <= 1.0) + 2 * u8::from(az > 100.0),
+                    u8::from(a > 2.0),
+                    u8::from(b > 5.0),
+                    u8::from(family)
+                ));
                 if q > worst.0 {
                     worst = (q, format!("a={a:e} b={b:e} g={g:e} j={j} z={z:e}"));
                 }
@@ -114,7 +129,10 @@ fn random_sweep_against_mp() {
             Err(msg) => failures.push(format!("a={a:e} b={b:e} g={g:e} j={j} z={z:e}: {msg}")),
         }
     }
-    println!("extensive sweep: {n} points, seed 0x5eed0f02");
+    if let Ok(path) = std::env::var("FRACOSC_EXTENSIVE_DUMP") {
+        std::fs::write(path, &dump).expect("dump file writable");
+    }
+    println!("extensive sweep: {n} points, seed {seed:#x}");
     for (name, v) in names.iter().zip(ratios.iter_mut()) {
         let c = v.len();
         let mx = v.iter().copied().fold(0.0, f64::max);

@@ -138,6 +138,18 @@ fn table_statistics() {
             r.alpha, r.beta, r.z
         );
     }
+    let fallback = rows
+        .iter()
+        .filter(|r| {
+            matches!(
+                fracosc_special::ml_with_method(r.alpha, r.beta, 1.0, 0, r.z),
+                Ok((_, fracosc_special::Method::Mp))
+            )
+        })
+        .count();
+    println!("  arbitrary-precision fallback on the grid: {fallback} points");
+    // the common region (0 < α < 2, β ∈ {1, 2, α, 2 − π/4}) must stay on the f64 methods
+    assert_eq!(fallback, 0);
     let (m1, m2, m3) = (mx(&ratio), mx(&rel), mx(&lit));
     println!(
         "fracosc f64 on {} points: err/(k eps |E|) p99 {:.2} max {:.2}; rel p99 {:.2e} max {:.2e}; |E-Et|/(1+|E|) p99 {:.2e} max {:.2e}",
