@@ -15,7 +15,7 @@ pub enum Error {
         allowed: &'static str,
     },
     /// A time point is negative, not finite, or beyond the range a method was prepared for.
-    #[error("time t = {value} is not allowed: {allowed}")]
+    #[error("time t = {value:?} is not allowed: {allowed}")]
     Time {
         /// the time given
         value: f64,

@@ -84,20 +84,20 @@ fn check_params(alpha: f64, beta: f64, gamma: f64, j: u32, z: Complex64) -> Resu
         })
     };
     if alpha > ALPHA_MAX {
-        return out("alpha", format!("{alpha}"), "alpha <= 100");
+        return out("alpha", format!("{alpha:?}"), "alpha <= 100");
     }
     if alpha < ALPHA_SMALL && z.norm() > SMALL_ALPHA_Z_MAX && z.norm() < SMALL_ALPHA_Z_MIN {
         return out(
             "alpha",
-            format!("{alpha} with |z| = {}", z.norm()),
+            format!("{alpha:?} with |z| = {:?}", z.norm()),
             "alpha >= 0.05, or |z| <= 0.5 or |z| >= 2 for smaller alpha",
         );
     }
     if beta.abs() > BETA_MAX {
-        return out("beta", format!("{beta}"), "-150 <= beta <= 150");
+        return out("beta", format!("{beta:?}"), "-150 <= beta <= 150");
     }
     if gamma > GAMMA_MAX {
-        return out("gamma", format!("{gamma}"), "0 < gamma <= 100");
+        return out("gamma", format!("{gamma:?}"), "0 < gamma <= 100");
     }
     if j > DERIV_MAX {
         return out("j (derivative order)", format!("{j}"), "j <= 50");

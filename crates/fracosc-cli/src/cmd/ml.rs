@@ -87,8 +87,17 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
             let v = match &gamma {
                 None => special::ml_deriv(alpha.f, beta.f, a.deriv, zc),
                 Some(g) => special::prabhakar_deriv(alpha.f, beta.f, g.f, a.deriv, zc),
-            }
-            .map_err(map_err)?;
+            };
+            let v = match v {
+                // parameters beyond the f64 algorithms' domain: the verified rug path at 17
+                // digits, rounded once to f64
+                Err(e @ special::Error::OutOfDomain { .. }) => {
+                    // the rug path cannot reach it either: the domain error stands
+                    mp_as_f64(alpha.f, beta.f, gamma.as_ref().map(|g| g.f), a.deriv, zc)
+                        .map_err(|_| map_err(e))??
+                }
+                other => other.map_err(map_err)?,
+            };
             z_out.push((fmt_f64(re), fmt_f64(im)));
             v_out.push((fmt_f64(v.re), fmt_f64(v.im)));
         }
@@ -133,6 +142,32 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     common::render(format, &table, &js)
 }
 
+/// E^{(j)} (or the Prabhakar function) at f64 inputs, taken as exact binary numbers, through
+/// the arbitrary-precision path at 17 verified digits and rounded once to f64. The outer
+/// error is the rug path's; the inner one says the verified value is outside the f64 range.
+fn mp_as_f64(
+    alpha: f64,
+    beta: f64,
+    gamma: Option<f64>,
+    j: u32,
+    z: Complex64,
+) -> Result<CliResult<Complex64>, special::Error> {
+    const DIGITS: u32 = 17;
+    let prec = common::flag_precision(DIGITS);
+    let f = |x: f64| Float::with_val(prec, x);
+    let zc = Complex::with_val(prec, (z.re, z.im));
+    let v = special::mp::ml(&f(alpha), &f(beta), gamma.map(f).as_ref(), j, &zc, DIGITS)?;
+    let out = Complex64::new(v.value.real().to_f64(), v.value.imag().to_f64());
+    if !(out.re.is_finite() && out.im.is_finite()) {
+        return Ok(Err(CliError::Compute(format!(
+            "the value at z = {}{:+}i is outside the f64 range; --digits 16 or more prints it",
+            fmt_f64(z.re),
+            z.im
+        ))));
+    }
+    Ok(Ok(out))
+}
+
 fn map_err(e: special::Error) -> CliError {
     use special::Error as E;
     match e {
@@ -140,7 +175,8 @@ fn map_err(e: special::Error) -> CliError {
         | E::GammaOutOfRange(_)
         | E::NotFinite { .. }
         | E::DigitsOutOfRange { .. }
-        | E::PrecisionOutOfRange { .. } => CliError::BadInput(e.to_string()),
+        | E::PrecisionOutOfRange { .. }
+        | E::OutOfDomain { .. } => CliError::BadInput(e.to_string()),
         other => CliError::Compute(other.to_string()),
     }
 }

@@ -500,3 +500,33 @@ fn no_negative_zero_is_printed() {
     assert!(!r.stdout.contains("-0e0"), "{}", r.stdout);
     assert!(r.stdout.contains(",0e0"), "{}", r.stdout);
 }
+
+#[test]
+fn ml_beyond_the_f64_domain_uses_the_verified_rug_path() {
+    // β = 160 is outside the f64 algorithms' domain (|β| ≤ 150): the value comes from the
+    // arbitrary-precision path and must equal its 20-digit value rounded to f64
+    let f64_run = fracosc(&["ml", "--alpha", "0.5", "--beta", "160", "--z", "1"]);
+    assert_eq!(f64_run.code, 0, "{}", f64_run.stderr);
+    let mp_run = fracosc(&[
+        "ml", "--alpha", "0.5", "--beta", "160", "--z", "1", "--digits", "20",
+    ]);
+    assert_eq!(mp_run.code, 0, "{}", mp_run.stderr);
+    let re = |out: &str, col: usize| -> f64 {
+        let row = out.lines().nth(1).unwrap_or_default().to_string();
+        row.split(',')
+            .nth(col)
+            .unwrap_or_default()
+            .parse()
+            .unwrap_or(f64::NAN)
+    };
+    let (a, b) = (re(&f64_run.stdout, 2), re(&mp_run.stdout, 2));
+    assert!(a > 0.0 && a == b, "{a:e} vs {b:e}");
+    // a parameter the rug path cannot reach either stays a bad-input refusal naming it
+    let r = fracosc(&["ml", "--alpha", "0.5", "--beta=-1e300", "--z", "1"]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("beta = -1e300"), "{}", r.stderr);
+    // a verified value beyond the f64 range is a computation failure that names --digits
+    let r = fracosc(&["ml", "--alpha", "0.5", "--beta=-200", "--z", "1"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stderr.contains("--digits"), "{}", r.stderr);
+}

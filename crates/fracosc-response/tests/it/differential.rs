@@ -309,10 +309,19 @@ proptest! {
             }
             // the scaled problem's parameters and times carry one rounding each (relative
             // eps), which moves y by at most eps (2 + |ẏ| t / |y|)-ish: added to the estimate
+            // An exponential force is given as e^(r t + θ) with θ = ln|A| rounded to f64: that
+            // input rounding alone moves the forced response by |θ| eps relative (|θ| ≈ 193
+            // at K = 1e-84).
+            let theta = if q.kind == 1 {
+                f64::EPSILON * (q.amp.abs().ln().abs() + big.amp.abs().ln().abs())
+            } else {
+                0.0
+            };
             for i in 0..a.t.len() {
                 let slack = 8.0 * f64::EPSILON * (a.y[i].abs() + a.ydot[i].abs() * a.t[i]);
-                b.y_error[i] += slack;
-                b.ydot_error[i] += 8.0 * f64::EPSILON * a.ydot[i].abs() * (1.0 + a.t[i]);
+                b.y_error[i] += slack + theta * a.y[i].abs();
+                b.ydot_error[i] += 8.0 * f64::EPSILON * a.ydot[i].abs() * (1.0 + a.t[i])
+                    + theta * a.ydot[i].abs();
             }
             agree(&q, &a, &b, "unit scale vs extreme scale")?;
         }
