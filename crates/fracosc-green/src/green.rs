@@ -274,6 +274,29 @@ impl Green {
     /// # References
     /// Hong, Kim & Wang (2006), Eqs. (17)–(20).
     pub fn eval(&self, t: f64, kernel: Kernel) -> Result<f64, Error> {
+        let v = self.eval_f64(t, kernel)?;
+        if v.is_finite() {
+            return Ok(v);
+        }
+        // G and its kernels are bounded for t ≥ 0: a non-finite f64 value is a breakdown of
+        // the f64 rule (extreme cancellation), never the answer; the verified rug path decides
+        let pm = crate::mp::ParamsMp::from_f64(&self.params);
+        let tt = Float::with_val(53, t);
+        let w = crate::mp::eval(&pm, &tt, kernel, 17, crate::mp::Method::PolesCut)?
+            .value
+            .to_f64();
+        if w.is_finite() {
+            Ok(w)
+        } else {
+            Err(Error::NotConverged {
+                what: "f64 evaluation",
+                detail: format!("a non-finite value at t = {t:?}"),
+            })
+        }
+    }
+
+    /// [`Green::eval`] before the final finiteness check.
+    fn eval_f64(&self, t: f64, kernel: Kernel) -> Result<f64, Error> {
         if !(t.is_finite() && t >= 0.0) {
             return Err(Error::InvalidTime(format!("{t}")));
         }

@@ -227,3 +227,23 @@ fn extreme_scales_give_a_typed_error_or_a_verified_value() {
         }
     }
 }
+
+#[test]
+fn caputo_kernel_at_small_alpha_is_finite() {
+    // the Caputo kernel H at α = 0.01, c = 27.6 was reported NaN in f64 by the response
+    // solver's Caputo suite before green's f64 rework; every value must be finite or a typed
+    // error (a non-finite f64 value now goes to the verified rug path)
+    for k in [0.1, 1.0, 10.0, 100.0] {
+        let g = Green::new(params(1.0, 27.6, k, 0.01)).expect("accepted parameters");
+        for i in 0..=40 {
+            let t = 1e-3 * 10f64.powf(f64::from(i) / 8.0);
+            match g.eval(t, Kernel::CaputoH) {
+                Ok(v) => assert!(v.is_finite(), "k = {k}, t = {t}: {v}"),
+                Err(e) => assert!(
+                    matches!(e, Error::TimeTooLarge { .. } | Error::TooExpensive { .. }),
+                    "k = {k}, t = {t}: {e}"
+                ),
+            }
+        }
+    }
+}
