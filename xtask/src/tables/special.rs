@@ -73,15 +73,22 @@ pub fn generate() -> Result<Vec<GeneratedFile>, String> {
         let fa = Float::with_val(53, a);
         let fb = Float::with_val(53, b);
         let z = Complex::with_val(53, (re, im));
-        let v = mp::ml(&fa, &fb, None, 0, &z, DIGITS)
-            .map_err(|e| format!("ml({a}, {b}, {re}+{im}i): {e}"))?;
-        let d = mp::ml(&fa, &fb, None, 1, &z, DERIV_DIGITS)
-            .map_err(|e| format!("ml'({a}, {b}, {re}+{im}i): {e}"))?;
+        // a value beyond even MPFR's exponent range is written as inf (the f64 path must
+        // refuse it as not representable)
+        let value = |j: u32, digits: u32| -> Result<String, String> {
+            match mp::ml(&fa, &fb, None, j, &z, digits) {
+                Ok(v) => Ok(fmt_c(&v.value, digits)),
+                Err(fracosc::special::Error::NotRepresentable { .. }) => {
+                    Ok("{\"re\": \"inf\", \"im\": \"inf\"}".to_string())
+                }
+                Err(e) => Err(format!("ml^({j})({a}, {b}, {re}+{im}i): {e}")),
+            }
+        };
         let _ = write!(
             out,
             "{{\"alpha\": \"{a:?}\", \"beta\": \"{b:?}\", \"z\": {{\"re\": \"{re:?}\", \"im\": \"{im:?}\"}}, \"value\": {}, \"deriv\": {}}}",
-            fmt_c(&v.value, DIGITS),
-            fmt_c(&d.value, DERIV_DIGITS)
+            value(0, DIGITS)?,
+            value(1, DERIV_DIGITS)?
         );
         out.push_str(if i + 1 < pts.len() { ",\n" } else { "\n" });
     }
