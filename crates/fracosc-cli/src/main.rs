@@ -51,7 +51,8 @@ fn run(cli: Cli) -> Result<String, CliError> {
     }
 }
 
-/// Condenses clap's multi-line error into one line without the usage block.
+/// Condenses clap's multi-line error into one line without the usage block; a "did you
+/// mean" tip stays, after a semicolon.
 fn one_line(e: &clap::Error) -> String {
     let text = e.render().to_string();
     let mut parts = Vec::new();
@@ -60,7 +61,8 @@ fn one_line(e: &clap::Error) -> String {
         if l.is_empty() || l.starts_with("Usage:") || l.starts_with("For more information") {
             continue;
         }
-        if l.starts_with("tip:") {
+        if let Some(tip) = l.strip_prefix("tip:") {
+            parts.push(format!("(tip:{tip})"));
             continue;
         }
         parts.push(l.trim_start_matches("error: ").to_string());
@@ -92,6 +94,13 @@ fn main() -> ExitCode {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                     print_out(&e.render().to_string());
                     ExitCode::SUCCESS
+                }
+                // `fracosc` alone (or a command without its subcommand): the normal help,
+                // on stderr since nothing was computed, and exit 2
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    let mut stderr = std::io::stderr().lock();
+                    let _ = write!(stderr, "{}", e.render());
+                    ExitCode::from(2)
                 }
                 _ => {
                     print_err(&one_line(&e));

@@ -530,3 +530,22 @@ fn ml_beyond_the_f64_domain_uses_the_verified_rug_path() {
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert!(r.stderr.contains("--digits"), "{}", r.stderr);
 }
+
+#[test]
+fn no_arguments_prints_the_help_and_exits_2() {
+    let r = fracosc(&[]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stdout.is_empty(), "{}", r.stdout);
+    assert!(r.stderr.lines().count() > 5, "{}", r.stderr);
+    for cmd in ["ml", "green", "response", "coiflet", "figure"] {
+        assert!(r.stderr.contains(cmd), "{}", r.stderr);
+    }
+}
+
+#[test]
+fn a_mistyped_command_keeps_the_suggestion_on_one_line() {
+    let r = fracosc(&["respons", "--m", "1"]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert_eq!(r.stderr.lines().count(), 1, "{}", r.stderr);
+    assert!(r.stderr.contains("'response'"), "{}", r.stderr);
+}
