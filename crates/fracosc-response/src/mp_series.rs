@@ -212,17 +212,10 @@ pub(crate) fn series(
                 };
                 last.assign_from(&tlo);
                 let past_peak = (q as f64 + e0f) >= rate_t;
-                let small = {
-                    let mut th = Float::with_val(LO, &abs);
-                    th >>= limits.cutoff_bits.min(1e9) as i32;
-                    pair <= th
-                };
-                let decreasing = {
-                    let mut half = prev_pair.clone();
-                    half >>= 1i32;
-                    pair <= half
-                };
-                if (past_peak && small && decreasing) || (pair.is_zero() && q >= q0 + 2) {
+                if (past_peak
+                    && negligible_and_halving(&pair, &prev_pair, &abs, limits.cutoff_bits))
+                    || (pair.is_zero() && q >= q0 + 2)
+                {
                     tail += &pair;
                     let links = (q + 2 * j) as f64 * 3.0
                         + (e0f + q as f64).abs() * (ln_t + (e0f.abs() + q as f64 + 2.0).ln());
@@ -256,18 +249,10 @@ pub(crate) fn series(
         }
         // rows: past the growth region, negligible and halving
         let past_peak = (two_minus_a.to_f64() * j as f64) >= rate_t;
-        let small = {
-            let mut th = Float::with_val(LO, &abs);
-            th >>= limits.cutoff_bits.min(1e9) as i32;
-            row_abs <= th
-        };
-        let decreasing = {
-            let mut half = prev_row.clone();
-            half >>= 1i32;
-            row_abs <= half
-        };
+        let small_and_halving =
+            negligible_and_halving(&row_abs, &prev_row, &abs, limits.cutoff_bits);
         // a zero row ends the sum when c = 0 (rows j ≥ 1 vanish); row 0 of G'' vanishes for k = 0
-        if (past_peak && small && decreasing) || (row_abs.is_zero() && j >= 1) {
+        if (past_peak && small_and_halving) || (row_abs.is_zero() && j >= 1) {
             tail += &row_abs;
             break;
         }
@@ -296,4 +281,14 @@ impl AssignFrom for Float {
         use rug::Assign;
         self.assign(other);
     }
+}
+
+/// The stopping test shared by terms and rows: `x` is below `2^(−cutoff_bits)` of the running
+/// absolute sum and at most half of the previous one.
+fn negligible_and_halving(x: &Float, prev: &Float, abs: &Float, cutoff_bits: f64) -> bool {
+    let mut th = Float::with_val(LO, abs);
+    th >>= cutoff_bits.min(1e9) as i32;
+    let mut half = prev.clone();
+    half >>= 1i32;
+    *x <= th && *x <= half
 }
