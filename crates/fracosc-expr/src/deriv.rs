@@ -6,9 +6,15 @@
 //! `(e^v)' = e^v v'`, `(u^v)' = u^v (v' ln u + v u'/u)` otherwise; `(u/v)' = (u' − (u/v) v')/v`;
 //! `|u|' = sign(u) u'` (0 at u = 0); `sqrt(u)' = u'/(2 sqrt u)`; `tan(u)' = u'/cos²u`;
 //! `tanh(u)' = u'/cosh²u`; `log10(u)' = u'/(u ln 10)`.
+//!
+//! Piecewise parts are differentiated away from their switching points: `heaviside(u)`, a
+//! comparison, `&&` and `||` have derivative 0 (the Dirac delta at a jump is not
+//! represented; [`Expr::breakpoints`] lists where the jumps are);
+//! `min(u, v)' = if(u <= v, u', v')`, `max(u, v)' = if(u >= v, u', v')`,
+//! `if(c, u, v)' = if(c, u', v')`.
 
 use crate::error::Error;
-use crate::expr::{Expr, Func, Node};
+use crate::expr::{CmpOp, Expr, Func, Node};
 use crate::limits::MAX_DERIVATIVE_NODES;
 
 struct Builder {
@@ -57,6 +63,19 @@ impl Builder {
         })
     }
 
+    /// `if(c, a, b)` of two optional derivatives (`None` is zero).
+    fn select(&mut self, c: usize, a: Option<usize>, b: Option<usize>) -> Result<usize, Error> {
+        let a = match a {
+            Some(x) => x,
+            None => self.push(Node::Int(0))?,
+        };
+        let b = match b {
+            Some(x) => x,
+            None => self.push(Node::Int(0))?,
+        };
+        self.push(Node::If(c, a, b))
+    }
+
     fn sub(&mut self, a: Option<usize>, b: Option<usize>) -> Result<Option<usize>, Error> {
         Ok(match (a, b) {
             (None, None) => None,
@@ -96,7 +115,31 @@ impl Expr {
                 match self.nodes[i].clone() {
                     Node::T => Some(b.push(Node::Int(1))?),
                     Node::Lit { .. } | Node::Int(_) | Node::Pi | Node::E | Node::I => None,
-                    Node::Sign(_) => None,
+                    // Piecewise constant: zero away from the switching points (the Dirac
+                    // deltas at the jumps are not represented).
+                    Node::Sign(_)
+                    | Node::Cmp(..)
+                    | Node::And(..)
+                    | Node::Or(..)
+                    | Node::Call(Func::Heaviside, _) => None,
+                    Node::Min(x, y) | Node::Max(x, y) => {
+                        let op = if matches!(self.nodes[i], Node::Min(..)) {
+                            CmpOp::Le
+                        } else {
+                            CmpOp::Ge
+                        };
+                        match (d[x], d[y]) {
+                            (None, None) => None,
+                            (dx, dy) => {
+                                let c = b.push(Node::Cmp(op, x, y))?;
+                                Some(b.select(c, dx, dy)?)
+                            }
+                        }
+                    }
+                    Node::If(c, x, y) => match (d[x], d[y]) {
+                        (None, None) => None,
+                        (dx, dy) => Some(b.select(c, dx, dy)?),
+                    },
                     Node::Neg(a) => match d[a] {
                         Some(x) => Some(b.push(Node::Neg(x))?),
                         None => None,
@@ -221,5 +264,8 @@ fn chain(b: &mut Builder, f: Func, a: usize, i: usize, da: usize) -> Result<usiz
             let c2 = b.push(Node::Mul(c, c))?;
             b.div(da, c2)
         }
+        // Reached only through `chain`'s caller, which treats heaviside as piecewise
+        // constant; zero for completeness.
+        Func::Heaviside => b.push(Node::Int(0)),
     }
 }

@@ -172,6 +172,60 @@ pub enum Error {
     /// A real value was asked for but the expression is complex.
     #[error("the expression is complex; a real number is expected here")]
     NotReal,
+    /// A function called with the wrong number of arguments, as in `min(t)`.
+    #[error("{name} takes {}, got {got} at position {pos}", arguments(*.expected))]
+    WrongArgumentCount {
+        /// the function as written
+        name: String,
+        /// how many it takes
+        expected: usize,
+        /// how many were given
+        got: usize,
+        /// position of the function's name
+        pos: usize,
+    },
+    /// A comparison chained to another, as in `1 < t < 2`.
+    #[error(
+        "comparisons do not chain: '{op}' at position {pos} follows a comparison; write (1 < t) && (t < 2) for 1 < t < 2"
+    )]
+    ChainedComparison {
+        /// the second comparison operator
+        op: String,
+        /// its position
+        pos: usize,
+    },
+    /// In arbitrary precision, a comparison (or `heaviside`, `if`, `&&`, `||`, the sign in the
+    /// derivative of `abs`) whose operands are not exact and lie closer together than the
+    /// bound on their rounding errors: either branch could be the true one.
+    #[error(
+        "a comparison in the expression is too close to call at {prec} bits: its two sides differ by less than their rounding error bound (about 2^{gap_exp}); evaluate away from the switching point or with exact operands"
+    )]
+    TooCloseToCall {
+        /// the working precision
+        prec: u32,
+        /// binary exponent of the error bound that the difference did not exceed
+        gap_exp: i64,
+    },
+    /// [`crate::Expr::breakpoints`] was given an interval that is not `t0 ≤ t1`, both finite.
+    #[error("the interval [{t0}, {t1}] is not allowed: it must have finite ends with t0 <= t1")]
+    BadInterval {
+        /// the start
+        t0: f64,
+        /// the end
+        t1: f64,
+    },
+    /// [`crate::Expr::breakpoints`] found more switching points than its cap.
+    #[error(
+        "the expression switches more than {max} times on [{t0}, {t1}]; split the interval (at most {max} breakpoints are listed)"
+    )]
+    TooManyBreakpoints {
+        /// the cap ([`crate::MAX_BREAKPOINTS`])
+        max: usize,
+        /// the start of the interval
+        t0: f64,
+        /// the end of the interval
+        t1: f64,
+    },
     /// A working precision outside the supported range.
     #[error("precision {prec} bits is not allowed: it must lie in {min}..={max}")]
     PrecisionOutOfRange {
@@ -182,4 +236,13 @@ pub enum Error {
         /// the largest allowed
         max: u32,
     },
+}
+
+/// "1 argument", "2 arguments".
+fn arguments(n: usize) -> String {
+    if n == 1 {
+        "1 argument".to_string()
+    } else {
+        format!("{n} arguments")
+    }
 }

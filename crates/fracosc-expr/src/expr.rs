@@ -41,16 +41,16 @@ impl Syntax {
     pub(crate) fn allowed(self) -> &'static str {
         match (self.variable, self.complex) {
             (false, false) => {
-                "the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh"
+                "the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if"
             }
             (true, false) => {
-                "the variable t, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh"
+                "the variable t, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if"
             }
             (false, true) => {
-                "the imaginary unit i, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh"
+                "the imaginary unit i, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if"
             }
             (true, true) => {
-                "the variable t, the imaginary unit i, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh"
+                "the variable t, the imaginary unit i, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if"
             }
         }
     }
@@ -82,11 +82,14 @@ pub enum Func {
     Cosh,
     /// `tanh(x)`
     Tanh,
+    /// `heaviside(x)` (also written `step(x)`): 1 for `x ≥ 0` (so 1 at `x = 0` and at
+    /// `x = -0`), 0 for `x < 0`.
+    Heaviside,
 }
 
 impl Func {
     /// Every function, in the documented order.
-    pub const ALL: [Func; 11] = [
+    pub const ALL: [Func; 12] = [
         Func::Exp,
         Func::Ln,
         Func::Log10,
@@ -98,6 +101,7 @@ impl Func {
         Func::Sinh,
         Func::Cosh,
         Func::Tanh,
+        Func::Heaviside,
     ];
 
     /// The function's name as written.
@@ -119,19 +123,76 @@ impl Func {
             Func::Sinh => "sinh",
             Func::Cosh => "cosh",
             Func::Tanh => "tanh",
+            Func::Heaviside => "heaviside",
         }
     }
 
-    /// The function with this name, if any.
+    /// The function with this name, if any (`step` is a second name of
+    /// [`Func::Heaviside`]).
     ///
     /// # Examples
     /// ```
     /// use fracosc_expr::Func;
     /// assert_eq!(Func::from_name("sqrt"), Some(Func::Sqrt));
+    /// assert_eq!(Func::from_name("step"), Some(Func::Heaviside));
     /// assert_eq!(Func::from_name("log"), None);
     /// ```
     pub fn from_name(name: &str) -> Option<Func> {
+        if name == "step" {
+            return Some(Func::Heaviside);
+        }
         Func::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+/// A comparison operator: `<`, `<=`, `>`, `>=`, `==`, `!=`; its value is 1 when it holds and
+/// 0 when it does not.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum CmpOp {
+    /// `a < b`
+    Lt,
+    /// `a <= b`
+    Le,
+    /// `a > b`
+    Gt,
+    /// `a >= b`
+    Ge,
+    /// `a == b`
+    Eq,
+    /// `a != b`
+    Ne,
+}
+
+impl CmpOp {
+    /// The operator as written.
+    ///
+    /// # Examples
+    /// ```
+    /// assert_eq!(fracosc_expr::CmpOp::Le.symbol(), "<=");
+    /// ```
+    pub fn symbol(self) -> &'static str {
+        match self {
+            CmpOp::Lt => "<",
+            CmpOp::Le => "<=",
+            CmpOp::Gt => ">",
+            CmpOp::Ge => ">=",
+            CmpOp::Eq => "==",
+            CmpOp::Ne => "!=",
+        }
+    }
+
+    /// Whether `ord` (the order of `a` against `b`) satisfies the operator.
+    pub(crate) fn holds(self, ord: std::cmp::Ordering) -> bool {
+        use std::cmp::Ordering::{Equal, Greater, Less};
+        match self {
+            CmpOp::Lt => ord == Less,
+            CmpOp::Le => ord != Greater,
+            CmpOp::Gt => ord == Greater,
+            CmpOp::Ge => ord != Less,
+            CmpOp::Eq => ord == Equal,
+            CmpOp::Ne => ord != Equal,
+        }
     }
 }
 
@@ -160,22 +221,53 @@ pub(crate) enum Node {
     Call(Func, usize),
     /// sign(x) ∈ {−1, 0, 1}, made by differentiating `abs`.
     Sign(usize),
+    /// `a op b`: 1 or 0.
+    Cmp(CmpOp, usize, usize),
+    /// `a && b`: 1 when both are non-zero, else 0.
+    And(usize, usize),
+    /// `a || b`: 1 when either is non-zero, else 0.
+    Or(usize, usize),
+    Min(usize, usize),
+    Max(usize, usize),
+    /// `if(c, a, b)`: `a` when `c ≠ 0`, `b` when `c = 0`.
+    If(usize, usize, usize),
 }
 
 impl Node {
     /// The parts this part uses.
-    pub(crate) fn children(&self) -> (Option<usize>, Option<usize>) {
+    pub(crate) fn children(&self) -> [Option<usize>; 3] {
         match *self {
             Node::Lit { .. } | Node::Int(_) | Node::Pi | Node::E | Node::T | Node::I => {
-                (None, None)
+                [None, None, None]
             }
-            Node::Neg(a) | Node::Call(_, a) | Node::Sign(a) => (Some(a), None),
+            Node::Neg(a) | Node::Call(_, a) | Node::Sign(a) => [Some(a), None, None],
             Node::Add(a, b)
             | Node::Sub(a, b)
             | Node::Mul(a, b)
             | Node::Div(a, b)
-            | Node::Pow(a, b) => (Some(a), Some(b)),
+            | Node::Pow(a, b)
+            | Node::Cmp(_, a, b)
+            | Node::And(a, b)
+            | Node::Or(a, b)
+            | Node::Min(a, b)
+            | Node::Max(a, b) => [Some(a), Some(b), None],
+            Node::If(c, a, b) => [Some(c), Some(a), Some(b)],
         }
+    }
+
+    /// Whether the part switches (jumps or has a kink) where an argument crosses zero.
+    pub(crate) fn switches(&self) -> bool {
+        matches!(
+            self,
+            Node::Call(Func::Heaviside | Func::Abs, _)
+                | Node::Sign(_)
+                | Node::Cmp(..)
+                | Node::And(..)
+                | Node::Or(..)
+                | Node::Min(..)
+                | Node::Max(..)
+                | Node::If(..)
+        )
     }
 
     fn remap(&self, map: &[usize]) -> Node {
@@ -188,6 +280,12 @@ impl Node {
             Node::Mul(a, b) => Node::Mul(map[*a], map[*b]),
             Node::Div(a, b) => Node::Div(map[*a], map[*b]),
             Node::Pow(a, b) => Node::Pow(map[*a], map[*b]),
+            Node::Cmp(op, a, b) => Node::Cmp(*op, map[*a], map[*b]),
+            Node::And(a, b) => Node::And(map[*a], map[*b]),
+            Node::Or(a, b) => Node::Or(map[*a], map[*b]),
+            Node::Min(a, b) => Node::Min(map[*a], map[*b]),
+            Node::Max(a, b) => Node::Max(map[*a], map[*b]),
+            Node::If(c, a, b) => Node::If(map[*c], map[*a], map[*b]),
             leaf => leaf.clone(),
         }
     }
@@ -206,6 +304,8 @@ pub struct Expr {
     pub(crate) consts: Vec<f64>,
     pub(crate) uses_t: bool,
     pub(crate) uses_i: bool,
+    /// Whether a part decides a branch (comparison, heaviside, if, sign, min, max, abs).
+    pub(crate) switches: bool,
 }
 
 impl Expr {
@@ -221,8 +321,7 @@ impl Expr {
         keep[n - 1] = true;
         for i in (0..n).rev() {
             if keep[i] {
-                let (a, b) = nodes[i].children();
-                for c in [a, b].into_iter().flatten() {
+                for c in nodes[i].children().into_iter().flatten() {
                     keep[c] = true;
                 }
             }
@@ -238,22 +337,20 @@ impl Expr {
         let mut varies = Vec::with_capacity(out.len());
         let mut uses_i = false;
         for node in &out {
-            let v = match node.children() {
-                (None, None) => matches!(node, Node::T),
-                (Some(a), None) => varies[a],
-                (Some(a), Some(b)) => varies[a] || varies[b],
-                (None, Some(b)) => varies[b],
-            };
+            let v = matches!(node, Node::T)
+                || node.children().into_iter().flatten().any(|c| varies[c]);
             uses_i |= matches!(node, Node::I);
             varies.push(v);
         }
         let uses_t = varies.last().copied().unwrap_or(false);
+        let switches = out.iter().any(Node::switches);
         let mut e = Expr {
             nodes: out,
             varies,
             consts: Vec::new(),
             uses_t,
             uses_i,
+            switches,
         };
         e.consts = crate::eval::constant_parts(&e);
         Ok(e)
@@ -270,6 +367,21 @@ impl Expr {
     /// ```
     pub fn uses_variable(&self) -> bool {
         self.uses_t
+    }
+
+    /// Whether the expression is piecewise: it uses `heaviside`/`step`, `if`, `min`, `max`,
+    /// `abs`, a comparison or `&&`/`||`, so that it (or its derivative) may jump or have a kink
+    /// where [`Expr::breakpoints`] says.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_expr::{Syntax, parse};
+    /// assert!(parse("8*(t<=1)", Syntax::FORMULA)?.is_piecewise());
+    /// assert!(!parse("sin(t)", Syntax::FORMULA)?.is_piecewise());
+    /// # Ok::<(), fracosc_expr::Error>(())
+    /// ```
+    pub fn is_piecewise(&self) -> bool {
+        self.switches
     }
 
     /// Whether the expression uses the imaginary unit (`i` or a literal such as `4i`).

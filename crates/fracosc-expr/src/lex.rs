@@ -1,7 +1,9 @@
-//! The tokenizer: numbers (with exponent and imaginary suffix), names, operators and
-//! parentheses, each with its 1-based character position.
+//! The tokenizer: numbers (with exponent and imaginary suffix), names, operators
+//! (arithmetic, comparisons, `&&`, `||`), parentheses and commas, each with its 1-based
+//! character position.
 
 use crate::error::Error;
+use crate::expr::CmpOp;
 use crate::limits::MAX_LITERAL_EXPONENT;
 
 /// What a token is.
@@ -20,6 +22,14 @@ pub(crate) enum Kind {
     Caret,
     LParen,
     RParen,
+    /// `,` between the arguments of `min`, `max` and `if`.
+    Comma,
+    /// A comparison `<`, `<=`, `>`, `>=`, `==`, `!=`.
+    Cmp(CmpOp),
+    /// `&&`
+    And,
+    /// `||`
+    Or,
     /// After the last token.
     End,
 }
@@ -77,7 +87,13 @@ fn hint_for(c: char) -> &'static str {
         '×' | '·' | '⋅' => "; write * for multiplication",
         '−' | '–' | '—' => "; write - for minus",
         '÷' => "; write / for division",
-        ',' => "; one value is expected here (lists are separated by the flag, not inside a value)",
+        '=' => "; write == to compare",
+        '!' => "; write != for 'not equal' (there is no other use of !)",
+        '&' => "; write && for 'and'",
+        '|' => "; write || for 'or', and abs(x) for |x|",
+        '≤' => "; write <=",
+        '≥' => "; write >=",
+        '≠' => "; write !=",
         '[' | ']' | '{' | '}' => "; only ( and ) group",
         _ => "",
     }
@@ -102,7 +118,29 @@ pub(crate) fn lex(src: &str) -> Result<Vec<Tok>, Error> {
             i += 1;
             continue;
         }
+        let next = chars.get(i + 1).copied();
+        let double = match (c, next) {
+            ('<', Some('=')) => Some(Kind::Cmp(CmpOp::Le)),
+            ('>', Some('=')) => Some(Kind::Cmp(CmpOp::Ge)),
+            ('=', Some('=')) => Some(Kind::Cmp(CmpOp::Eq)),
+            ('!', Some('=')) => Some(Kind::Cmp(CmpOp::Ne)),
+            ('&', Some('&')) => Some(Kind::And),
+            ('|', Some('|')) => Some(Kind::Or),
+            _ => None,
+        };
+        if let Some(kind) = double {
+            toks.push(Tok {
+                kind,
+                pos,
+                text: chars[i..i + 2].iter().collect(),
+            });
+            i += 2;
+            continue;
+        }
         let single = match c {
+            ',' => Some(Kind::Comma),
+            '<' => Some(Kind::Cmp(CmpOp::Lt)),
+            '>' => Some(Kind::Cmp(CmpOp::Gt)),
             '+' => Some(Kind::Plus),
             '-' => Some(Kind::Minus),
             '*' => Some(Kind::Star),

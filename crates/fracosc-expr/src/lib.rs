@@ -47,6 +47,7 @@
 //! # Ok::<(), fracosc_expr::Error>(())
 //! ```
 
+mod breakpoints;
 mod deriv;
 mod error;
 mod eval;
@@ -57,9 +58,11 @@ mod parse;
 
 pub use error::Error;
 pub use expr::{Expr, Func, Syntax};
+pub use eval::Branched;
+pub use expr::CmpOp;
 pub use limits::{
-    Limits, MAX_DEPTH, MAX_DERIVATIVE_NODES, MAX_LEN, MAX_LITERAL_EXPONENT, MAX_MP_EXPONENT,
-    MAX_NODES, MAX_PREC,
+    BREAKPOINT_GRID, Limits, MAX_BREAKPOINTS, MAX_DEPTH, MAX_DERIVATIVE_NODES, MAX_LEN,
+    MAX_LITERAL_EXPONENT, MAX_MP_EXPONENT, MAX_NODES, MAX_PREC,
 };
 
 use num_complex::Complex64;

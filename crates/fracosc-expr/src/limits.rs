@@ -81,3 +81,13 @@ impl Limits {
         self.max_nodes
     }
 }
+
+/// Most switching points [`crate::Expr::breakpoints`] lists on one interval; more is
+/// [`crate::Error::TooManyBreakpoints`].
+pub const MAX_BREAKPOINTS: usize = 1_000;
+
+/// Number of equal cells of the grid on which [`crate::Expr::breakpoints`] looks for sign
+/// changes of a switching argument that is not affine in `t`. Two roots of one argument in
+/// the same cell cancel and are not seen; a root of odd multiplicity alone in its cell is
+/// always found.
+pub const BREAKPOINT_GRID: usize = 4_096;

@@ -3,17 +3,55 @@
 //! parsing starts), so no input can overflow the stack.
 //!
 //! ```text
+//! expr    := and ('||' and)*
+//! and     := compare ('&&' compare)*
+//! compare := sum (('<' | '<=' | '>' | '>=' | '==' | '!=') sum)?   no chains: 1 < t < 2 is refused
 //! sum     := product (('+' | '-') product)*
 //! product := signed (('*' | '/') signed)*
 //! signed  := ('+' | '-') signed | power
 //! power   := atom ('^' signed)?            right associative: 2^3^2 = 2^9
-//! atom    := number | number'i' | name | function '(' sum ')' | '(' sum ')'
+//! atom    := number | number'i' | name | function '(' expr (',' expr)* ')' | '(' expr ')'
 //! ```
 //! So unary minus binds looser than `^` (`-t^2 = -(t^2)`) and tighter than `*` and `/`;
-//! an exponent may carry its own sign (`2^-1`).
+//! an exponent may carry its own sign (`2^-1`); comparisons bind looser than `+` and `-`
+//! (`t-1 < 2*t` compares `t-1` with `2*t`), `&&` looser than comparisons, `||` loosest.
+//! The functions take a fixed number of arguments: `min`, `max` two, `if` three, the others
+//! one.
 
 use crate::error::Error;
 use crate::expr::{Expr, Func, Node, Syntax};
+
+/// The hint for a comma where no list of arguments is open.
+const COMMA_HINT: &str =
+    "; one value is expected here (lists are separated by the flag, not inside a value)";
+
+/// A function of the grammar and its number of arguments.
+#[derive(Debug, Clone, Copy)]
+enum Callee {
+    Unary(Func),
+    Min,
+    Max,
+    If,
+}
+
+impl Callee {
+    fn from_name(name: &str) -> Option<Callee> {
+        match name {
+            "min" => Some(Callee::Min),
+            "max" => Some(Callee::Max),
+            "if" => Some(Callee::If),
+            _ => Func::from_name(name).map(Callee::Unary),
+        }
+    }
+
+    fn arity(self) -> usize {
+        match self {
+            Callee::Unary(_) => 1,
+            Callee::Min | Callee::Max => 2,
+            Callee::If => 3,
+        }
+    }
+}
 use crate::lex::{Kind, Tok, lex};
 use crate::limits::Limits;
 
@@ -48,13 +86,18 @@ pub(crate) fn parse(src: &str, syntax: Syntax, limits: &Limits) -> Result<Expr, 
         syntax,
         limits: *limits,
     };
-    p.sum()?;
+    p.expr()?;
     let t = p.peek();
     match t.kind {
         Kind::End => Expr::from_nodes(p.nodes),
         Kind::RParen => Err(Error::Unbalanced {
             pos: t.pos,
             what: "')' has no matching '('",
+        }),
+        Kind::Comma => Err(Error::UnexpectedChar {
+            ch: ',',
+            pos: t.pos,
+            hint: COMMA_HINT,
         }),
         _ => Err(Error::UnexpectedToken {
             token: t.shown(),
@@ -131,6 +174,43 @@ impl Parser {
 
     fn leave(&mut self) {
         self.depth -= 1;
+    }
+
+    fn expr(&mut self) -> Result<usize, Error> {
+        let mut lhs = self.and()?;
+        while self.peek().kind == Kind::Or {
+            self.bump();
+            let rhs = self.and()?;
+            lhs = self.push(Node::Or(lhs, rhs))?;
+        }
+        Ok(lhs)
+    }
+
+    fn and(&mut self) -> Result<usize, Error> {
+        let mut lhs = self.compare()?;
+        while self.peek().kind == Kind::And {
+            self.bump();
+            let rhs = self.compare()?;
+            lhs = self.push(Node::And(lhs, rhs))?;
+        }
+        Ok(lhs)
+    }
+
+    fn compare(&mut self) -> Result<usize, Error> {
+        let lhs = self.sum()?;
+        let Kind::Cmp(op) = self.peek().kind else {
+            return Ok(lhs);
+        };
+        self.bump();
+        let rhs = self.sum()?;
+        let next = self.peek();
+        if let Kind::Cmp(_) = next.kind {
+            return Err(Error::ChainedComparison {
+                op: next.text.clone(),
+                pos: next.pos,
+            });
+        }
+        self.push(Node::Cmp(op, lhs, rhs))
     }
 
     fn sum(&mut self) -> Result<usize, Error> {
@@ -233,7 +313,20 @@ impl Parser {
                 pos: prev.map_or(t.pos, |p| p.pos),
             },
             (Some(Kind::Star), Kind::Star) => Error::DoubleStar { pos: t.pos },
-            (Some(Kind::Plus | Kind::Minus | Kind::Star | Kind::Slash | Kind::Caret), _) => {
+            (
+                Some(
+                    Kind::Plus
+                    | Kind::Minus
+                    | Kind::Star
+                    | Kind::Slash
+                    | Kind::Caret
+                    | Kind::Comma
+                    | Kind::Cmp(_)
+                    | Kind::And
+                    | Kind::Or,
+                ),
+                _,
+            ) => {
                 let p = prev.map_or(t.pos, |p| p.pos);
                 Error::MissingOperand {
                     op: prev.map(|p| p.text.clone()).unwrap_or_default(),
@@ -285,7 +378,7 @@ impl Parser {
                 if self.peek().kind == Kind::RParen {
                     return Err(Error::EmptyParens { pos: t.pos });
                 }
-                let inner = self.sum()?;
+                let inner = self.expr()?;
                 self.close(&t)?;
                 self.leave();
                 Ok(inner)
@@ -309,6 +402,11 @@ impl Parser {
                 pos: open.pos,
                 what: "'(' is never closed",
             }),
+            Kind::Comma => Err(Error::UnexpectedChar {
+                ch: ',',
+                pos: t.pos,
+                hint: "; a comma separates the arguments of min, max and if only",
+            }),
             _ => Err(Error::UnexpectedToken {
                 token: t.shown(),
                 pos: t.pos,
@@ -321,7 +419,7 @@ impl Parser {
         let name = t.text.as_str();
         let known = matches!(name, "pi" | "e")
             || (name == "t" && self.syntax.allows_variable())
-            || Func::from_name(name).is_some();
+            || Callee::from_name(name).is_some();
         if known {
             return Ok(());
         }
@@ -357,7 +455,7 @@ impl Parser {
             "i" => return self.push(Node::I),
             _ => {}
         }
-        if let Some(f) = Func::from_name(name) {
+        if let Some(callee) = Callee::from_name(name) {
             let open = self.peek().clone();
             if open.kind != Kind::LParen {
                 return Err(Error::FunctionWithoutParens {
@@ -367,13 +465,62 @@ impl Parser {
             }
             self.bump();
             self.enter(open.pos)?;
+            let mut args = Vec::with_capacity(callee.arity());
             if self.peek().kind == Kind::RParen {
-                return Err(Error::EmptyParens { pos: open.pos });
+                if callee.arity() == 1 {
+                    return Err(Error::EmptyParens { pos: open.pos });
+                }
+            } else {
+                loop {
+                    args.push(self.expr()?);
+                    if self.peek().kind != Kind::Comma {
+                        break;
+                    }
+                    self.bump();
+                }
             }
-            let arg = self.sum()?;
-            self.close(&open)?;
+            let close = self.peek().clone();
+            match close.kind {
+                Kind::RParen => {
+                    self.bump();
+                }
+                Kind::End => {
+                    return Err(Error::Unbalanced {
+                        pos: open.pos,
+                        what: "'(' is never closed",
+                    });
+                }
+                _ => {
+                    return Err(Error::UnexpectedToken {
+                        token: close.shown(),
+                        pos: close.pos,
+                    });
+                }
+            }
             self.leave();
-            return self.push(Node::Call(f, arg));
+            if args.len() != callee.arity() {
+                return Err(Error::WrongArgumentCount {
+                    name: name.to_string(),
+                    expected: callee.arity(),
+                    got: args.len(),
+                    pos: t.pos,
+                });
+            }
+            let node = match (callee, args.as_slice()) {
+                (Callee::Unary(f), &[a]) => Node::Call(f, a),
+                (Callee::Min, &[a, b]) => Node::Min(a, b),
+                (Callee::Max, &[a, b]) => Node::Max(a, b),
+                (Callee::If, &[c, a, b]) => Node::If(c, a, b),
+                _ => {
+                    return Err(Error::WrongArgumentCount {
+                        name: name.to_string(),
+                        expected: callee.arity(),
+                        got: args.len(),
+                        pos: t.pos,
+                    });
+                }
+            };
+            return self.push(node);
         }
         Err(Error::UnknownName {
             name: t.shown(),

@@ -23,11 +23,11 @@ fn messages_say_what_is_wrong() {
         ("2e", "missing `*` between `2` and `e` at position 2"),
         (
             "exp(-6*x)",
-            "unknown name 'x' at position 8; allowed: the variable t, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh",
+            "unknown name 'x' at position 8; allowed: the variable t, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if",
         ),
         (
             "e3*t",
-            "unknown name 'e3' at position 1; allowed: the variable t, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh",
+            "unknown name 'e3' at position 1; allowed: the variable t, the constants pi and e and the functions exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if",
         ),
         (
             "(t+1",
