@@ -678,6 +678,13 @@ impl Tracker {
                 let (ea, eb) = (&self.err[a], &self.err[b]);
                 let e = if ea.is_zero() && eb.is_zero() {
                     r
+                } else if eb.is_zero() && v[b] >= 1u32 {
+                    // x^b with an exact b ≥ 1 is Lipschitz on [|a| − E_a, |a| + E_a] with
+                    // constant b (|a| + E_a)^(b−1) (for negative a, b is an integer).
+                    let base = up(&mag(&v[a]) + ea);
+                    let bm1 = up(&mag(&v[b]) - 1u32);
+                    let lip = up(&mag(&v[b]) * &up((&base).pow(&bm1)));
+                    up(&up(&lip * ea) + &r)
                 } else if matches!(nodes[a], Node::E) {
                     // e^b: |y| expm1(E_b).
                     up(&up(&mag(y) * &up(eb.exp_m1_ref())) + &r)

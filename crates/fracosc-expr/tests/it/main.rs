@@ -8,5 +8,6 @@ mod derivative;
 mod hostile;
 mod messages;
 mod precision;
+mod piecewise;
 mod props;
 mod table;

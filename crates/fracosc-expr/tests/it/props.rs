@@ -14,7 +14,7 @@ use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 use rug::Float;
 
-fn config(cases: u32) -> ProptestConfig {
+pub(crate) fn config(cases: u32) -> ProptestConfig {
     let extensive = std::env::var("FRACOSC_EXTENSIVE").as_deref() == Ok("1");
     ProptestConfig {
         cases: if extensive { cases * 100 } else { cases },
@@ -318,7 +318,7 @@ proptest! {
 // ---- derivatives -------------------------------------------------------------------------
 
 /// Smooth formulas in t on t ∈ [0.5, 2]: every function gets an argument inside its domain.
-fn smooth() -> impl Strategy<Value = String> {
+pub(crate) fn smooth() -> impl Strategy<Value = String> {
     let leaf = prop::sample::select(vec!["t", "t", "t", "0.7", "1.3", "pi", "e", "2.5e-1", "3"])
         .prop_map(String::from);
     leaf.prop_recursive(4, 30, 2, |s| {
@@ -428,6 +428,8 @@ fn token_soup() -> impl Strategy<Value = String> {
     let tokens = vec![
         "(", ")", "-", "+", "*", "/", "^", "t", "i", "2", "1e3", ".", "e", "pi", "sin", "exp",
         "ln", " ", "4i", "**", ",", "1e", "E", "0", "sqrt(", "abs(", "tan(", "9.5", "nan", "π",
+        "min(", "max(", "if(", "step(", "heaviside(", "<", "<=", ">", ">=", "==", "!=", "&&",
+        "||", "=", "!", "|",
     ];
     prop::collection::vec(prop::sample::select(tokens), 0..40).prop_map(|v| v.concat())
 }
@@ -460,6 +462,8 @@ proptest! {
                     if let Ok(d) = f.derivative() {
                         let _ = d.eval_f64(0.5);
                     }
+                    let _ = f.eval_mp_branches(&Float::with_val(64, 0.5), 64);
+                    let _ = f.breakpoints(0.0, 1.0);
                 }
                 Err(e) => {
                     let msg = e.to_string();
