@@ -207,9 +207,7 @@ fn is_affine(g: &Expr) -> bool {
                 Node::T => true,
                 Node::Neg(a) => affine[a],
                 Node::Add(a, b) | Node::Sub(a, b) => affine[a] && affine[b],
-                Node::Mul(a, b) => {
-                    (affine[a] && !g.varies[b]) || (!g.varies[a] && affine[b])
-                }
+                Node::Mul(a, b) => (affine[a] && !g.varies[b]) || (!g.varies[a] && affine[b]),
                 Node::Div(a, b) => affine[a] && !g.varies[b],
                 _ => false,
             }

@@ -641,7 +641,11 @@ impl Tracker {
 
     /// Error bound and taint of part `i` with value `y` (`inexact`: the operation rounded).
     fn step(&mut self, nodes: &[Node], v: &[Float], y: &Float, inexact: bool, i: usize, prec: u32) {
-        let r = if inexact { ulp(y, prec) } else { Float::new(EB) };
+        let r = if inexact {
+            ulp(y, prec)
+        } else {
+            Float::new(EB)
+        };
         let child_taint = |c: usize, tr: &Tracker| tr.tainted[c];
         let (e, taint) = match nodes[i] {
             Node::Lit { .. } | Node::Int(_) | Node::Pi | Node::E | Node::T | Node::I => (r, false),

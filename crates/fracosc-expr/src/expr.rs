@@ -337,8 +337,8 @@ impl Expr {
         let mut varies = Vec::with_capacity(out.len());
         let mut uses_i = false;
         for node in &out {
-            let v = matches!(node, Node::T)
-                || node.children().into_iter().flatten().any(|c| varies[c]);
+            let v =
+                matches!(node, Node::T) || node.children().into_iter().flatten().any(|c| varies[c]);
             uses_i |= matches!(node, Node::I);
             varies.push(v);
         }

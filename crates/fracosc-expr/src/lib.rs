@@ -7,20 +7,37 @@
 //! the constants `pi` and `e`; the variable `t` in formulas ([`Syntax::FORMULA`]); the
 //! imaginary unit `i` and imaginary literals `4i` in complex values ([`Syntax::COMPLEX`]);
 //! `+ - * / ^`, parentheses and the functions `exp ln log10 sqrt abs sin cos tan sinh cosh
-//! tanh` (argument in parentheses). Precedence, loosest first:
+//! tanh heaviside` (argument in parentheses; `step` is another name of `heaviside`), the
+//! two-argument `min(a, b)`, `max(a, b)` and the three-argument `if(c, a, b)`; the
+//! comparisons `< <= > >= == !=` (value 1 or 0) and `&&`, `||`. Precedence, loosest first:
 //!
 //! | operators | associativity |
 //! |---|---|
+//! | `\|\|` | left |
+//! | `&&` | left |
+//! | `< <= > >= == !=` | none (`1 < t < 2` is refused) |
 //! | `+ -` (binary) | left |
 //! | `* /` | left |
 //! | `-` `+` (unary) | — |
 //! | `^` | right; its exponent may carry a sign |
 //!
 //! as in mathematics, Python and Fortran: `-t^2 = -(t^2)`, `-2^2 = -4`, `2^-1 = 0.5`,
-//! `2^3^2 = 2^9`, `2+-t^2 = 2 - t^2`, `-sin(t)^2 = -(sin t)^2`, `2*-3 = -6`. Products are
+//! `2^3^2 = 2^9`, `2+-t^2 = 2 - t^2`, `-sin(t)^2 = -(sin t)^2`, `2*-3 = -6`,
+//! `t-1 < 2*t` compares `t-1` with `2*t`, and `8*(t<=1)` needs its parentheses. Products are
 //! written out: `2t` is refused with "missing `*` between `2` and `t`". A literal with an
 //! `i` suffix is one value (`(1+2i)^2`); right after `/` it is refused as ambiguous
 //! (`pi/4i`): write `pi/4*i` for `(π/4) i` or `pi/(4i)`.
+//!
+//! # Piecewise formulas
+//! `heaviside(x)` is 1 for `x ≥ 0` (1 at `x = 0`) and 0 for `x < 0`; `if(c, a, b)` is `a`
+//! where `c ≠ 0` and `b` where `c = 0`; `&&` and `||` read a non-zero operand as true. Both
+//! branches of an `if` are evaluated (a NaN in the branch not taken is harmless; a NaN
+//! condition is not). In f64 comparisons use the rounded values. In arbitrary precision a
+//! decision is exact when its operands are exact and is otherwise made from a bound on
+//! their rounding errors; one too close to call is refused with
+//! [`Error::TooCloseToCall`] ([`Expr::eval_mp_branches`] reports it and the branches taken
+//! instead). The derivative is the derivative away from the switching points (no Dirac
+//! deltas); [`Expr::breakpoints`] lists the switching points on an interval.
 //!
 //! # Limits
 //! Checked before anything deep happens: at most [`MAX_LEN`] characters, nesting depth at most
@@ -44,6 +61,9 @@
 //! assert_eq!(f.eval(2.0)?, (-4f64).exp());
 //! let d = f.derivative()?;
 //! assert!((d.eval(1.0)? + 2.0 * (-1f64).exp()).abs() < 1e-16);
+//! let pulse = parse("8*(t<=1) + min(t, 2)", Syntax::FORMULA)?;
+//! assert_eq!((pulse.eval(1.0)?, pulse.eval(3.0)?), (9.0, 2.0));
+//! assert_eq!(pulse.breakpoints(0.0, 5.0)?, vec![1.0, 2.0]);
 //! # Ok::<(), fracosc_expr::Error>(())
 //! ```
 
@@ -57,9 +77,9 @@ mod limits;
 mod parse;
 
 pub use error::Error;
-pub use expr::{Expr, Func, Syntax};
 pub use eval::Branched;
 pub use expr::CmpOp;
+pub use expr::{Expr, Func, Syntax};
 pub use limits::{
     BREAKPOINT_GRID, Limits, MAX_BREAKPOINTS, MAX_DEPTH, MAX_DERIVATIVE_NODES, MAX_LEN,
     MAX_LITERAL_EXPONENT, MAX_MP_EXPONENT, MAX_NODES, MAX_PREC,

@@ -7,7 +7,7 @@ mod complex;
 mod derivative;
 mod hostile;
 mod messages;
-mod precision;
 mod piecewise;
+mod precision;
 mod props;
 mod table;

@@ -94,10 +94,22 @@ fn values_by_hand_in_f64_and_arbitrary_precision() {
 #[test]
 fn nan_is_not_hidden_by_a_branch_value() {
     // Both branches are evaluated; a NaN condition gives NaN, refused as not finite.
-    assert!(matches!(f("if(ln(t), 1, 2)").eval(-1.0), Err(Error::NotFinite { .. })));
-    assert!(matches!(f("min(ln(t), 1)").eval(-1.0), Err(Error::NotFinite { .. })));
-    assert!(matches!(f("ln(t) < 1").eval(-1.0), Err(Error::NotFinite { .. })));
-    assert!(matches!(f("step(ln(t))").eval(-1.0), Err(Error::NotFinite { .. })));
+    assert!(matches!(
+        f("if(ln(t), 1, 2)").eval(-1.0),
+        Err(Error::NotFinite { .. })
+    ));
+    assert!(matches!(
+        f("min(ln(t), 1)").eval(-1.0),
+        Err(Error::NotFinite { .. })
+    ));
+    assert!(matches!(
+        f("ln(t) < 1").eval(-1.0),
+        Err(Error::NotFinite { .. })
+    ));
+    assert!(matches!(
+        f("step(ln(t))").eval(-1.0),
+        Err(Error::NotFinite { .. })
+    ));
     // The branch not taken may be NaN: the value is the other branch.
     assert_eq!(f("if(t > 0, ln(t), 0)").eval(-1.0).expect("finite"), 0.0);
     let b = f("if(t > 0, ln(t), 0)").eval_mp(&mp(-1.0), MP_BITS);
@@ -115,7 +127,10 @@ fn complex_values_select_but_do_not_order() {
             "{src}"
         );
         assert!(
-            matches!(e.value_complex_mp(64), Err(Error::ComplexUnsupported { .. })),
+            matches!(
+                e.value_complex_mp(64),
+                Err(Error::ComplexUnsupported { .. })
+            ),
             "{src}"
         );
     }
@@ -125,7 +140,10 @@ fn complex_values_select_but_do_not_order() {
 fn misuse_is_refused_with_a_message() {
     let cases: &[(&str, &str)] = &[
         ("min(t)", "min takes 2 arguments, got 1 at position 1"),
-        ("2*max(t, 1, 2)", "max takes 2 arguments, got 3 at position 3"),
+        (
+            "2*max(t, 1, 2)",
+            "max takes 2 arguments, got 3 at position 3",
+        ),
         ("max()", "max takes 2 arguments, got 0 at position 1"),
         ("if(t < 1, 2)", "if takes 3 arguments, got 2 at position 1"),
         ("sin(t, 1)", "sin takes 1 argument, got 2 at position 1"),
@@ -210,7 +228,7 @@ fn limits_hold_for_the_new_forms() {
         Err(Error::TooDeep { .. })
     ));
     // t, 1, <, then + per term: 4 parts per term; 12 terms are 47 parts.
-    let many = vec!["(t<1)"; 12].join("+");
+    let many = ["(t<1)"; 12].join("+");
     let tight = Limits::at_most(1000, 50, 46);
     assert!(matches!(
         parse_with(&many, Syntax::FORMULA, &tight),
@@ -240,7 +258,11 @@ fn exact_operands_are_compared_exactly() {
     ] {
         for prec in [8, 53, 256, 4096] {
             let v = f(src).eval_mp(&Float::with_val(prec, t), prec);
-            assert_eq!(v.expect("decided exactly").to_f64(), want, "{src} at {prec}");
+            assert_eq!(
+                v.expect("decided exactly").to_f64(),
+                want,
+                "{src} at {prec}"
+            );
         }
     }
 }
@@ -273,9 +295,15 @@ fn too_close_to_call_is_refused_never_guessed() {
 fn a_branch_that_depends_on_the_precision_is_detected() {
     // t = 0.1 + 1e-30 given at 200 bits: at 64 bits t and 0.1 round to the same number and
     // the comparison is refused; at 128 bits and more it is decided, the same way each time.
-    let t = Float::with_val(200, Float::parse("0.1000000000000000000000000000001").expect("ok"));
+    let t = Float::with_val(
+        200,
+        Float::parse("0.1000000000000000000000000000001").expect("ok"),
+    );
     let e = f("if(t < 0.1, 1, 2)");
-    assert!(matches!(e.eval_mp(&t, 64), Err(Error::TooCloseToCall { .. })));
+    assert!(matches!(
+        e.eval_mp(&t, 64),
+        Err(Error::TooCloseToCall { .. })
+    ));
     let a = e.eval_mp_branches(&t, 128).expect("finite");
     let b = e.eval_mp_branches(&t, 256).expect("finite");
     assert!(!a.too_close && !b.too_close);
@@ -350,7 +378,9 @@ fn breakpoints_by_hand() {
     }
     // A kink of a non-affine argument (1 − |t − 2| is zero on a few floats near 1 and 3 in
     // f64): found within an ulp or two; the affine kink of abs exactly.
-    let r = f("max(0, 1 - abs(t - 2))").breakpoints(0.0, 5.0).expect("lists");
+    let r = f("max(0, 1 - abs(t - 2))")
+        .breakpoints(0.0, 5.0)
+        .expect("lists");
     assert_eq!(r.len(), 3, "{r:?}");
     for (x, w) in r.iter().zip([1.0, 2.0, 3.0]) {
         assert!((x - w).abs() <= 2.0 * EPS * w, "{x} against {w}");
@@ -387,12 +417,17 @@ fn breakpoints_refuse_bad_intervals_and_too_many_points() {
             .collect::<Vec<_>>()
             .join("+")
     };
-    let ok = f(&steps(MAX_BREAKPOINTS)).breakpoints(0.0, 2000.0).expect("at the cap");
+    let ok = f(&steps(MAX_BREAKPOINTS))
+        .breakpoints(0.0, 2000.0)
+        .expect("at the cap");
     assert_eq!(ok.len(), MAX_BREAKPOINTS);
     assert!(ok.iter().enumerate().all(|(k, &x)| x == (k + 1) as f64));
     assert!(matches!(
         f(&steps(MAX_BREAKPOINTS + 1)).breakpoints(0.0, 2000.0),
-        Err(Error::TooManyBreakpoints { max: MAX_BREAKPOINTS, .. })
+        Err(Error::TooManyBreakpoints {
+            max: MAX_BREAKPOINTS,
+            ..
+        })
     ));
     // A fast oscillation: more sign changes than the cap allows.
     assert!(matches!(
@@ -430,22 +465,18 @@ struct Piecewise {
 }
 
 fn piecewise() -> impl Strategy<Value = Piecewise> {
-    (
-        0..TEMPLATES.len(),
-        prop::collection::vec(smooth(), 4),
-    )
-        .prop_map(|(k, pieces)| {
-            let (tpl, pairs) = TEMPLATES[k];
-            let mut text = tpl.to_string();
-            for (name, p) in ["{a}", "{b}", "{c}", "{d}"].iter().zip(&pieces) {
-                text = text.replace(name, &format!("({p})"));
-            }
-            Piecewise {
-                text,
-                pieces,
-                pairs,
-            }
-        })
+    (0..TEMPLATES.len(), prop::collection::vec(smooth(), 4)).prop_map(|(k, pieces)| {
+        let (tpl, pairs) = TEMPLATES[k];
+        let mut text = tpl.to_string();
+        for (name, p) in ["{a}", "{b}", "{c}", "{d}"].iter().zip(&pieces) {
+            text = text.replace(name, &format!("({p})"));
+        }
+        Piecewise {
+            text,
+            pieces,
+            pairs,
+        }
+    })
 }
 
 fn mp_value(src: &str, t: f64, prec: u32) -> Float {
@@ -548,7 +579,7 @@ proptest! {
         form in 0usize..4,
     ) {
         // the root of p t + q (and of the second argument r t - q in the last two forms)
-        let root1 = Rational::from(-q.clone()) / &p;
+        let root1 = -q.clone() / &p;
         let (text, mut roots) = match form {
             0 => (format!("heaviside({pt}*t + {qt})"), vec![root1]),
             1 => (format!("({pt}*t + {qt} <= 0)*3"), vec![root1]),
