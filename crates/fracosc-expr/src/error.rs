@@ -109,7 +109,8 @@ pub enum Error {
     },
     /// A function name without `(...)`, as in `sin t`.
     #[error(
-        "function '{name}' at position {pos} needs its argument in parentheses, as in {name}(t)"
+        "function '{name}' at position {pos} needs its argument in parentheses, as in {}",
+        call_example(name)
     )]
     FunctionWithoutParens {
         /// the function
@@ -244,5 +245,14 @@ fn arguments(n: usize) -> String {
         "1 argument".to_string()
     } else {
         format!("{n} arguments")
+    }
+}
+
+/// How a call of `name` is written, for messages.
+fn call_example(name: &str) -> String {
+    match name {
+        "min" | "max" => format!("{name}(t, 1)"),
+        "if" => "if(t < 1, 2, 0)".to_string(),
+        _ => format!("{name}(t)"),
     }
 }

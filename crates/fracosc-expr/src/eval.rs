@@ -397,11 +397,16 @@ impl Expr {
         Ok(self.consts[self.root()])
     }
 
-    /// The value at `t` with every operation correctly rounded at `prec` bits.
+    /// The value at `t` with every operation correctly rounded at `prec` bits (`t` is taken
+    /// as exact). A comparison, `heaviside`, `if` condition, `&&`/`||` or sign is decided
+    /// exactly when its operands are exact and otherwise from a bound on their rounding
+    /// errors (see [`Expr::eval_mp_branches`]); `min` and `max` need no decision.
     ///
     /// # Errors
     /// [`Error::PrecisionOutOfRange`], [`Error::NotReal`], [`Error::NotFinite`] for a NaN or
-    /// infinite value, [`Error::MagnitudeOutOfRange`] when a part passes `2^±2^20`.
+    /// infinite value, [`Error::MagnitudeOutOfRange`] when a part passes `2^±2^20`,
+    /// [`Error::TooCloseToCall`] when a decision that reaches the value cannot be made at
+    /// this precision (never a guessed branch).
     ///
     /// # Examples
     /// ```

@@ -196,7 +196,11 @@ fn misuse_is_refused_with_a_message() {
         ),
         (
             "min t",
-            "function 'min' at position 1 needs its argument in parentheses, as in min(t)",
+            "function 'min' at position 1 needs its argument in parentheses, as in min(t, 1)",
+        ),
+        (
+            "2*if",
+            "function 'if' at position 3 needs its argument in parentheses, as in if(t < 1, 2, 0)",
         ),
     ];
     for &(src, want) in cases {
