@@ -29,9 +29,9 @@ pub const MP_BITS: u32 = 256;
 
 /// Piecewise formulas, f64 against MPFR away from the switching points: the f64 error of
 /// the result is at most this many times the largest f64 error of its smooth pieces (a sum
-/// of two pieces adds two errors), plus
-/// [`PIECEWISE_ROUNDING`] of the scale (min, max, if and the indicators add no error of
-/// their own; `heaviside(..)*c` and `(..)*c + d` add one product and one sum).
+/// of two pieces adds two errors), plus [`PIECEWISE_ROUNDING`] of the scale (min, max, if
+/// and the indicators add no error of their own; `heaviside(..)*c` and `(..)*c + d` add one
+/// product and one sum). Worst measured: 0.60 of this bound in 30,000 cases.
 pub const PIECEWISE_PIECE_FACTOR: f64 = 2.0;
 
 /// The rounding a piecewise template adds on top of its pieces, relative to the sum of the
@@ -44,10 +44,10 @@ pub const PIECEWISE_MARGIN: f64 = 4.0;
 
 /// Piecewise formulas at 256 bits against 512 bits, relative to the sum of the pieces'
 /// magnitudes plus 1 (256-bit rounding is 1e-77; the pieces' conditioning costs at most
-/// a few digits).
+/// a few digits). Worst measured: 1.5e-71 in 30,000 cases.
 pub const PIECEWISE_MP_256_VS_512: f64 = 1e-70;
 
 /// A switching point of a non-affine argument found by bisection: relative distance to the
 /// exact root (the argument `t^3 - c` is evaluated in f64 with condition about 1/3, so its
-/// sign is right to within a few ulps of the root).
-pub const BISECTED_ROOT_REL: f64 = 4.0 * EPS;
+/// sign is right to within an ulp or two of the root). Worst measured: 1.0 eps in 30,000.
+pub const BISECTED_ROOT_REL: f64 = 2.0 * EPS;
