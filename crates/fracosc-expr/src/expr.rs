@@ -148,8 +148,7 @@ impl Func {
 /// A comparison operator: `<`, `<=`, `>`, `>=`, `==`, `!=`; its value is 1 when it holds and
 /// 0 when it does not.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[non_exhaustive]
-pub enum CmpOp {
+pub(crate) enum CmpOp {
     /// `a < b`
     Lt,
     /// `a <= b`
@@ -166,12 +165,7 @@ pub enum CmpOp {
 
 impl CmpOp {
     /// The operator as written.
-    ///
-    /// # Examples
-    /// ```
-    /// assert_eq!(fracosc_expr::CmpOp::Le.symbol(), "<=");
-    /// ```
-    pub fn symbol(self) -> &'static str {
+    pub(crate) fn symbol(self) -> &'static str {
         match self {
             CmpOp::Lt => "<",
             CmpOp::Le => "<=",

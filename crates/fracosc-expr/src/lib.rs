@@ -78,7 +78,6 @@ mod parse;
 
 pub use error::Error;
 pub use eval::Branched;
-pub use expr::CmpOp;
 pub use expr::{Expr, Func, Syntax};
 pub use limits::{
     BREAKPOINT_GRID, Limits, MAX_BREAKPOINTS, MAX_DEPTH, MAX_DERIVATIVE_NODES, MAX_LEN,
