@@ -5,10 +5,11 @@
 //!
 //! An argument affine in `t` (built from `t` and constants with `+ - *`, `/` by a constant,
 //! unary minus) has its one root computed at [`AFFINE_BITS`] bits from the formula's text and
-//! rounded to the nearest f64. Any other argument is sampled in f64 on [`BREAKPOINT_GRID`]
+//! rounded to the nearest f64. Any other argument is sampled in f64 on 2 × [`BREAKPOINT_GRID`]
 //! equal cells of `[t0, t1]`; each change of sign between neighbouring samples is bisected
 //! in f64 down to two adjacent floats, and the one where the argument is nearer zero is
-//! listed.
+//! listed; a second grid of [`CHECK_GRID`] cells must see as many sign changes, or the
+//! interval is refused as unresolved.
 
 use crate::error::Error;
 use crate::expr::{Expr, Func, Node};
@@ -18,6 +19,10 @@ use std::cmp::Ordering;
 
 /// Working precision of the root of an affine switching argument.
 const AFFINE_BITS: u32 = 256;
+
+/// Cells of the grid that checks the sign-change counts of the root grid (a prime near
+/// 1.22 × [`BREAKPOINT_GRID`]).
+const CHECK_GRID: usize = 5_003;
 
 /// Most bisection steps (halving an f64 interval reaches adjacent floats in at most about
 /// 2100 steps, from the largest float across zero to the smallest subnormal).
@@ -47,17 +52,20 @@ impl Expr {
     ///
     /// Accuracy: a switching argument affine in `t` (`t - 1`, `1 - t`, `2*t - pi`,
     /// `min(t, 2)`) gives the f64 nearest to its exact root (computed at 256 bits from the
-    /// decimal text). Any other argument (`sin(t) - 0.5`, `t^2 - 2`) is sampled on
-    /// [`BREAKPOINT_GRID`] equal cells of `[t0, t1]` and each change of sign between two
-    /// neighbouring samples is bisected in f64 to two adjacent floats; so a root is found when
-    /// it is the only root of that argument in its cell (two roots in one cell cancel and are
-    /// not seen; a double root, where the sign does not change, is not a switching point);
-    /// samples where the argument is NaN are skipped. Only the parts listed above switch:
+    /// decimal text). Any other argument (`sin(t) - 0.5`, `t^2 - 2`) is sampled in f64 on
+    /// 2 × [`BREAKPOINT_GRID`] equal cells of `[t0, t1]` and each change of sign between two
+    /// neighbouring samples is bisected in f64 to two adjacent floats. A second grid of 5003
+    /// cells (a prime) must see as many sign changes of each argument; when it does not, the
+    /// roots are closer together (or oscillate faster) than the grids resolve and the request
+    /// is refused ([`Error::UnresolvedBreakpoints`]: split the interval). This check is a
+    /// guard, not a proof: two roots of one argument within one cell of both grids cancel and
+    /// are not seen; a double root, where the sign does not change, is not a switching
+    /// point; samples where the argument is NaN are skipped. Only the parts listed above switch:
     /// the singular points of `sqrt`, `ln`, `tan`, `1/u` are not listed.
     ///
     /// # Errors
     /// [`Error::BadInterval`] unless `t0 ≤ t1`, both finite; [`Error::NotReal`] for a
-    /// complex expression; [`Error::TooManyBreakpoints`] beyond [`MAX_BREAKPOINTS`] distinct
+    /// complex expression; [`Error::UnresolvedBreakpoints`] as above; [`Error::TooManyBreakpoints`] beyond [`MAX_BREAKPOINTS`] distinct
     /// points (or beyond 4 × [`MAX_BREAKPOINTS`] roots of all arguments counted separately).
     ///
     /// # Examples
@@ -107,39 +115,22 @@ impl Expr {
                 None => sampled.push((q, g)),
             }
         }
-        if !sampled.is_empty() {
-            let n = BREAKPOINT_GRID;
-            let at = |k: usize| {
-                if k == n {
-                    t1
-                } else {
-                    t0 + (t1 - t0) * (k as f64 / n as f64)
-                }
-            };
-            // One evaluation of every part per grid point serves every argument.
-            let mut prev: Vec<Option<(f64, Ordering)>> = vec![None; sampled.len()];
-            let points = if t0 == t1 { 0 } else { n };
-            for k in 0..=points {
-                let t = at(k);
-                let v = self.parts_f64(t);
-                for (j, (q, g)) in sampled.iter().enumerate() {
-                    let x = match q.b {
-                        Some(b) => v[q.a] - v[b],
-                        None => v[q.a],
-                    };
-                    let Some(s) = x.partial_cmp(&0.0) else {
-                        continue;
-                    };
-                    if let Some((tp, sp)) = prev[j]
-                        && sp != s
-                    {
-                        roots.push(bisect(g, tp, sp, t));
-                        if roots.len() > 4 * MAX_BREAKPOINTS {
-                            return Err(too_many());
-                        }
-                    }
-                    prev[j] = Some((t, s));
-                }
+        if !sampled.is_empty() && t0 < t1 {
+            // The roots come from a grid of 2 × BREAKPOINT_GRID cells; a second grid of
+            // CHECK_GRID cells (a prime, so that no aliased oscillation looks the same on
+            // both) must count as many sign changes of each argument, or the grids do not
+            // resolve it.
+            let fine = self.sample(&sampled, t0, t1, 2 * BREAKPOINT_GRID, Some(&mut roots))?;
+            let check = self.sample(&sampled, t0, t1, CHECK_GRID, None)?;
+            if fine != check {
+                return Err(Error::UnresolvedBreakpoints {
+                    cells: BREAKPOINT_GRID,
+                    t0,
+                    t1,
+                });
+            }
+            if roots.len() > 4 * MAX_BREAKPOINTS {
+                return Err(too_many());
             }
         }
         roots.sort_by(f64::total_cmp);
@@ -148,6 +139,65 @@ impl Expr {
             return Err(too_many());
         }
         Ok(roots)
+    }
+
+    /// Samples each quantity on `n` equal cells of `[t0, t1]`, counting its changes between
+    /// non-zero signs; with `roots`, bisects each change of sign between neighbouring
+    /// samples and appends the root.
+    fn sample(
+        &self,
+        sampled: &[(Quantity, Expr)],
+        t0: f64,
+        t1: f64,
+        n: usize,
+        mut roots: Option<&mut Vec<f64>>,
+    ) -> Result<Vec<usize>, Error> {
+        let at = |k: usize| {
+            if k == n {
+                t1
+            } else {
+                t0 + (t1 - t0) * (k as f64 / n as f64)
+            }
+        };
+        let m = sampled.len();
+        let mut prev: Vec<Option<(f64, Ordering)>> = vec![None; m];
+        let mut last: Vec<Option<Ordering>> = vec![None; m];
+        let mut changes = vec![0usize; m];
+        for k in 0..=n {
+            let t = at(k);
+            // One evaluation of every part per grid point serves every argument.
+            let v = self.parts_f64(t);
+            for (j, (q, g)) in sampled.iter().enumerate() {
+                let x = match q.b {
+                    Some(b) => v[q.a] - v[b],
+                    None => v[q.a],
+                };
+                let Some(s) = x.partial_cmp(&0.0) else {
+                    continue;
+                };
+                if s != Ordering::Equal {
+                    if last[j].is_some_and(|p| p != s) {
+                        changes[j] += 1;
+                    }
+                    last[j] = Some(s);
+                }
+                if let Some(out) = roots.as_deref_mut()
+                    && let Some((tp, sp)) = prev[j]
+                    && sp != s
+                {
+                    out.push(bisect(g, tp, sp, t));
+                    if out.len() > 4 * MAX_BREAKPOINTS {
+                        return Err(Error::TooManyBreakpoints {
+                            max: MAX_BREAKPOINTS,
+                            t0,
+                            t1,
+                        });
+                    }
+                }
+                prev[j] = Some((t, s));
+            }
+        }
+        Ok(changes)
     }
 
     /// Every switching quantity that depends on `t`, each once.

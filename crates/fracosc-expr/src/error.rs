@@ -227,6 +227,19 @@ pub enum Error {
         /// the end of the interval
         t1: f64,
     },
+    /// [`crate::Expr::breakpoints`] sampled an argument whose roots are closer together than
+    /// its grids resolve (two grids count different sign changes).
+    #[error(
+        "the switching points on [{t0}, {t1}] are closer together than a grid of 2 x {cells} cells resolves; split the interval"
+    )]
+    UnresolvedBreakpoints {
+        /// [`crate::BREAKPOINT_GRID`]
+        cells: usize,
+        /// the start of the interval
+        t0: f64,
+        /// the end of the interval
+        t1: f64,
+    },
     /// A working precision outside the supported range.
     #[error("precision {prec} bits is not allowed: it must lie in {min}..={max}")]
     PrecisionOutOfRange {

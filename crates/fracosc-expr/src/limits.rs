@@ -86,8 +86,9 @@ impl Limits {
 /// [`crate::Error::TooManyBreakpoints`].
 pub const MAX_BREAKPOINTS: usize = 1_000;
 
-/// Number of equal cells of the grid on which [`crate::Expr::breakpoints`] looks for sign
-/// changes of a switching argument that is not affine in `t`. Two roots of one argument in
-/// the same cell cancel and are not seen; a root of odd multiplicity alone in its cell is
-/// always found.
+/// [`crate::Expr::breakpoints`] samples a switching argument that is not affine in `t` on
+/// twice this many equal cells, and checks the number of sign changes on a second grid of
+/// 5003 cells (when the two disagree the interval is refused as unresolved). Two roots of
+/// one argument in the same cell of both grids cancel and are not seen; a root of odd
+/// multiplicity alone in its cell is always found.
 pub const BREAKPOINT_GRID: usize = 4_096;

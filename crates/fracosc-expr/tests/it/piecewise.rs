@@ -10,7 +10,8 @@ use crate::allowance::{
 };
 use crate::props::{config, smooth};
 use fracosc_expr::{
-    Error, Limits, MAX_BREAKPOINTS, MAX_DEPTH, Syntax, complex, number, parse, parse_with,
+    BREAKPOINT_GRID, Error, Limits, MAX_BREAKPOINTS, MAX_DEPTH, Syntax, complex, number, parse,
+    parse_with,
 };
 use proptest::prelude::*;
 use rug::{Float, Rational};
@@ -438,6 +439,30 @@ fn breakpoints_refuse_bad_intervals_and_too_many_points() {
         f("step(sin(300*t))").breakpoints(0.0, 100.0),
         Err(Error::TooManyBreakpoints { .. })
     ));
+    // Faster than the grid resolves (31,831 roots): refused, never a short list.
+    assert!(matches!(
+        f("step(sin(1000*t))").breakpoints(0.0, 100.0),
+        Err(Error::UnresolvedBreakpoints { .. } | Error::TooManyBreakpoints { .. })
+    ));
+    // Two roots 1e-3 apart on [0, 10] (cells of 10/8192 and 10/5003) around t = 5, a point
+    // of the root grid (where the argument is negative) and the midpoint of a cell of the
+    // check grid: one grid sees two sign changes, the other none.
+    let c = 10.0 * 2501.5 / 5003.0;
+    let close = f(&format!("heaviside((t - {c:e})^2 - 2.5e-7)"));
+    assert!(matches!(
+        close.breakpoints(0.0, 10.0),
+        Err(Error::UnresolvedBreakpoints {
+            cells: BREAKPOINT_GRID,
+            ..
+        })
+    ));
+    // Split, the interval resolves them.
+    let r = close.breakpoints(4.99, 5.01).expect("resolved");
+    assert_eq!(r.len(), 2, "{r:?}");
+    assert!(
+        (r[0] - (c - 5e-4)).abs() < 1e-12 && (r[1] - (c + 5e-4)).abs() < 1e-12,
+        "{r:?}"
+    );
     // Complex expressions have no breakpoints in t.
     let z = parse("min(1, 2) + i", Syntax::COMPLEX).expect("parses");
     assert!(matches!(z.breakpoints(0.0, 1.0), Err(Error::NotReal)));
