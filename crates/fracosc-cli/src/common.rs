@@ -69,6 +69,16 @@ impl Num {
     pub fn mp(&self, prec: u32) -> CliResult<Float> {
         num_mp(self.flag, &self.src, prec)
     }
+
+    /// The value as the facade's exact input for `digits` digits: its f64 value and its
+    /// value as written at the flags' working precision (at least 17 digits' worth, for the
+    /// arbitrary-precision answers that stand in for f64 ones).
+    pub fn real(&self, digits: u32) -> CliResult<fracosc::digits::Real> {
+        Ok(fracosc::digits::Real::new(
+            self.f,
+            self.mp(flag_precision(digits.max(17)))?,
+        ))
+    }
 }
 
 /// The oscillator `m y'' + c D^α y + k y`.
@@ -140,9 +150,10 @@ impl OscArgs {
     }
 }
 
-/// Time points: an explicit list or an equally spaced range.
+/// Time points: an explicit list, an equally spaced range or a file.
 #[derive(Debug, Clone, Args)]
-#[group(required = true, multiple = false)]
+#[group(skip)]
+#[command(group(clap::ArgGroup::new("times").required(true).multiple(false).args(["t", "t_range", "t_file"])))]
 pub struct TimeArgs {
     /// Explicit time points T1,T2,... (t ≥ 0).
     #[arg(long = "t", value_name = "T1,T2,...", allow_hyphen_values = true)]
@@ -150,6 +161,22 @@ pub struct TimeArgs {
     /// N ≥ 2 equally spaced points from T0 to T1 inclusive, written T0:T1:N.
     #[arg(long = "t-range", value_name = "T0:T1:N", allow_hyphen_values = true)]
     pub t_range: Option<String>,
+    /// Time points from a file (`-`: standard input), one per line (blank lines and `#`
+    /// comments skipped), or the CSV column named by `--column`.
+    #[arg(long = "t-file", value_name = "FILE")]
+    pub t_file: Option<std::path::PathBuf>,
+    /// The CSV column (by its header name) that `--t-file` reads.
+    #[command(flatten)]
+    pub column: ColumnArg,
+}
+
+/// `--column NAME`: which column of a CSV point file to read.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ColumnArg {
+    /// Read the CSV column with this header name from the point file (without it: one value
+    /// per line).
+    #[arg(long = "column", value_name = "NAME")]
+    pub column: Option<String>,
 }
 
 /// Largest number of time points accepted.
@@ -166,13 +193,56 @@ pub struct Times {
 
 #[derive(Debug, Clone)]
 enum TimesExact {
-    List(Vec<String>),
+    /// The points as written (flag or file).
+    List(&'static str, Vec<String>),
+    /// An equally spaced range.
     Range { t0: String, t1: String, n: usize },
+    /// Read in f64 only (at most 15 digits asked for): the f64 values are exact.
+    Binary,
+}
+
+/// One time value for `flag`: finite and ≥ 0.
+fn time_f64(src: &str) -> Result<f64, String> {
+    let v = fracosc_expr::number(src).map_err(|e| e.to_string())?;
+    if v < 0.0 {
+        return Err("times must be >= 0".into());
+    }
+    Ok(v)
 }
 
 impl TimeArgs {
-    /// Parses `--t` or `--t-range`; every point must be finite and ≥ 0.
+    /// Parses `--t`, `--t-range` or `--t-file`; every point must be finite and ≥ 0. The
+    /// points as written are kept for [`Times::mp`].
     pub fn read(&self) -> CliResult<Times> {
+        self.read_for(u32::MAX)
+    }
+
+    /// [`TimeArgs::read`] for `digits` digits: with at most 15, file points are kept in f64
+    /// only (no text per point), and [`Times::mp`] gives them exactly as those f64.
+    pub fn read_for(&self, digits: u32) -> CliResult<Times> {
+        if self.column.column.is_some() && self.t_file.is_none() {
+            return Err(CliError::BadInput(
+                "--column needs a point file (--t-file FILE)".into(),
+            ));
+        }
+        if let Some(path) = &self.t_file {
+            let keep = digits > 15;
+            let mut f = Vec::new();
+            let mut srcs = Vec::new();
+            crate::input::read_values("--t-file", path, self.column.column.as_deref(), |_, v| {
+                f.push(time_f64(v)?);
+                if keep {
+                    srcs.push(v.to_string());
+                }
+                Ok(())
+            })?;
+            let exact = if keep {
+                TimesExact::List("--t-file", srcs)
+            } else {
+                TimesExact::Binary
+            };
+            return Ok(Times { f, exact });
+        }
         if let Some(list) = &self.t {
             let mut f = Vec::new();
             let mut srcs = Vec::new();
@@ -186,7 +256,7 @@ impl TimeArgs {
             }
             return Ok(Times {
                 f,
-                exact: TimesExact::List(srcs),
+                exact: TimesExact::List("--t", srcs),
             });
         }
         let src = self.t_range.as_deref().unwrap_or_default();
@@ -196,10 +266,13 @@ impl TimeArgs {
         }
         let t0 = num_f64("--t-range", parts[0].trim())?;
         let t1 = num_f64("--t-range", parts[1].trim())?;
-        let n: usize = parts[2]
-            .trim()
-            .parse()
-            .map_err(|_| CliError::flag("--t-range", src, "N must be an integer >= 2"))?;
+        let n: usize = parts[2].trim().parse().map_err(|_| {
+            CliError::flag(
+                "--t-range",
+                src,
+                "N (the number of points, the last part of T0:T1:N) must be an integer >= 2",
+            )
+        })?;
         if n < 2 {
             return Err(CliError::flag(
                 "--t-range",
@@ -220,6 +293,7 @@ impl TimeArgs {
         if t1 < t0 {
             return Err(CliError::flag("--t-range", src, "T1 must not be below T0"));
         }
+        warn_step_habit(src, t0, t1, n);
         let f = (0..n)
             .map(|i| {
                 if i + 1 == n {
@@ -240,16 +314,64 @@ impl TimeArgs {
     }
 }
 
+/// `--t-range 0:0.1:100` is read as 100 points on [0, 0.1]; written in the start:step:stop
+/// habit it meant steps of 0.1 up to 100. Says so on stderr (the output is unchanged) when
+/// T0 < T1 < N and (N − T0)/T1 is a whole number of steps.
+fn warn_step_habit(src: &str, t0: f64, t1: f64, n: usize) {
+    let stop = n as f64;
+    if !(t1 > t0 && t1 < stop && t0 < stop) {
+        return;
+    }
+    let steps = (stop - t0) / t1;
+    if steps >= 1.0 && (steps - steps.round()).abs() <= 1e-9 * steps {
+        let points = steps.round() + 1.0;
+        eprintln!(
+            "fracosc: note: --t-range {src} is T0:T1:N = {n} points from {} to {}; for steps of \
+             {} up to {n} (start:step:stop) write --t-range {}:{n}:{points}",
+            fmt_short(t0),
+            fmt_short(t1),
+            fmt_short(t1),
+            fmt_short(t0),
+        );
+    }
+}
+
+/// A number for messages: the shortest decimal that reads back the same.
+fn fmt_short(x: f64) -> String {
+    format!("{x}")
+}
+
 impl Times {
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.f.len()
+    }
+
+    /// Whether there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.f.is_empty()
+    }
+
     /// The points at `prec` bits, read exactly from the flag.
     pub fn mp(&self, prec: u32) -> CliResult<Vec<Float>> {
+        self.mp_range(0..self.f.len(), prec)
+    }
+
+    /// The points of `range` at `prec` bits, read exactly from the flag.
+    pub fn mp_range(&self, range: std::ops::Range<usize>, prec: u32) -> CliResult<Vec<Float>> {
         match &self.exact {
-            TimesExact::List(srcs) => srcs.iter().map(|s| num_mp("--t", s, prec)).collect(),
+            TimesExact::List(flag, srcs) => {
+                srcs[range].iter().map(|s| num_mp(flag, s, prec)).collect()
+            }
+            TimesExact::Binary => Ok(self.f[range]
+                .iter()
+                .map(|&x| Float::with_val(prec.max(53), x))
+                .collect()),
             TimesExact::Range { t0, t1, n } => {
                 let a = num_mp("--t-range", t0, prec)?;
                 let b = num_mp("--t-range", t1, prec)?;
                 let step = Float::with_val(prec, &b - &a) / ((*n - 1) as u32);
-                Ok((0..*n)
+                Ok(range
                     .map(|i| {
                         if i + 1 == *n {
                             b.clone()
@@ -260,6 +382,25 @@ impl Times {
                     .collect())
             }
         }
+    }
+
+    /// The points of `range` as the facade's exact inputs: f64 only for at most 15 digits,
+    /// with their exact values at the flags' working precision above.
+    pub fn reals(
+        &self,
+        range: std::ops::Range<usize>,
+        digits: u32,
+    ) -> CliResult<Vec<fracosc::digits::Real>> {
+        use fracosc::digits::Real;
+        if digits <= 15 {
+            return Ok(self.f[range].iter().map(|&x| Real::from_f64(x)).collect());
+        }
+        let mp = self.mp_range(range.clone(), flag_precision(digits))?;
+        Ok(self.f[range]
+            .iter()
+            .zip(mp)
+            .map(|(&f, x)| Real::new(f, x))
+            .collect())
     }
 }
 

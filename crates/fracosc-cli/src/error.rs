@@ -9,6 +9,10 @@ pub enum CliError {
     /// A computation that could not meet its target (exit code 1).
     #[error("{0}")]
     Compute(String),
+    /// Standard output was closed by its reader (`| head`): the command ends quietly with
+    /// exit code 0.
+    #[error("standard output closed")]
+    Closed,
 }
 
 impl CliError {
@@ -17,6 +21,7 @@ impl CliError {
         match self {
             CliError::BadInput(_) => 2,
             CliError::Compute(_) => 1,
+            CliError::Closed => 0,
         }
     }
 

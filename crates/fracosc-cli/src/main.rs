@@ -8,7 +8,9 @@
 mod cmd;
 mod common;
 mod error;
+mod input;
 mod plot;
+mod stream;
 
 use clap::{Parser, Subcommand};
 use common::Format;
@@ -23,6 +25,10 @@ struct Cli {
     /// Output format.
     #[arg(long, global = true, value_enum, default_value = "csv")]
     format: Format,
+    /// Worker threads for the computation (default: all cores); the output is the same for
+    /// every N.
+    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=1024))]
+    threads: Option<u16>,
     #[command(subcommand)]
     command: Command,
 }
@@ -109,12 +115,25 @@ fn main() -> ExitCode {
             };
         }
     };
-    let out = std::panic::catch_unwind(|| run(cli));
+    let threads = match cli.threads {
+        Some(n) => usize::from(n),
+        None => std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
+    };
+    let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(p) => p,
+        Err(e) => {
+            print_err(&format!("cannot start {threads} threads (--threads): {e}"));
+            return ExitCode::from(1);
+        }
+    };
+    // A command that streams its output writes it itself and returns an empty text.
+    let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| pool.install(|| run(cli))));
     match out {
         Ok(Ok(text)) => {
             print_out(&text);
             ExitCode::SUCCESS
         }
+        Ok(Err(CliError::Closed)) => ExitCode::SUCCESS,
         Ok(Err(e)) => {
             print_err(&e.to_string());
             ExitCode::from(e.exit_code())

@@ -40,6 +40,7 @@
 //! D.-P. Hong, Y.-M. Kim, J.-Z. Wang, "A New Approach for the Analysis Solution of Dynamic
 //! Systems Containing Fractional Derivative", KSME Int. J. 20 (2006).
 
+pub mod digits;
 pub mod errata;
 mod error;
 pub mod paper;
@@ -267,7 +268,7 @@ pub fn solve_to(
 }
 
 /// What `solve_to` computes beyond 15 digits.
-const DIGITS_SUPPORTED: &str = "more than 15 digits are computed for the closed-form forces (none, exponential h^(v t + theta), harmonic A sin/cos(omega t)) with method auto or closed-form";
+pub(crate) const DIGITS_SUPPORTED: &str = "more than 15 digits are computed for the closed-form forces (none, exponential h^(v t + theta), harmonic A sin/cos(omega t)) with method auto or closed-form";
 
 /// The error bound of the f64 value `v` of the verified `x` (error bound `e`): `e` plus the
 /// rounding `|x − v|`, rounded up to an f64.

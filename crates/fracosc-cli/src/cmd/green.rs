@@ -1,11 +1,13 @@
 //! `fracosc green`: G(t), G'(t) or G''(t) of `1/(m s² + c s^α + k)`, in f64 (digits ≤ 15) or
 //! to D digits in arbitrary precision.
 
-use crate::common::{self, Format, OscArgs, Table, TimeArgs, check_digits, fmt_f64};
+use crate::common::{Format, OVERFLOW_HINT, OscArgs, TimeArgs, check_digits, fmt_f64, fmt_mp};
 use crate::error::{CliError, CliResult};
+use crate::stream::{Json, Out, Progress, check_rows, chunks, csv_row, expect_slow};
 use clap::Args;
-use fracosc::green::{self, Green, Kernel, Parallelism, Params, mp};
-use serde_json::json;
+use fracosc::Parallelism;
+use fracosc::digits::{GreenTo, Number};
+use fracosc::green::{self, Kernel};
 
 /// Flags of `fracosc green`.
 #[derive(Debug, Clone, Args)]
@@ -31,7 +33,16 @@ pub fn map_err(e: green::Error) -> CliError {
     }
 }
 
-/// Runs the command and returns its output.
+/// Maps a facade error to the CLI's exit-code classes.
+fn map_facade(e: fracosc::Error) -> CliError {
+    match e {
+        fracosc::Error::Green(g) => map_err(g),
+        fracosc::Error::Accuracy(m) => CliError::Compute(format!("{m} (--digits 16 or more)")),
+        other => CliError::Compute(other.to_string()),
+    }
+}
+
+/// Runs the command, streaming its output (returns an empty text).
 pub fn run(a: &GreenArgs, format: Format) -> CliResult<String> {
     let digits = check_digits(a.digits)?;
     let osc = a.osc.read()?;
@@ -42,64 +53,77 @@ pub fn run(a: &GreenArgs, format: Format) -> CliResult<String> {
             "allowed values are 0, 1, 2",
         )
     })?;
-    let times = a.times.read()?;
-    let values: Vec<String> = if digits <= 15 {
-        let p = Params::new(osc.m.f, osc.c.f, osc.k.f, osc.alpha.f).map_err(map_err)?;
-        let g = Green::new(p).map_err(map_err)?;
-        let t_max = g.t_max();
-        if times.f.iter().all(|&t| t <= t_max) {
-            g.eval_batch(&times.f, kernel, Parallelism::Rayon)
-                .map_err(map_err)?
-                .into_iter()
-                .map(fmt_f64)
-                .collect()
-        } else {
-            // Beyond the f64 evaluator's range: the arbitrary-precision path at 16 digits.
-            eval_mp(&osc, &times, kernel, 16, 15)?
-        }
-    } else {
-        eval_mp(&osc, &times, kernel, digits, digits)?
-    };
-    let table = Table {
-        header: vec!["t".into(), "value".into()],
-        rows: times
-            .f
-            .iter()
-            .zip(&values)
-            .map(|(t, v)| vec![fmt_f64(*t), v.clone()])
-            .collect(),
-    };
-    let js = json!({
-        "m": osc.m.f, "c": osc.c.f, "k": osc.k.f, "alpha": osc.alpha.f,
-        "deriv": a.deriv, "digits": digits, "t": times.f, "values": values,
-    });
-    common::render(format, &table, &js)
-}
-
-fn eval_mp(
-    osc: &common::Osc,
-    times: &common::Times,
-    kernel: Kernel,
-    digits: u32,
-    shown: u32,
-) -> CliResult<Vec<String>> {
-    let prec = common::flag_precision(digits);
-    let p = mp::ParamsMp::new(
-        osc.m.mp(prec)?,
-        osc.c.mp(prec)?,
-        osc.k.mp(prec)?,
-        osc.alpha.mp(prec)?,
-    )
-    .map_err(map_err)?;
-    let ts = times.mp(prec)?;
-    let vals = mp::eval_batch(
-        &p,
-        &ts,
+    let times = a.times.read_for(digits)?;
+    let g = GreenTo::new(
+        &osc.m.real(digits)?,
+        &osc.c.real(digits)?,
+        &osc.k.real(digits)?,
+        &osc.alpha.real(digits)?,
         kernel,
         digits,
-        mp::Method::Auto,
-        Parallelism::Rayon,
     )
-    .map_err(map_err)?;
-    Ok(vals.iter().map(|v| v.to_decimal(shown)).collect())
+    .map_err(map_facade)?;
+    let progress = Progress::new(times.len(), expect_slow(times.len(), digits));
+    let mut out = Out::new();
+    let header = ["t", "value"];
+    // one chunk: values, formatted and checked before anything of the chunk is written
+    let values = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
+        let ts = times.reals(range.clone(), digits)?;
+        let vs = g.eval(&ts, Parallelism::Rayon).map_err(map_facade)?;
+        let rows = times.f[range]
+            .iter()
+            .zip(&vs)
+            .map(|(t, v)| vec![fmt_f64(*t), number(v, digits)])
+            .collect();
+        check_rows(&header, rows, OVERFLOW_HINT)
+    };
+    let r = match format {
+        Format::Csv => (|| {
+            csv_row(&mut out, &header)?;
+            chunks(times.len(), &progress, |range| {
+                for row in values(range)? {
+                    csv_row(&mut out, &[&row[0], &row[1]])?;
+                    out.row_done();
+                }
+                Ok(())
+            })
+        })(),
+        Format::Json => (|| {
+            let mut js = Json::begin(&mut out)?;
+            js.field("m", &osc.m.f)?;
+            js.field("c", &osc.c.f)?;
+            js.field("k", &osc.k.f)?;
+            js.field("alpha", &osc.alpha.f)?;
+            js.field("deriv", &a.deriv)?;
+            js.field("digits", &digits)?;
+            js.open("t")?;
+            for t in &times.f {
+                js.item(t)?;
+            }
+            js.close()?;
+            js.open("values")?;
+            chunks(times.len(), &progress, |range| {
+                for row in values(range)? {
+                    js.item(&row[1])?;
+                    js.out().row_done();
+                }
+                Ok(())
+            })?;
+            js.close()?;
+            js.end()
+        })(),
+    };
+    drop(progress);
+    match r {
+        Ok(()) => out.finish().map(|()| String::new()),
+        Err(e) => Err(out.fail(e)),
+    }
+}
+
+/// A value as printed: shortest round trip in f64, `digits` significant digits otherwise.
+pub fn number(v: &Number, digits: u32) -> String {
+    match v {
+        Number::F64(x) => fmt_f64(*x),
+        Number::Mp(x) => fmt_mp(x, digits),
+    }
 }
