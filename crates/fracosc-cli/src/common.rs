@@ -213,6 +213,7 @@ fn time_f64(src: &str) -> Result<f64, String> {
 impl TimeArgs {
     /// Parses `--t`, `--t-range` or `--t-file`; every point must be finite and ≥ 0. The
     /// points as written are kept for [`Times::mp`].
+    #[allow(dead_code)] // the whole-grid reader for commands without a digits choice
     pub fn read(&self) -> CliResult<Times> {
         self.read_for(u32::MAX)
     }
@@ -316,10 +317,11 @@ impl TimeArgs {
 
 /// `--t-range 0:0.1:100` is read as 100 points on [0, 0.1]; written in the start:step:stop
 /// habit it meant steps of 0.1 up to 100. Says so on stderr (the output is unchanged) when
-/// T0 < T1 < N and (N − T0)/T1 is a whole number of steps.
+/// T1 looks like a step: T0 < T1 < 1 < N and (N − T0)/T1 is a whole number of at least 10
+/// steps.
 fn warn_step_habit(src: &str, t0: f64, t1: f64, n: usize) {
     let stop = n as f64;
-    if !(t1 > t0 && t1 < stop && t0 < stop) {
+    if !(t1 > t0 && t1 < 1.0 && t0 < stop && (stop - t0) >= 10.0 * t1) {
         return;
     }
     let steps = (stop - t0) / t1;
@@ -348,11 +350,13 @@ impl Times {
     }
 
     /// Whether there are no points.
+    #[allow(dead_code)] // for commands that take an optional grid
     pub fn is_empty(&self) -> bool {
         self.f.is_empty()
     }
 
     /// The points at `prec` bits, read exactly from the flag.
+    #[allow(dead_code)] // the whole-grid form of `mp_range`, for commands that need it
     pub fn mp(&self, prec: u32) -> CliResult<Vec<Float>> {
         self.mp_range(0..self.f.len(), prec)
     }

@@ -218,7 +218,9 @@ mod tests {
             v.parse::<f64>().map(|_| ()).map_err(|e| e.to_string())
         })
         .expect_err("banana");
-        assert!(matches!(e, CliError::BadInput(ref m) if m.contains("--t-file") && m.contains("line 3")));
+        assert!(
+            matches!(e, CliError::BadInput(ref m) if m.contains("--t-file") && m.contains("line 3"))
+        );
     }
 
     #[test]

@@ -194,7 +194,11 @@ impl<'o> Json<'o> {
 
 /// Checks a chunk of formatted rows (the output contract: finite decimals only) against
 /// `header`, with `hint` saying what a non-finite value means.
-pub fn check_rows(header: &[&str], rows: Vec<Vec<String>>, hint: &str) -> CliResult<Vec<Vec<String>>> {
+pub fn check_rows(
+    header: &[&str],
+    rows: Vec<Vec<String>>,
+    hint: &str,
+) -> CliResult<Vec<Vec<String>>> {
     let t = Table {
         header: header.iter().map(|s| (*s).to_string()).collect(),
         rows,
@@ -235,10 +239,8 @@ impl Progress {
         if !(slow && std::io::stderr().is_terminal()) {
             return Progress(None);
         }
-        let bar = indicatif::ProgressBar::with_draw_target(
-            None,
-            indicatif::ProgressDrawTarget::stderr(),
-        );
+        let bar =
+            indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
         bar.set_message(what.to_string());
         bar.enable_steady_tick(std::time::Duration::from_millis(200));
         Progress(Some(bar))

@@ -20,7 +20,9 @@
 //! # Ok::<(), fracosc::Error>(())
 //! ```
 
-use crate::{Error, Forcing, InitialConditions, Kernel, Method, MethodUsed, Oscillator, Parallelism};
+use crate::{
+    Error, Forcing, InitialConditions, Kernel, Method, MethodUsed, Oscillator, Parallelism,
+};
 use crate::{ForceKind, HarmonicKind};
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -503,7 +505,9 @@ impl ForcingExact {
                 kind,
                 omega,
                 amplitude,
-            } => fracosc_response::ForceMp::harmonic(*kind, omega.to_float(), amplitude.to_float())?,
+            } => {
+                fracosc_response::ForceMp::harmonic(*kind, omega.to_float(), amplitude.to_float())?
+            }
             ForcingExact::F64(f) => match f.kind() {
                 ForceKind::None => fracosc_response::ForceMp::none(),
                 ForceKind::Exp { h, v, theta } => {

@@ -2,17 +2,20 @@
 //! three-parameter (Prabhakar) function E^γ_{α,β}(z), in f64 (digits ≤ 15) or arbitrary
 //! precision.
 
-use crate::common::{self, Format, Num, Table, check_digits, fmt_f64, fmt_mp};
+use crate::cmd::green::number;
+use crate::common::{self, Format, Num, OVERFLOW_HINT, check_digits, fmt_f64, is_finite_decimal};
 use crate::error::{CliError, CliResult};
+use crate::stream::{Json, Out, Progress, check_rows, chunks, csv_row, expect_slow};
 use clap::Args;
+use fracosc::Parallelism;
+use fracosc::digits::{ComplexReal, MlParams, Real};
 use fracosc::special;
-use fracosc_expr::{Expr, Syntax};
 use num_complex::Complex64;
-use rug::{Complex, Float};
 use serde_json::json;
 
 /// Flags of `fracosc ml`.
 #[derive(Debug, Clone, Args)]
+#[command(group(clap::ArgGroup::new("points").required(true).multiple(false)))]
 pub struct MlArgs {
     /// α > 0.
     #[arg(long, value_name = "A", allow_hyphen_values = true)]
@@ -34,15 +37,136 @@ pub struct MlArgs {
         long,
         value_name = "Z1,Z2,...",
         allow_hyphen_values = true,
-        required = true
+        group = "points"
     )]
-    z: String,
+    z: Option<String>,
+    /// Points from a file (`-`: standard input), one per line (blank lines and `#` comments
+    /// skipped), or the CSV column named by `--column`.
+    #[arg(long = "z-file", value_name = "FILE", group = "points")]
+    z_file: Option<std::path::PathBuf>,
+    /// The CSV column (by its header name) that `--z-file` reads.
+    #[arg(long, value_name = "NAME")]
+    column: Option<String>,
 }
 
 /// Largest derivative order accepted.
 pub const MAX_DERIV: u32 = 50;
 
-/// Runs the command and returns its output.
+/// The points, in f64 or exactly (more than 15 digits).
+enum Points {
+    F64(Vec<Complex64>),
+    Exact(Vec<ComplexReal>),
+}
+
+impl Points {
+    fn len(&self) -> usize {
+        match self {
+            Points::F64(v) => v.len(),
+            Points::Exact(v) => v.len(),
+        }
+    }
+
+    fn chunk(&self, range: std::ops::Range<usize>) -> Vec<ComplexReal> {
+        match self {
+            Points::F64(v) => v[range]
+                .iter()
+                .map(|z| ComplexReal {
+                    re: Real::from_f64(z.re),
+                    im: Real::from_f64(z.im),
+                })
+                .collect(),
+            Points::Exact(v) => v[range].to_vec(),
+        }
+    }
+
+    /// The point `i` as printed.
+    fn shown(&self, i: usize, digits: u32) -> (String, String) {
+        match self {
+            Points::F64(v) => (fmt_f64(v[i].re), fmt_f64(v[i].im)),
+            Points::Exact(v) => (
+                common::fmt_mp(&v[i].re.to_float(), digits),
+                common::fmt_mp(&v[i].im.to_float(), digits),
+            ),
+        }
+    }
+}
+
+/// `a+bi` or `a-bi` with plain decimal parts, both non-zero, read straight by `str::parse`
+/// (the value the grammar gives, without building an expression); `None` for anything else.
+fn complex_fast(s: &str) -> Option<Complex64> {
+    let b = s.strip_suffix('i')?.as_bytes();
+    let pos = (1..b.len())
+        .rev()
+        .find(|&i| (b[i] == b'+' || b[i] == b'-') && !matches!(b[i - 1], b'e' | b'E'))?;
+    let re_s = std::str::from_utf8(&b[..pos]).ok()?;
+    let im_s = std::str::from_utf8(&b[pos..]).ok()?;
+    if !(is_finite_decimal(re_s) && is_finite_decimal(im_s)) || re_s.len() > 400 {
+        return None;
+    }
+    let (re, im): (f64, f64) = (re_s.parse().ok()?, im_s.parse().ok()?);
+    (re.is_finite() && im.is_finite() && re != 0.0 && im != 0.0).then(|| Complex64::new(re, im))
+}
+
+/// One point in f64 (the grammar of `fracosc-expr`, plain decimals read directly).
+fn z_f64(src: &str) -> Result<Complex64, String> {
+    let s = src.trim();
+    if let Some(z) = complex_fast(s) {
+        return Ok(z);
+    }
+    fracosc_expr::complex(s).map_err(|e| e.to_string())
+}
+
+/// One point exactly at `prec` bits.
+fn z_exact(src: &str, prec: u32) -> Result<ComplexReal, String> {
+    let z = fracosc_expr::complex_mp(src.trim(), prec).map_err(|e| e.to_string())?;
+    let (re, im) = z.into_real_imag();
+    Ok(ComplexReal {
+        re: Real::new(re.to_f64(), re),
+        im: Real::new(im.to_f64(), im),
+    })
+}
+
+fn read_points(a: &MlArgs, digits: u32) -> CliResult<Points> {
+    let prec = common::flag_precision(digits);
+    let exact = digits > 15;
+    let (mut f, mut x) = (Vec::new(), Vec::new());
+    let mut push = |src: &str| -> Result<(), String> {
+        if exact {
+            x.push(z_exact(src, prec)?);
+        } else {
+            f.push(z_f64(src)?);
+        }
+        Ok(())
+    };
+    if a.column.is_some() && a.z_file.is_none() {
+        return Err(CliError::BadInput(
+            "--column needs a point file (--z-file FILE)".into(),
+        ));
+    }
+    if let Some(path) = &a.z_file {
+        crate::input::read_values("--z-file", path, a.column.as_deref(), |_, v| push(v))?;
+    } else {
+        for s in a.z.as_deref().unwrap_or_default().split(',') {
+            push(s).map_err(|why| CliError::flag("--z", s.trim(), why))?;
+        }
+    }
+    Ok(if exact {
+        Points::Exact(x)
+    } else {
+        Points::F64(f)
+    })
+}
+
+/// Maps a facade error to the CLI's exit-code classes.
+fn map_facade(e: fracosc::Error) -> CliError {
+    match e {
+        fracosc::Error::Special(e) => map_err(e),
+        fracosc::Error::Accuracy(m) => CliError::Compute(format!("{m} (--digits 16 or more)")),
+        other => CliError::Compute(other.to_string()),
+    }
+}
+
+/// Runs the command, streaming its output (returns an empty text).
 pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     let digits = check_digits(a.digits)?;
     let alpha = Num::new("--alpha", &a.alpha)?;
@@ -67,105 +191,71 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
             format!("the derivative order must lie in 0..={MAX_DERIV}"),
         ));
     }
-    let zs: Vec<(String, Expr)> =
-        a.z.split(',')
-            .map(|s| {
-                fracosc_expr::parse(s, Syntax::COMPLEX)
-                    .map(|z| (s.trim().to_string(), z))
-                    .map_err(|why| CliError::flag("--z", s.trim(), why))
+    let points = read_points(a, digits)?;
+    let params = MlParams {
+        alpha: alpha.real(digits)?,
+        beta: beta.real(digits)?,
+        gamma: gamma.as_ref().map(|g| g.real(digits)).transpose()?,
+        deriv: a.deriv,
+    };
+    let n = points.len();
+    let progress = Progress::new(n, expect_slow(n, digits));
+    let mut out = Out::new();
+    let header = ["z_re", "z_im", "re", "im"];
+    let values = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
+        let zs = points.chunk(range.clone());
+        let vs =
+            fracosc::digits::ml_to(&params, &zs, digits, Parallelism::Rayon).map_err(map_facade)?;
+        let rows = range
+            .zip(&vs)
+            .map(|(i, (re, im))| {
+                let (zr, zi) = points.shown(i, digits);
+                vec![zr, zi, number(re, digits), number(im, digits)]
             })
-            .collect::<CliResult<_>>()?;
-
-    let mut z_out = Vec::new();
-    let mut v_out = Vec::new();
-    if digits <= 15 {
-        for (src, z) in &zs {
-            let zc: Complex64 = z
-                .value_complex()
-                .map_err(|why| CliError::flag("--z", src, why))?;
-            let (re, im) = (zc.re, zc.im);
-            let v = match &gamma {
-                None => special::ml_deriv(alpha.f, beta.f, a.deriv, zc),
-                Some(g) => special::prabhakar_deriv(alpha.f, beta.f, g.f, a.deriv, zc),
-            };
-            let v = match v {
-                // parameters beyond the f64 algorithms' domain: the verified rug path at 17
-                // digits, rounded once to f64
-                Err(e @ special::Error::OutOfDomain { .. }) => {
-                    // the rug path cannot reach it either: the domain error stands
-                    mp_as_f64(alpha.f, beta.f, gamma.as_ref().map(|g| g.f), a.deriv, zc)
-                        .map_err(|_| map_err(e))??
+            .collect();
+        check_rows(&header, rows, OVERFLOW_HINT)
+    };
+    let r = match format {
+        Format::Csv => (|| {
+            csv_row(&mut out, &header)?;
+            chunks(n, &progress, |range| {
+                for row in values(range)? {
+                    csv_row(&mut out, &[&row[0], &row[1], &row[2], &row[3]])?;
+                    out.row_done();
                 }
-                other => other.map_err(map_err)?,
-            };
-            z_out.push((fmt_f64(re), fmt_f64(im)));
-            v_out.push((fmt_f64(v.re), fmt_f64(v.im)));
-        }
-    } else {
-        let prec = common::flag_precision(digits);
-        let al = alpha.mp(prec)?;
-        let be = beta.mp(prec)?;
-        let ga = gamma.as_ref().map(|g| g.mp(prec)).transpose()?;
-        for (src, z) in &zs {
-            let zc: Complex = z
-                .value_complex_mp(prec)
-                .map_err(|why| CliError::flag("--z", src, why))?;
-            let (re, im) = (zc.real().clone(), zc.imag().clone());
-            let v =
-                special::mp::ml(&al, &be, ga.as_ref(), a.deriv, &zc, digits).map_err(map_err)?;
-            z_out.push((fmt_mp(&re, digits), fmt_mp(&im, digits)));
-            let (vr, vi): (Float, Float) = v.value.into_real_imag();
-            v_out.push((fmt_mp(&vr, digits), fmt_mp(&vi, digits)));
-        }
-    }
-
-    let table = Table {
-        header: ["z_re", "z_im", "re", "im"].map(String::from).to_vec(),
-        rows: z_out
-            .iter()
-            .zip(&v_out)
-            .map(|(z, v)| vec![z.0.clone(), z.1.clone(), v.0.clone(), v.1.clone()])
-            .collect(),
+                Ok(())
+            })
+        })(),
+        Format::Json => (|| {
+            let mut js = Json::begin(&mut out)?;
+            js.field("alpha", &alpha.f)?;
+            js.field("beta", &beta.f)?;
+            js.field("gamma", &gamma.as_ref().map(|g| g.f))?;
+            js.field("deriv", &a.deriv)?;
+            js.field("digits", &digits)?;
+            js.open("z")?;
+            for i in 0..n {
+                let (re, im) = points.shown(i, digits);
+                js.item(&json!({"re": re, "im": im}))?;
+            }
+            js.close()?;
+            js.open("values")?;
+            chunks(n, &progress, |range| {
+                for row in values(range)? {
+                    js.item(&json!({"re": row[2], "im": row[3]}))?;
+                    js.out().row_done();
+                }
+                Ok(())
+            })?;
+            js.close()?;
+            js.end()
+        })(),
     };
-    let cplx = |v: &[(String, String)]| -> Vec<serde_json::Value> {
-        v.iter().map(|(r, i)| json!({"re": r, "im": i})).collect()
-    };
-    let js = json!({
-        "alpha": alpha.f,
-        "beta": beta.f,
-        "gamma": gamma.as_ref().map(|g| g.f),
-        "deriv": a.deriv,
-        "digits": digits,
-        "z": cplx(&z_out),
-        "values": cplx(&v_out),
-    });
-    common::render(format, &table, &js)
-}
-
-/// E^{(j)} (or the Prabhakar function) at f64 inputs, taken as exact binary numbers, through
-/// the arbitrary-precision path at 17 verified digits and rounded once to f64. The outer
-/// error is the rug path's; the inner one says the verified value is outside the f64 range.
-fn mp_as_f64(
-    alpha: f64,
-    beta: f64,
-    gamma: Option<f64>,
-    j: u32,
-    z: Complex64,
-) -> Result<CliResult<Complex64>, special::Error> {
-    const DIGITS: u32 = 17;
-    let prec = common::flag_precision(DIGITS);
-    let f = |x: f64| Float::with_val(prec, x);
-    let zc = Complex::with_val(prec, (z.re, z.im));
-    let v = special::mp::ml(&f(alpha), &f(beta), gamma.map(f).as_ref(), j, &zc, DIGITS)?;
-    let out = Complex64::new(v.value.real().to_f64(), v.value.imag().to_f64());
-    if !(out.re.is_finite() && out.im.is_finite()) {
-        return Ok(Err(CliError::Compute(format!(
-            "the value at z = {}{:+}i is outside the f64 range; --digits 16 or more prints it",
-            fmt_f64(z.re),
-            z.im
-        ))));
+    drop(progress);
+    match r {
+        Ok(()) => out.finish().map(|()| String::new()),
+        Err(e) => Err(out.fail(e)),
     }
-    Ok(Ok(out))
 }
 
 fn map_err(e: special::Error) -> CliError {
@@ -178,5 +268,59 @@ fn map_err(e: special::Error) -> CliError {
         | E::PrecisionOutOfRange { .. }
         | E::OutOfDomain { .. } => CliError::BadInput(e.to_string()),
         other => CliError::Compute(other.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fast_complex_reader_gives_the_grammars_value() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let mut fast = 0;
+        for _ in 0..3000 {
+            let part = |r: u64| -> String {
+                let m = (r % 100_000) as f64 / 7.0;
+                match r % 5 {
+                    0 => format!("{m}"),
+                    1 => format!("{m:e}"),
+                    2 => format!("{}", (r % 10) as i64),
+                    3 => format!("{m:.3}e-{}", r % 300),
+                    _ => format!(".{}", r % 1000),
+                }
+            };
+            let sign = if next() % 2 == 0 { "+" } else { "-" };
+            let lead = if next() % 3 == 0 { "-" } else { "" };
+            let s = format!("{lead}{}{sign}{}i", part(next()), part(next()));
+            let want = fracosc_expr::complex(&s).expect("valid");
+            if let Some(got) = complex_fast(&s) {
+                fast += 1;
+                assert_eq!(
+                    (got.re.to_bits(), got.im.to_bits()),
+                    (want.re.to_bits(), want.im.to_bits()),
+                    "{s}"
+                );
+            }
+        }
+        assert!(fast > 2000, "{fast}");
+        for s in [
+            "1+i", "2i", "-3", "0+1i", "1-0i", "1e999+1i", "pi+1i", "1+2e-3i",
+        ] {
+            if let Some(z) = complex_fast(s) {
+                let w = fracosc_expr::complex(s).expect("valid");
+                assert_eq!(
+                    (z.re.to_bits(), z.im.to_bits()),
+                    (w.re.to_bits(), w.im.to_bits()),
+                    "{s}"
+                );
+            }
+        }
     }
 }

@@ -2,15 +2,16 @@
 //! conditions (Riemann–Liouville or Caputo) and a force given by a formula, an exponential,
 //! a harmonic or samples from a CSV file.
 
-use crate::common::{self, Format, Num, OscArgs, Table, TimeArgs, check_digits, fmt_f64};
+use crate::cmd::green::number;
+use crate::common::{self, Format, Num, OVERFLOW_HINT, OscArgs, TimeArgs, check_digits, fmt_f64};
 use crate::error::{CliError, CliResult};
+use crate::stream::{Json, Out, Progress, check_rows, chunks, csv_row};
 use clap::{Args, ValueEnum};
+use fracosc::digits::{ForcingExact, Number, OscillatorExact, Real};
 use fracosc::response::{
-    self, CoifletFamily, ConvolutionOptions, Derivative, Force, ForceMp, HarmonicKind,
-    InitialConditions, Method, Oscillator, OscillatorMp, Parallelism, QuadratureOptions, Samples,
-    WaveletOptions, solve_mp,
+    self, CoifletFamily, ConvolutionOptions, Derivative, Force, HarmonicKind, Method, Parallelism,
+    QuadratureOptions, Samples, WaveletOptions,
 };
-use serde_json::json;
 
 /// Meaning of D^α for the initial conditions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -129,9 +130,14 @@ fn map_err(e: response::Error) -> CliError {
     }
 }
 
-fn read_force(a: &ResponseArgs) -> CliResult<Force> {
+/// A part of `--force-exp`/`--force-harmonic` as the facade's exact input.
+fn part(flag: &'static str, src: &str, digits: u32) -> CliResult<Real> {
+    Num::new(flag, src.trim())?.real(digits)
+}
+
+fn read_force(a: &ResponseArgs, digits: u32) -> CliResult<ForcingExact> {
     if let Some(text) = &a.force {
-        return Force::formula(text).map_err(|e| {
+        return Force::formula(text).map(ForcingExact::F64).map_err(|e| {
             // A long formula is quoted by its start only.
             let msg = e
                 .to_string()
@@ -144,10 +150,13 @@ fn read_force(a: &ResponseArgs) -> CliResult<Force> {
         if parts.len() != 3 {
             return Err(CliError::flag("--force-exp", src, "expected H,V,THETA"));
         }
-        let h = common::num_f64("--force-exp", parts[0].trim())?;
-        let v = common::num_f64("--force-exp", parts[1].trim())?;
-        let th = common::num_f64("--force-exp", parts[2].trim())?;
-        return Force::exp(h, v, th).map_err(|e| CliError::flag("--force-exp", src, e));
+        let h = part("--force-exp", parts[0], digits)?;
+        let v = part("--force-exp", parts[1], digits)?;
+        let theta = part("--force-exp", parts[2], digits)?;
+        // validated in f64 here, so that the message names the flag
+        Force::exp(h.to_f64(), v.to_f64(), theta.to_f64())
+            .map_err(|e| CliError::flag("--force-exp", src, e))?;
+        return Ok(ForcingExact::Exp { h, v, theta });
     }
     if let Some(src) = &a.force_harmonic {
         let parts: Vec<&str> = src.split(',').collect();
@@ -169,18 +178,23 @@ fn read_force(a: &ResponseArgs) -> CliResult<Force> {
                 ));
             }
         };
-        let omega = common::num_f64("--force-harmonic", parts[1].trim())?;
-        let amp = match parts.get(2) {
-            Some(s) => common::num_f64("--force-harmonic", s.trim())?,
-            None => 1.0,
+        let omega = part("--force-harmonic", parts[1], digits)?;
+        let amplitude = match parts.get(2) {
+            Some(s) => part("--force-harmonic", s, digits)?,
+            None => Real::from_f64(1.0),
         };
-        return Force::harmonic(kind, omega, amp)
-            .map_err(|e| CliError::flag("--force-harmonic", src, e));
+        Force::harmonic(kind, omega.to_f64(), amplitude.to_f64())
+            .map_err(|e| CliError::flag("--force-harmonic", src, e))?;
+        return Ok(ForcingExact::Harmonic {
+            kind,
+            omega,
+            amplitude,
+        });
     }
     if let Some(path) = &a.force_csv {
-        return read_csv(path);
+        return read_csv(path).map(ForcingExact::F64);
     }
-    Ok(Force::none())
+    Ok(ForcingExact::F64(Force::none()))
 }
 
 /// Largest `--force-csv` file read, in bytes (64 MiB).
@@ -322,56 +336,148 @@ fn read_method(a: &ResponseArgs) -> CliResult<Method> {
     })
 }
 
-/// Runs the command and returns its output.
+/// Maps a facade error to the CLI's exit-code classes.
+fn map_facade(e: fracosc::Error) -> CliError {
+    match e {
+        fracosc::Error::Response(r) => map_err(r),
+        fracosc::Error::DigitsUnsupported { .. } => CliError::BadInput(format!("--digits: {e}")),
+        other => CliError::Compute(other.to_string()),
+    }
+}
+
+/// Runs the command, streaming its output (returns an empty text).
 pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     let digits = check_digits(a.digits)?;
     let osc_flags = a.osc.read()?;
     let y0 = Num::new("--y0", &a.y0)?;
     let y1 = Num::new("--y1", &a.y1)?;
     check_mp_force(a, digits)?;
-    let force = read_force(a)?;
+    let force = read_force(a, digits)?;
     let method = read_method(a)?;
-    let times = a.times.read()?;
-    if digits > 15 {
-        return run_mp(a, &osc_flags, &y0, &y1, &times, digits, format);
+    let times = a.times.read_for(digits)?;
+    if digits > 15 && !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
+        return Err(CliError::BadInput(format!(
+            "--digits {digits} needs --method auto or closed-form: the {} method is computed in f64",
+            a.method
+                .to_possible_value()
+                .map(|v| v.get_name().to_string())
+                .unwrap_or_default()
+        )));
     }
-    let osc = Oscillator::new(
-        osc_flags.m.f,
-        osc_flags.c.f,
-        osc_flags.k.f,
-        osc_flags.alpha.f,
-    )
-    .map_err(map_err)?;
-    let derivative = derivative_of(a.derivative);
-    let ic = InitialConditions::new(y0.f, y1.f, derivative).map_err(map_err)?;
-    let r = response::solve(&osc, &ic, &force, &method, &times.f, Parallelism::Rayon)
-        .map_err(map_err)?;
-    let table = Table {
-        header: ["t", "y", "ydot", "y_error", "ydot_error"]
-            .map(String::from)
-            .to_vec(),
-        rows: (0..r.t.len())
-            .map(|i| {
-                vec![
-                    fmt_f64(r.t[i]),
-                    fmt_f64(r.y[i]),
-                    fmt_f64(r.ydot[i]),
-                    fmt_f64(r.y_error[i]),
-                    fmt_f64(r.ydot_error[i]),
-                ]
-            })
-            .collect(),
+    let osc = OscillatorExact {
+        m: osc_flags.m.real(digits)?,
+        c: osc_flags.c.real(digits)?,
+        k: osc_flags.k.real(digits)?,
+        alpha: osc_flags.alpha.real(digits)?,
     };
-    let js = json!({
-        "m": osc_flags.m.f, "c": osc_flags.c.f, "k": osc_flags.k.f, "alpha": osc_flags.alpha.f,
-        "y0": y0.f, "y1": y1.f, "derivative": derivative_name(a.derivative),
-        "method": r.method.name(), "t": r.t, "y": r.y, "ydot": r.ydot,
-        "y_error": r.y_error, "ydot_error": r.ydot_error,
-    });
-    if a.force.is_some() || a.force_csv.is_some() {
-        table.check(NO_MP_HINT)?;
+    let ts = times.reals(0..times.len(), digits)?;
+    let sampled_or_formula = a.force.is_some() || a.force_csv.is_some();
+    let slow = digits > 40
+        || (sampled_or_formula && !matches!(a.method, MethodArg::Convolution) && ts.len() > 20);
+    let spinner = Progress::spinner(slow, "computing the response");
+    let r = fracosc::digits::solve_exact(
+        &osc,
+        &y0.real(digits)?,
+        &y1.real(digits)?,
+        derivative_of(a.derivative),
+        &force,
+        &method,
+        digits,
+        &ts,
+        Parallelism::Rayon,
+    )
+    .map_err(map_facade)?;
+    drop(spinner);
+    drop(ts);
+    let hint = if sampled_or_formula {
+        NO_MP_HINT
+    } else {
+        OVERFLOW_HINT
+    };
+    let mp = digits > 15;
+    let header: &[&str] = if mp {
+        &["t", "y", "ydot"]
+    } else {
+        &["t", "y", "ydot", "y_error", "ydot_error"]
+    };
+    let n = times.len();
+    let rows = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
+        let rows = range
+            .map(|i| {
+                let mut row = vec![
+                    fmt_f64(times.f[i]),
+                    number(&r.y[i], digits),
+                    number(&r.ydot[i], digits),
+                ];
+                if !mp {
+                    row.push(fmt_f64(r.y_error[i]));
+                    row.push(fmt_f64(r.ydot_error[i]));
+                }
+                row
+            })
+            .collect();
+        check_rows(header, rows, hint)
+    };
+    let mut out = Out::new();
+    let quiet = Progress::new(0, false);
+    let res = match format {
+        Format::Csv => (|| {
+            csv_row(&mut out, header)?;
+            chunks(n, &quiet, |range| {
+                for row in rows(range)? {
+                    let cells: Vec<&str> = row.iter().map(String::as_str).collect();
+                    csv_row(&mut out, &cells)?;
+                    out.row_done();
+                }
+                Ok(())
+            })
+        })(),
+        Format::Json => (|| {
+            // every value is checked before the first is written (JSON holds columns)
+            chunks(n, &quiet, |range| rows(range).map(drop))?;
+            let mut js = Json::begin(&mut out)?;
+            js.field("m", &osc_flags.m.f)?;
+            js.field("c", &osc_flags.c.f)?;
+            js.field("k", &osc_flags.k.f)?;
+            js.field("alpha", &osc_flags.alpha.f)?;
+            js.field("y0", &y0.f)?;
+            js.field("y1", &y1.f)?;
+            js.field("derivative", derivative_name(a.derivative))?;
+            js.field("method", if mp { "closed-form" } else { r.method.name() })?;
+            if mp {
+                js.field("digits", &digits)?;
+            }
+            js.open("t")?;
+            for t in &times.f {
+                js.item(t)?;
+            }
+            js.close()?;
+            for (key, col) in [("y", &r.y), ("ydot", &r.ydot)] {
+                js.open(key)?;
+                for v in col {
+                    match v {
+                        Number::F64(x) => js.item(x)?,
+                        Number::Mp(x) => js.item(&common::fmt_mp(x, digits))?,
+                    }
+                }
+                js.close()?;
+            }
+            if !mp {
+                for (key, col) in [("y_error", &r.y_error), ("ydot_error", &r.ydot_error)] {
+                    js.open(key)?;
+                    for x in col {
+                        js.item(x)?;
+                    }
+                    js.close()?;
+                }
+            }
+            js.end()
+        })(),
+    };
+    match res {
+        Ok(()) => out.finish().map(|()| String::new()),
+        Err(e) => Err(out.fail(e)),
     }
-    common::render(format, &table, &js)
 }
 
 /// What a non-finite f64 result means for a formula or sampled force.
@@ -395,92 +501,6 @@ fn check_mp_force(a: &ResponseArgs, digits: u32) -> CliResult<()> {
         )));
     }
     Ok(())
-}
-
-/// The arbitrary-precision path: closed forms summed at planned precision. Which closed
-/// form is read from the flags (the f64 force has already validated them).
-#[allow(clippy::too_many_arguments)]
-fn run_mp(
-    a: &ResponseArgs,
-    osc: &common::Osc,
-    y0: &Num,
-    y1: &Num,
-    times: &common::Times,
-    digits: u32,
-    format: Format,
-) -> CliResult<String> {
-    if !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
-        return Err(CliError::BadInput(format!(
-            "--digits {digits} needs --method auto or closed-form: the {} method is computed in f64",
-            a.method
-                .to_possible_value()
-                .map(|v| v.get_name().to_string())
-                .unwrap_or_default()
-        )));
-    }
-    check_mp_force(a, digits)?;
-    let prec = common::flag_precision(digits);
-    let fm = if let Some(src) = a.force_exp.as_deref() {
-        let parts: Vec<&str> = src.split(',').collect();
-        let part = |i: usize| parts.get(i).copied().unwrap_or_default().trim();
-        ForceMp::exp(
-            common::num_mp("--force-exp", part(0), prec)?,
-            common::num_mp("--force-exp", part(1), prec)?,
-            common::num_mp("--force-exp", part(2), prec)?,
-        )
-        .map_err(|e| CliError::flag("--force-exp", src, e))?
-    } else if let Some(src) = a.force_harmonic.as_deref() {
-        let parts: Vec<&str> = src.split(',').collect();
-        let part = |i: usize| parts.get(i).copied().unwrap_or_default().trim();
-        let kind = if part(0) == "cos" {
-            HarmonicKind::Cos
-        } else {
-            HarmonicKind::Sin
-        };
-        ForceMp::harmonic(
-            kind,
-            common::num_mp("--force-harmonic", part(1), prec)?,
-            match parts.get(2) {
-                Some(s) => common::num_mp("--force-harmonic", s.trim(), prec)?,
-                None => rug::Float::with_val(prec, 1),
-            },
-        )
-        .map_err(|e| CliError::flag("--force-harmonic", src, e))?
-    } else {
-        ForceMp::none()
-    };
-    let om = OscillatorMp::new(
-        osc.m.mp(prec)?,
-        osc.c.mp(prec)?,
-        osc.k.mp(prec)?,
-        osc.alpha.mp(prec)?,
-    )
-    .map_err(map_err)?;
-    let ts = times.mp(prec)?;
-    let r = solve_mp(
-        &om,
-        &y0.mp(prec)?,
-        &y1.mp(prec)?,
-        derivative_of(a.derivative),
-        &fm,
-        &ts,
-        digits,
-    )
-    .map_err(map_err)?;
-    let ys: Vec<String> = r.y.iter().map(|v| common::fmt_mp(v, digits)).collect();
-    let yds: Vec<String> = r.ydot.iter().map(|v| common::fmt_mp(v, digits)).collect();
-    let table = Table {
-        header: ["t", "y", "ydot"].map(String::from).to_vec(),
-        rows: (0..ys.len())
-            .map(|i| vec![fmt_f64(times.f[i]), ys[i].clone(), yds[i].clone()])
-            .collect(),
-    };
-    let js = json!({
-        "m": osc.m.f, "c": osc.c.f, "k": osc.k.f, "alpha": osc.alpha.f,
-        "y0": y0.f, "y1": y1.f, "derivative": derivative_name(a.derivative),
-        "method": "closed-form", "digits": digits, "t": times.f, "y": ys, "ydot": yds,
-    });
-    common::render(format, &table, &js)
 }
 
 fn derivative_name(d: DerivativeArg) -> &'static str {

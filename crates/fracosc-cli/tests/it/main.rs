@@ -4,6 +4,7 @@
 mod bad_input;
 mod coiflet;
 mod green;
+mod inputs;
 mod messages;
 mod ml;
 mod reference;

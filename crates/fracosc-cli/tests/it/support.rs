@@ -66,3 +66,38 @@ pub fn bad(args: &[&str], needles: &[&str]) {
         );
     }
 }
+
+/// Runs `fracosc` with `args` and `input` on standard input.
+pub fn fracosc_stdin(args: &[&str], input: &str) -> Run {
+    use std::io::Write;
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fracosc"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the fracosc binary runs");
+    let mut stdin = child.stdin.take().expect("stdin");
+    let text = input.to_string();
+    // written from a thread so that a large input cannot block against a full stdout pipe
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(text.as_bytes());
+    });
+    let out = child.wait_with_output().expect("fracosc finishes");
+    writer.join().expect("stdin writer");
+    Run {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// A file under the target directory's temporary folder holding `text`; the name is made
+/// unique by `tag` and the process id.
+pub fn temp_file(tag: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let p = dir.join(format!("fracosc-cli-{}-{tag}", std::process::id()));
+    std::fs::write(&p, text).expect("temporary file");
+    p
+}
