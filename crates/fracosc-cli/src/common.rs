@@ -187,6 +187,8 @@ pub const MAX_POINTS: usize = 10_000_000;
 pub struct Times {
     /// f64 values.
     pub f: Vec<f64>,
+    /// The flag that gave them (`--t`, `--t-range` or `--t-file`), for messages.
+    flag: &'static str,
     /// Each point at `prec` bits is produced by this description.
     exact: TimesExact,
 }
@@ -242,7 +244,11 @@ impl TimeArgs {
             } else {
                 TimesExact::Binary
             };
-            return Ok(Times { f, exact });
+            return Ok(Times {
+                f,
+                flag: "--t-file",
+                exact,
+            });
         }
         if let Some(list) = &self.t {
             let mut f = Vec::new();
@@ -257,6 +263,7 @@ impl TimeArgs {
             }
             return Ok(Times {
                 f,
+                flag: "--t",
                 exact: TimesExact::List("--t", srcs),
             });
         }
@@ -306,6 +313,7 @@ impl TimeArgs {
             .collect();
         Ok(Times {
             f,
+            flag: "--t-range",
             exact: TimesExact::Range {
                 t0: parts[0].trim().to_string(),
                 t1: parts[1].trim().to_string(),
@@ -344,6 +352,11 @@ fn fmt_short(x: f64) -> String {
 }
 
 impl Times {
+    /// The flag that gave the points (`--t`, `--t-range` or `--t-file`), for messages.
+    pub fn flag(&self) -> &'static str {
+        self.flag
+    }
+
     /// Number of points.
     pub fn len(&self) -> usize {
         self.f.len()

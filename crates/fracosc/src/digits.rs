@@ -569,7 +569,8 @@ pub struct SolutionExact {
 /// let s = fracosc::digits::solve_exact(&osc, &r(0.0), &r(0.0), Derivative::RiemannLiouville, &f,
 ///     &Method::Auto, 30, &[r(0.5)], Parallelism::Sequential)?;
 /// let Number::Mp(y) = &s.y[0] else { unreachable!() };
-/// assert_eq!(y.to_string_radix(10, Some(21)), "2.04394430879609677227e-4");
+/// // reference (mpmath, 40 digits): 2.043944308796096772275952332196338723257e-4
+/// assert_eq!(y.to_string_radix(10, Some(30)), "2.04394430879609677227595233220e-4");
 /// # Ok::<(), fracosc::Error>(())
 /// ```
 #[allow(clippy::too_many_arguments)]

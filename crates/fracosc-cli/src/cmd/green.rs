@@ -25,18 +25,42 @@ pub struct GreenArgs {
 }
 
 /// Maps a Green's-function error to the CLI's exit-code classes.
+#[allow(dead_code)] // for commands that evaluate the Green's function on `--t` points
 pub fn map_err(e: green::Error) -> CliError {
+    map_err_at(e, "--t")
+}
+
+/// [`map_err`] with the flag that gave the times: a message about a parameter or a time
+/// names its flag.
+pub fn map_err_at(e: green::Error, tflag: &str) -> CliError {
+    use green::Error as E;
+    let flag = match &e {
+        E::InvalidParameter { name, .. } => match *name {
+            "m" => Some("--m"),
+            "c" => Some("--c"),
+            "k" => Some("--k"),
+            "alpha" => Some("--alpha"),
+            "m, c, k" => Some("--m/--c/--k"),
+            _ => None,
+        },
+        E::InvalidTime(_) | E::TimeTooLarge { .. } => Some(tflag),
+        _ => None,
+    };
+    let msg = match flag {
+        Some(f) => format!("{f}: {e}"),
+        None => e.to_string(),
+    };
     if e.is_bad_input() {
-        CliError::BadInput(e.to_string())
+        CliError::BadInput(msg)
     } else {
-        CliError::Compute(e.to_string())
+        CliError::Compute(msg)
     }
 }
 
 /// Maps a facade error to the CLI's exit-code classes.
-fn map_facade(e: fracosc::Error) -> CliError {
+fn map_facade(e: fracosc::Error, tflag: &str) -> CliError {
     match e {
-        fracosc::Error::Green(g) => map_err(g),
+        fracosc::Error::Green(g) => map_err_at(g, tflag),
         fracosc::Error::Accuracy(m) => CliError::Compute(format!("{m} (--digits 16 or more)")),
         other => CliError::Compute(other.to_string()),
     }
@@ -62,14 +86,16 @@ pub fn run(a: &GreenArgs, format: Format) -> CliResult<String> {
         kernel,
         digits,
     )
-    .map_err(map_facade)?;
+    .map_err(|e| map_facade(e, times.flag()))?;
     let progress = Progress::new(times.len(), expect_slow(times.len(), digits));
     let mut out = Out::new();
     let header = ["t", "value"];
     // one chunk: values, formatted and checked before anything of the chunk is written
     let values = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
         let ts = times.reals(range.clone(), digits)?;
-        let vs = g.eval(&ts, Parallelism::Rayon).map_err(map_facade)?;
+        let vs = g
+            .eval(&ts, Parallelism::Rayon)
+            .map_err(|e| map_facade(e, times.flag()))?;
         let rows = times.f[range]
             .iter()
             .zip(&vs)

@@ -122,11 +122,29 @@ pub struct ResponseArgs {
 
 /// Maps a response error to the CLI's exit-code classes.
 fn map_err(e: response::Error) -> CliError {
+    map_err_at(e, "--t")
+}
+
+/// [`map_err`] with the flag that gave the times (`--t`, `--t-range` or `--t-file`): a
+/// message about a parameter or a time names its flag.
+fn map_err_at(e: response::Error, tflag: &str) -> CliError {
     use response::Error as E;
-    match e {
+    match &e {
         E::NotConverged { .. } | E::Root { .. } => CliError::Compute(e.to_string()),
         E::Coiflet(_) | E::Overflow { .. } => CliError::Compute(e.to_string()),
-        other => CliError::BadInput(other.to_string()),
+        E::Parameter { name, allowed, .. } => {
+            let flag = match *name {
+                "k" if allowed.contains("not both zero") => "--k/--c",
+                "m" => "--m",
+                "c" => "--c",
+                "k" => "--k",
+                "alpha" => "--alpha",
+                _ => return CliError::BadInput(e.to_string()),
+            };
+            CliError::BadInput(format!("{flag}: {e}"))
+        }
+        E::Time { .. } => CliError::BadInput(format!("{tflag}: {e}")),
+        _ => CliError::BadInput(e.to_string()),
     }
 }
 
@@ -337,9 +355,9 @@ fn read_method(a: &ResponseArgs) -> CliResult<Method> {
 }
 
 /// Maps a facade error to the CLI's exit-code classes.
-fn map_facade(e: fracosc::Error) -> CliError {
+fn map_facade(e: fracosc::Error, tflag: &str) -> CliError {
     match e {
-        fracosc::Error::Response(r) => map_err(r),
+        fracosc::Error::Response(r) => map_err_at(r, tflag),
         fracosc::Error::DigitsUnsupported { .. } => CliError::BadInput(format!("--digits: {e}")),
         other => CliError::Compute(other.to_string()),
     }
@@ -386,7 +404,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         &ts,
         Parallelism::Rayon,
     )
-    .map_err(map_facade)?;
+    .map_err(|e| map_facade(e, times.flag()))?;
     drop(spinner);
     drop(ts);
     let hint = if sampled_or_formula {
