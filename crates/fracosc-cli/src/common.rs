@@ -436,6 +436,44 @@ pub fn fmt_f64(x: f64) -> String {
     }
 }
 
+#[cfg(test)]
+mod rounding {
+    use super::*;
+
+    #[test]
+    fn fewer_digits_round_the_printed_value() {
+        let x = 1.7282896692976218e-4;
+        assert_eq!(fmt_f64_digits(x, 15), "1.7282896692976218e-4");
+        assert_eq!(fmt_f64_digits(x, 3), "1.73e-4");
+        assert_eq!(fmt_f64_digits(-x, 1), "-2e-4");
+        assert_eq!(fmt_f64_digits(0.0, 3), "0e0");
+        assert_eq!(fmt_f64_digits(-0.0, 3), "0e0");
+        let (r, e) = round_with_bound(x, 1e-19, 3);
+        assert_eq!(r, 1.73e-4);
+        assert!(e >= (x - r).abs() + 1e-19);
+    }
+}
+
+/// An f64 value as printed for `--digits D`: the shortest round-trip form at the default
+/// (15) and above, rounded to `D` significant digits below (correctly rounded from the
+/// binary value; `0e0` for zero).
+pub fn fmt_f64_digits(x: f64, digits: u32) -> String {
+    if digits >= 15 || !x.is_finite() || x == 0.0 {
+        return fmt_f64(x);
+    }
+    format!("{:.*e}", digits.saturating_sub(1) as usize, x)
+}
+
+/// `x` rounded to `digits` significant digits as printed by [`fmt_f64_digits`], and the
+/// error bound `e` of `x` grown by that rounding (rounded up).
+pub fn round_with_bound(x: f64, e: f64, digits: u32) -> (f64, f64) {
+    if digits >= 15 || !x.is_finite() {
+        return (x, e);
+    }
+    let r: f64 = fmt_f64_digits(x, digits).parse().unwrap_or(x);
+    (r, (e + (x - r).abs()) * (1.0 + 4.0 * f64::EPSILON))
+}
+
 /// A decimal string for a rug Float with `digits` significant digits (`NaN`/`inf` for a
 /// non-finite value, refused by [`Table::check`]).
 pub fn fmt_mp(x: &Float, digits: u32) -> String {

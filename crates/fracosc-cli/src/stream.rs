@@ -108,16 +108,14 @@ impl Write for Out {
 }
 
 /// Writes a CSV row of numeric cells (numbers never need quoting).
-pub fn csv_row(out: &mut Out, cells: &[&str]) -> CliResult<()> {
-    let mut line = String::with_capacity(cells.iter().map(|c| c.len() + 1).sum());
+pub fn csv_row<S: AsRef<str>>(out: &mut Out, cells: &[S]) -> CliResult<()> {
     for (i, c) in cells.iter().enumerate() {
         if i > 0 {
-            line.push(',');
+            out.put(b",")?;
         }
-        line.push_str(c);
+        out.put(c.as_ref().as_bytes())?;
     }
-    line.push('\n');
-    out.put(line.as_bytes())
+    out.put(b"\n")
 }
 
 /// A JSON object written key by key, arrays element by element. Every value goes through
@@ -149,9 +147,13 @@ impl<'o> Json<'o> {
     }
 
     fn value<T: serde::Serialize + ?Sized>(&mut self, v: &T) -> CliResult<()> {
-        let bytes = serde_json::to_vec(v)
-            .map_err(|e| CliError::Compute(format!("cannot write json: {e}")))?;
-        self.out.put(&bytes)
+        serde_json::to_writer(&mut *self.out, v).map_err(|e| {
+            if e.is_io() {
+                CliError::Closed
+            } else {
+                CliError::Compute(format!("cannot write json: {e}"))
+            }
+        })
     }
 
     /// A key with a whole value.
@@ -189,6 +191,32 @@ impl<'o> Json<'o> {
     /// The output below (to count rows).
     pub fn out(&mut self) -> &mut Out {
         self.out
+    }
+}
+
+/// The rows of `range`, formatted by `cells` in parallel and checked (the output contract:
+/// finite decimals only; the first bad cell in row order is reported as [`check_rows`]
+/// reports it).
+pub fn format_rows(
+    header: &[&str],
+    range: std::ops::Range<usize>,
+    hint: &str,
+    cells: impl Fn(usize) -> Vec<String> + Sync,
+) -> CliResult<Vec<Vec<String>>> {
+    use rayon::prelude::*;
+    let rows: Vec<Vec<String>> = range
+        .into_par_iter()
+        .with_min_len(256)
+        .map(&cells)
+        .collect();
+    let fine = rows
+        .par_iter()
+        .with_min_len(256)
+        .all(|r| r.iter().all(|c| crate::common::is_finite_decimal(c)));
+    if fine {
+        Ok(rows)
+    } else {
+        check_rows(header, rows, hint)
     }
 }
 

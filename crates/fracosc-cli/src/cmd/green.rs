@@ -3,7 +3,7 @@
 
 use crate::common::{Format, OVERFLOW_HINT, OscArgs, TimeArgs, check_digits, fmt_f64, fmt_mp};
 use crate::error::{CliError, CliResult};
-use crate::stream::{Json, Out, Progress, check_rows, chunks, csv_row, expect_slow};
+use crate::stream::{Json, Out, Progress, chunks, csv_row, expect_slow, format_rows};
 use clap::Args;
 use fracosc::Parallelism;
 use fracosc::digits::{GreenTo, Number};
@@ -96,19 +96,17 @@ pub fn run(a: &GreenArgs, format: Format) -> CliResult<String> {
         let vs = g
             .eval(&ts, Parallelism::Rayon)
             .map_err(|e| map_facade(e, times.flag()))?;
-        let rows = times.f[range]
-            .iter()
-            .zip(&vs)
-            .map(|(t, v)| vec![fmt_f64(*t), number(v, digits)])
-            .collect();
-        check_rows(&header, rows, OVERFLOW_HINT)
+        let start = range.start;
+        format_rows(&header, range, OVERFLOW_HINT, |i| {
+            vec![fmt_f64(times.f[i]), number(&vs[i - start], digits)]
+        })
     };
     let r = match format {
         Format::Csv => (|| {
             csv_row(&mut out, &header)?;
             chunks(times.len(), &progress, |range| {
                 for row in values(range)? {
-                    csv_row(&mut out, &[&row[0], &row[1]])?;
+                    csv_row(&mut out, &row)?;
                     out.row_done();
                 }
                 Ok(())
@@ -146,10 +144,11 @@ pub fn run(a: &GreenArgs, format: Format) -> CliResult<String> {
     }
 }
 
-/// A value as printed: shortest round trip in f64, `digits` significant digits otherwise.
+/// A value as printed: `digits` significant digits (the shortest round trip for an f64 at
+/// 15 digits, the default).
 pub fn number(v: &Number, digits: u32) -> String {
     match v {
-        Number::F64(x) => fmt_f64(*x),
+        Number::F64(x) => crate::common::fmt_f64_digits(*x, digits),
         Number::Mp(x) => fmt_mp(x, digits),
     }
 }

@@ -5,7 +5,7 @@
 use crate::cmd::green::number;
 use crate::common::{self, Format, Num, OVERFLOW_HINT, check_digits, fmt_f64, is_finite_decimal};
 use crate::error::{CliError, CliResult};
-use crate::stream::{Json, Out, Progress, check_rows, chunks, csv_row, expect_slow};
+use crate::stream::{Json, Out, Progress, chunks, csv_row, expect_slow, format_rows};
 use clap::Args;
 use fracosc::Parallelism;
 use fracosc::digits::{ComplexReal, MlParams, Real};
@@ -206,21 +206,19 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
         let zs = points.chunk(range.clone());
         let vs =
             fracosc::digits::ml_to(&params, &zs, digits, Parallelism::Rayon).map_err(map_facade)?;
-        let rows = range
-            .zip(&vs)
-            .map(|(i, (re, im))| {
-                let (zr, zi) = points.shown(i, digits);
-                vec![zr, zi, number(re, digits), number(im, digits)]
-            })
-            .collect();
-        check_rows(&header, rows, OVERFLOW_HINT)
+        let start = range.start;
+        format_rows(&header, range, OVERFLOW_HINT, |i| {
+            let (zr, zi) = points.shown(i, digits);
+            let (re, im) = &vs[i - start];
+            vec![zr, zi, number(re, digits), number(im, digits)]
+        })
     };
     let r = match format {
         Format::Csv => (|| {
             csv_row(&mut out, &header)?;
             chunks(n, &progress, |range| {
                 for row in values(range)? {
-                    csv_row(&mut out, &[&row[0], &row[1], &row[2], &row[3]])?;
+                    csv_row(&mut out, &row)?;
                     out.row_done();
                 }
                 Ok(())

@@ -5,7 +5,7 @@
 use crate::cmd::green::number;
 use crate::common::{self, Format, Num, OVERFLOW_HINT, OscArgs, TimeArgs, check_digits, fmt_f64};
 use crate::error::{CliError, CliResult};
-use crate::stream::{Json, Out, Progress, check_rows, chunks, csv_row};
+use crate::stream::{Json, Out, Progress, chunks, csv_row, format_rows};
 use clap::{Args, ValueEnum};
 use fracosc::digits::{ForcingExact, Number, OscillatorExact, Real};
 use fracosc::response::{
@@ -228,16 +228,22 @@ pub const MAX_STEPS: usize = 1_000_000;
 /// huge file is refused at once instead of exhausting memory.
 fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> CliResult<Vec<u8>> {
     use std::io::{BufRead, Read};
-    let file = std::fs::File::open(path).map_err(|e| bad(format!("cannot read the file: {e}")))?;
-    if let Ok(meta) = file.metadata()
-        && meta.is_file()
-        && meta.len() > MAX_CSV_BYTES
-    {
-        return Err(bad(format!(
-            "the file has {} bytes; at most {MAX_CSV_BYTES} (64 MiB) are read",
-            meta.len()
-        )));
-    }
+    let file: Box<dyn Read> = if path.as_os_str() == "-" {
+        Box::new(std::io::stdin())
+    } else {
+        let file =
+            std::fs::File::open(path).map_err(|e| bad(format!("cannot read the file: {e}")))?;
+        if let Ok(meta) = file.metadata()
+            && meta.is_file()
+            && meta.len() > MAX_CSV_BYTES
+        {
+            return Err(bad(format!(
+                "the file has {} bytes; at most {MAX_CSV_BYTES} (64 MiB) are read",
+                meta.len()
+            )));
+        }
+        Box::new(file)
+    };
     let mut reader = std::io::BufReader::new(file);
     let mut out = Vec::new();
     let mut line = Vec::new();
@@ -272,12 +278,15 @@ fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> Cli
     Ok(out)
 }
 
+/// Reads `--force-csv`: the columns named `t` and `f` in the header (else the first two),
+/// `#` comment lines and blank lines skipped; `-` is standard input.
 fn read_csv(path: &std::path::Path) -> CliResult<Force> {
-    let shown = path.display().to_string();
+    let shown = crate::input::file_name(path);
     let bad = |why: String| CliError::BadInput(format!("--force-csv {shown}: {why}"));
     let bytes = read_limited(path, &bad)?;
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(true)
+        .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .from_reader(bytes.as_slice());
     let header = rdr
@@ -292,12 +301,20 @@ fn read_csv(path: &std::path::Path) -> CliResult<Force> {
             "the first line must be a header (t,f), not numbers".into()
         ));
     }
+    let by_name = |n: &str| header.iter().position(|h| h == n);
+    let (jt, jf) = match (by_name("t"), by_name("f")) {
+        (Some(a), Some(b)) => (a, b),
+        _ => (0, 1),
+    };
     let (mut ts, mut fs) = (Vec::new(), Vec::new());
-    for (i, rec) in rdr.records().enumerate() {
-        let line = i + 2;
-        let rec = rec.map_err(|e| bad(format!("line {line}: {e}")))?;
-        if rec.len() < 2 {
-            return Err(bad(format!("line {line}: expected two columns t,f")));
+    for rec in rdr.records() {
+        let rec = rec.map_err(|e| {
+            let line = e.position().map_or(0, csv::Position::line);
+            bad(format!("line {line}: {e}"))
+        })?;
+        let line = rec.position().map_or(0, csv::Position::line);
+        if rec.len() <= jt.max(jf) {
+            return Err(bad(format!("line {line}: expected the columns t,f")));
         }
         let num = |s: &str, what: &str| -> CliResult<f64> {
             match s.parse::<f64>() {
@@ -307,8 +324,8 @@ fn read_csv(path: &std::path::Path) -> CliResult<Force> {
                 ))),
             }
         };
-        ts.push(num(&rec[0], "t")?);
-        fs.push(num(&rec[1], "f")?);
+        ts.push(num(&rec[jt], "t")?);
+        fs.push(num(&rec[jf], "f")?);
     }
     let s = Samples::new(ts, fs).map_err(|e| bad(e.to_string()))?;
     Ok(Force::sampled(s))
@@ -370,6 +387,17 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     let y0 = Num::new("--y0", &a.y0)?;
     let y1 = Num::new("--y1", &a.y1)?;
     check_mp_force(a, digits)?;
+    if a.force_csv.as_deref().is_some_and(|p| p.as_os_str() == "-")
+        && a.times
+            .t_file
+            .as_deref()
+            .is_some_and(|p| p.as_os_str() == "-")
+    {
+        return Err(CliError::BadInput(
+            "--force-csv - and --t-file - cannot both read standard input; give one of them a file"
+                .into(),
+        ));
+    }
     let force = read_force(a, digits)?;
     let method = read_method(a)?;
     let times = a.times.read_for(digits)?;
@@ -413,6 +441,21 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         OVERFLOW_HINT
     };
     let mp = digits > 15;
+    // below 15 digits the printed values are rounded and their error columns grow by the
+    // rounding
+    let mut r = r;
+    if digits < 15 {
+        for i in 0..r.y.len() {
+            for (v, e) in [
+                (&mut r.y[i], &mut r.y_error[i]),
+                (&mut r.ydot[i], &mut r.ydot_error[i]),
+            ] {
+                let (x, b) = common::round_with_bound(v.to_f64(), *e, digits);
+                *v = Number::F64(x);
+                *e = b;
+            }
+        }
+    }
     let header: &[&str] = if mp {
         &["t", "y", "ydot"]
     } else {
@@ -420,21 +463,18 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     };
     let n = times.len();
     let rows = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
-        let rows = range
-            .map(|i| {
-                let mut row = vec![
-                    fmt_f64(times.f[i]),
-                    number(&r.y[i], digits),
-                    number(&r.ydot[i], digits),
-                ];
-                if !mp {
-                    row.push(fmt_f64(r.y_error[i]));
-                    row.push(fmt_f64(r.ydot_error[i]));
-                }
-                row
-            })
-            .collect();
-        check_rows(header, rows, hint)
+        format_rows(header, range, hint, |i| {
+            let mut row = vec![
+                fmt_f64(times.f[i]),
+                number(&r.y[i], digits),
+                number(&r.ydot[i], digits),
+            ];
+            if !mp {
+                row.push(fmt_f64(r.y_error[i]));
+                row.push(fmt_f64(r.ydot_error[i]));
+            }
+            row
+        })
     };
     let mut out = Out::new();
     let quiet = Progress::new(0, false);
@@ -443,8 +483,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             csv_row(&mut out, header)?;
             chunks(n, &quiet, |range| {
                 for row in rows(range)? {
-                    let cells: Vec<&str> = row.iter().map(String::as_str).collect();
-                    csv_row(&mut out, &cells)?;
+                    csv_row(&mut out, &row)?;
                     out.row_done();
                 }
                 Ok(())

@@ -7,6 +7,7 @@ mod green;
 mod inputs;
 mod messages;
 mod ml;
+mod outputs;
 mod reference;
 mod regressions;
 mod response;
