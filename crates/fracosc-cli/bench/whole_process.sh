@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Whole-process timings of `fracosc green` and `fracosc ml`, a baseline binary against a new
 # one in the same run (alternating, best of R runs; peak RSS from GNU time).
-# usage: whole_process.sh BASELINE_BINARY NEW_BINARY [RUNS]
+# usage: whole_process.sh BASELINE_BINARY NEW_BINARY [RUNS] [PEER]
+# PEER: the `ml_peer` example (the `mittagleffler` crate's whole process), optional.
 set -euo pipefail
-BASE=$1 NEW=$2 R=${3:-5}
+BASE=$1 NEW=$2 R=${3:-5} PEER=${4:-}
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 OSC="--m 1 --c 20 --k 400 --alpha pi/4"
@@ -24,37 +25,53 @@ for i in range(20000):
 open(f"{w}/z.txt", "w").write("\n".join(pts) + "\n")
 for k in range(8):
     open(f"{w}/z{k}.arg", "w").write(",".join(pts[k * 2500:(k + 1) * 2500]))
+    open(f"{w}/z{k}.txt", "w").write("\n".join(pts[k * 2500:(k + 1) * 2500]) + "\n")
 PY
 
-# best wall time (s) and its peak RSS (KiB) of R runs of "$@"
+# best of R runs of "$@": wall time (s), CPU time user+sys (s), peak RSS (KiB); "best" is the
+# run with the least CPU time (on a shared machine wall time mostly measures the queue)
 best() {
-  local b=999999 m=0
+  local b=999999 w=0 m=0
   for _ in $(seq "$R"); do
-    /usr/bin/time -f "%e %M" -o "$W/t" "$@" > /dev/null
-    read -r s k < "$W/t"
-    if awk "BEGIN{exit !($s < $b)}"; then b=$s; m=$k; fi
+    /usr/bin/time -f "%e %U %S %M" -o "$W/t" "$@" > /dev/null
+    read -r e u s k < "$W/t"
+    c=$(awk "BEGIN{print $u + $s}")
+    if awk "BEGIN{exit !($c < $b)}"; then b=$c; w=$e; m=$k; fi
   done
-  echo "$b $m"
+  echo "$w $b $m"
 }
 ml_chunks() { # BIN ALPHA: 8 processes of 2,500 points each, through --z
   for k in $(seq 0 7); do "$1" ml --alpha "$2" --beta 1 "--z=$(cat "$W/z$k.arg")"; done
 }
-export -f ml_chunks
+ml_chunks_stdin() { # BIN ALPHA: 8 processes of 2,500 points each, through standard input
+  for k in $(seq 0 7); do "$1" ml --alpha "$2" --beta 1 --z-file - < "$W/z$k.txt"; done
+}
+peer_chunks() { # PEER ALPHA
+  for k in $(seq 0 7); do "$1" "$2" 1 < "$W/z$k.txt"; done
+}
+green_small() { # BIN: 10 processes of 10^4 t
+  for _ in $(seq 10); do "$1" green --m 1 --c 20 --k 400 --alpha pi/4 --t-range 0.01:50:10000; done
+}
+export -f ml_chunks ml_chunks_stdin peer_chunks green_small
 export W
 
 row() { # NAME then the base and new commands as two strings
   local name=$1 a b
   a=$(best bash -c "$2"); b=$(best bash -c "$3")
-  read -r ta ma <<< "$a"; read -r tb mb <<< "$b"
-  awk -v n="$name" -v ta="$ta" -v tb="$tb" -v ma="$ma" -v mb="$mb" 'BEGIN{
-    printf "| %s | %.3f s, %.1f MB | %.3f s, %.1f MB | %.2f× | %.2f× |\n", n, ta, ma/1024, tb, mb/1024, ta/tb, ma/mb }'
+  read -r wa ca ma <<< "$a"; read -r wb cb mb <<< "$b"
+  awk -v n="$name" -v wa="$wa" -v wb="$wb" -v ca="$ca" -v cb="$cb" -v ma="$ma" -v mb="$mb" 'BEGIN{
+    printf "| %s | %.2f s / %.2f s / %.1f MB | %.2f s / %.2f s / %.1f MB | %.2f× | %.2f× | %.1f× |\n",
+      n, ca, wa, ma/1024, cb, wb, mb/1024, ca/(cb > 0 ? cb : 0.005), wa/(wb > 0 ? wb : 0.005), ma/mb }'
 }
-echo "| case | baseline | new | time ratio | memory ratio |"
-echo "|---|---|---|---|---|"
-row "green, 10^4 t in [0.01, 50]" "$BASE green $OSC --t-range 0.01:50:10000" "$NEW green $OSC --t-range 0.01:50:10000"
+echo "| case | baseline: CPU / wall / peak RSS | new: CPU / wall / peak RSS | CPU ratio | wall ratio | memory ratio |"
+echo "|---|---|---|---|---|---|"
+row "green, 10^4 t in [0.01, 50], 10 processes" "green_small $BASE" "green_small $NEW"
 row "green, 10^6 t in [0.01, 50]" "$BASE green $OSC --t-range 0.01:50:1000000" "$NEW green $OSC --t-range 0.01:50:1000000"
 row "green, 10^6 t, JSON" "$BASE green $OSC --t-range 0.01:50:1000000 --format json" "$NEW green $OSC --t-range 0.01:50:1000000 --format json"
 for a in 0.5 0.9 1.5; do
   row "ml α = $a, 8 × 2,500 points (--z)" "ml_chunks $BASE $a" "ml_chunks $NEW $a"
   row "ml α = $a, 20,000 points: 8 × 2,500 (--z) vs one --z-file" "ml_chunks $BASE $a" "$NEW ml --alpha $a --beta 1 --z-file $W/z.txt"
+  if [ -n "$PEER" ]; then
+    row "ml α = $a, 8 × 2,500 points on stdin: \`mittagleffler\` (baseline column) vs fracosc" "peer_chunks $PEER $a" "ml_chunks_stdin $NEW $a"
+  fi
 done

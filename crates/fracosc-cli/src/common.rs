@@ -432,7 +432,11 @@ pub fn fmt_f64(x: f64) -> String {
         // no `-0e0`: a signed zero carries no information a reader of a table wants
         "0e0".into()
     } else {
-        format!("{x:e}")
+        use std::fmt::Write;
+        // room for the longest form (`-1.2345678901234567e-308`), so no reallocation
+        let mut s = String::with_capacity(24);
+        let _ = write!(s, "{x:e}");
+        s
     }
 }
 
