@@ -80,9 +80,13 @@ impl Out {
 
     /// `e` as the command's error; once part of the output was written, the message says
     /// the output is incomplete.
-    pub fn fail(&self, e: CliError) -> CliError {
+    pub fn fail(&mut self, e: CliError) -> CliError {
         if !self.streaming {
             return e;
+        }
+        // the rows already formatted go out too, so the count below is what was printed
+        if self.drain().is_err() {
+            return CliError::Closed;
         }
         let note = format!(
             " (the output above is incomplete: it stops after {} rows)",

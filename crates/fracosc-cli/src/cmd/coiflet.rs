@@ -33,7 +33,8 @@ pub struct CoifletArgs {
     /// Number of vanishing wavelet moments N (even); the filter has 3N taps.
     #[arg(long, value_name = "N")]
     n: u32,
-    /// Filter family.
+    /// Filter family (default: standard; `response --method wavelet` defaults to
+    /// `--coiflet-family paper`, the paper's Table 1).
     #[arg(long, value_enum, default_value = "standard")]
     family: FamilyArg,
     /// Significant digits of the printed values; above 15 tables are computed in rug.

@@ -103,7 +103,8 @@ pub struct ResponseArgs {
     /// Coiflet order N for `--method wavelet`.
     #[arg(long = "coiflet-n", value_name = "N", default_value_t = 6)]
     coiflet_n: usize,
-    /// Coiflet family for `--method wavelet`.
+    /// Coiflet family for `--method wavelet` (default: paper, the paper's Table 1, N = 2, 4,
+    /// 6; `fracosc coiflet --family` defaults to standard, which has every even N).
     #[arg(long = "coiflet-family", value_enum, default_value = "paper")]
     coiflet_family: FamilyArg,
     /// Scale j of `--method wavelet` (step 2^-j).

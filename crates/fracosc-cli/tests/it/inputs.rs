@@ -344,3 +344,26 @@ fn the_t_range_step_habit() {
         &["--t-range", "N", "integer"],
     );
 }
+
+#[test]
+fn a_failure_after_streaming_started_says_the_output_is_incomplete() {
+    // 150,000 fine times, then one the arbitrary-precision fallback cannot reach
+    let mut text: String = (1..=150_000)
+        .map(|i| format!("{}\n", f64::from(i) / 3000.0))
+        .collect();
+    text.push_str("1e300\n");
+    let file = temp_file("t-late-failure", &text);
+    let r = fracosc(&refs(&green(&["--t-file", file.to_str().expect("utf-8")])));
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("incomplete") && r.stderr.contains("after 147456 rows"),
+        "{}",
+        r.stderr
+    );
+    // whole chunks of 4,096 rows before the failing one, and the header
+    assert_eq!(r.stdout.lines().count(), 36 * 4096 + 1);
+    // a short output is held back: nothing is printed on failure
+    let r = fracosc(&refs(&green(&["--t", "1,2,1e300"])));
+    assert_eq!(r.code, 1);
+    assert!(r.stdout.is_empty() && !r.stderr.contains("incomplete"));
+}
