@@ -13,13 +13,14 @@ use proptest::test_runner::{Config, RngSeed};
 
 /// Allowances, set to what the code achieves (see each test).
 mod allow {
-    /// f64 Green's function against 30 digits, of max(|G(t)|, max|G|/100) on the grid
-    /// (the f64 contract is 1e-14 of the true max|G|/100, which the grid can only miss low).
-    pub const GREEN_F64: f64 = 2e-14;
-    /// 20 digits against 30, relative.
+    /// f64 Green's function against 30 digits, of max(|G(t)|, max|G|/100) on the grid:
+    /// the f64 contract (measured worst over 720 points: 4.0e-15).
+    pub const GREEN_F64: f64 = 1e-14;
+    /// 20 digits against 30, relative (measured worst: 4.2e-24).
     pub const GREEN_MP: f64 = 1e-19;
-    /// f64 Mittag-Leffler against 30 digits on the completely monotone range, relative.
-    pub const ML_F64: f64 = 1e-13;
+    /// f64 Mittag-Leffler against 30 digits on the completely monotone range, relative
+    /// (measured worst over 60 points: 7.1e-16).
+    pub const ML_F64: f64 = 1e-14;
     /// 20 digits against 30, relative.
     pub const ML_MP: f64 = 1e-19;
 }
