@@ -4,8 +4,10 @@
 mod bad_input;
 mod coiflet;
 mod green;
+mod inputs;
 mod messages;
 mod ml;
+mod outputs;
 mod reference;
 mod regressions;
 mod response;
