@@ -1,0 +1,481 @@
+//! Responses `y(t)`, `ẏ(t)` of a [`Model`]: the modal path (proportional damping, one
+//! fracosc-response solve per mode and force) and the matrix path (the matrix Green's
+//! function as a sum of exponentials, closed-form convolutions).
+
+use crate::matrix::{MatrixGreen, MatrixKernel};
+use crate::{Error, Model, Modes, sdof};
+use faer::Mat;
+use fracosc_response::{
+    Derivative, Force, ForceKind, HarmonicKind, InitialConditions, Method, Parallelism,
+};
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+/// Which route [`solve`] takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MdofMethod {
+    /// Modal when the damping is proportional ([`Modes::proportional`]), matrix otherwise.
+    Auto,
+    /// Uncoupled modes solved by fracosc-response (proportional damping only).
+    Modal,
+    /// The matrix Green's function (any damping; exponential, harmonic or no forces).
+    Matrix,
+}
+
+impl MdofMethod {
+    /// `auto`, `modal` or `matrix`.
+    pub fn name(self) -> &'static str {
+        match self {
+            MdofMethod::Auto => "auto",
+            MdofMethod::Modal => "modal",
+            MdofMethod::Matrix => "matrix",
+        }
+    }
+}
+
+/// A computed response: per degree of freedom, the time series and error estimates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MdofResponse {
+    /// The times, as given.
+    pub t: Vec<f64>,
+    /// `y[i][k]`: displacement of degree of freedom `i + 1` at `t[k]`.
+    pub y: Vec<Vec<f64>>,
+    /// `ẏ`, likewise.
+    pub ydot: Vec<Vec<f64>>,
+    /// Estimated absolute error of each `y`.
+    pub y_error: Vec<Vec<f64>>,
+    /// Estimated absolute error of each `ẏ`.
+    pub ydot_error: Vec<Vec<f64>>,
+    /// The route used (`modal` or `matrix`).
+    pub method: MdofMethod,
+}
+
+/// Responses of `M ÿ + C D^α y + K y = F(t)`, `y(0) = y0`, `ẏ(0) = y1`.
+///
+/// Modal (`ΦᵀCΦ` diagonal): `y = Σ φ_i q_i`, `q_i'' + c_i D^α q_i + ω_i² q_i = φ_iᵀF`,
+/// `q_i(0) = φ_iᵀ M y0`, `q_i'(0) = φ_iᵀ M y1`, each solved by fracosc-response (in parallel
+/// over modes, results independent of the thread count).
+///
+/// Matrix: Riemann–Liouville `y = G' M y0 + G M y1 + G∗F`, `ẏ = G'' M y0 + G' M y1 + G'∗F`;
+/// Caputo `y = G' M y0 + H C y0 + G M y1 (+ H₂ C y1 for α > 1) + G∗F`,
+/// `ẏ = −G K y0 + G' M y1 (+ H C y1 for α > 1) + G'∗F`, with `G∗F` in closed form per
+/// exponential of `G` for exponential and harmonic forces.
+///
+/// # Errors
+/// [`Error::Time`]; [`Error::MethodNotApplicable`] for `modal` on non-proportional damping
+/// or `matrix` with a formula or sampled force; the errors of [`MatrixGreen::new`] and of
+/// fracosc-response.
+///
+/// # Accuracy
+/// Modal: the single-oscillator solver's error per mode (its estimates are carried). Matrix:
+/// ≤ 1e-12 of max|y| against mpmath on the 2- and 3-DOF reference systems; both routes agree
+/// to ≤ 1e-12 of max|y| on proportional systems (tests/it).
+///
+/// # Examples
+/// ```
+/// use fracosc_mdof::{Model, MdofMethod, solve};
+/// use fracosc_response::Parallelism;
+/// let m = Model::from_json(r#"{"alpha": 0.5, "M": [[1,0],[0,1]], "C": [[0.3,0],[0,0]],
+///     "K": [[2,-1],[-1,1]], "y0": [1, 0]}"#, &|_| unreachable!())?;
+/// let r = solve(&m, MdofMethod::Auto, &[0.0, 1.0], Parallelism::Sequential)?;
+/// assert_eq!(r.method, MdofMethod::Matrix);
+/// assert!((r.y[0][0] - 1.0).abs() < 1e-14);
+/// # Ok::<(), fracosc_mdof::Error>(())
+/// ```
+///
+/// # References
+/// Hong, Kim & Wang (2006), Eqs. (5), (21)–(22), in matrix form.
+pub fn solve(
+    model: &Model,
+    method: MdofMethod,
+    t: &[f64],
+    par: Parallelism,
+) -> Result<MdofResponse, Error> {
+    for &ti in t {
+        if !(ti.is_finite() && ti >= 0.0) {
+            return Err(Error::Time(ti));
+        }
+    }
+    let modes = Modes::new(model.system())?;
+    let chosen = match method {
+        MdofMethod::Auto => {
+            if modes.proportional() {
+                MdofMethod::Modal
+            } else {
+                MdofMethod::Matrix
+            }
+        }
+        m => m,
+    };
+    match chosen {
+        MdofMethod::Modal => {
+            if !modes.proportional() {
+                return Err(Error::MethodNotApplicable {
+                    method: "modal",
+                    reason: format!(
+                        "the damping is not proportional: the off-diagonal entries of Phi^T C Phi reach {:e} of its diagonal (allowed {:e}); use the matrix method",
+                        modes.coupling(),
+                        crate::PROPORTIONAL_RTOL
+                    ),
+                });
+            }
+            modal(model, &modes, t, par)
+        }
+        _ => matrix(model, t, par),
+    }
+}
+
+fn mat_vec(a: &Mat<f64>, v: &[f64]) -> Vec<f64> {
+    (0..a.nrows())
+        .map(|i| (0..a.ncols()).map(|j| a[(i, j)] * v[j]).sum())
+        .collect()
+}
+
+fn mat_t_vec(a: &Mat<f64>, v: &[f64]) -> Vec<f64> {
+    (0..a.ncols())
+        .map(|j| (0..a.nrows()).map(|i| a[(i, j)] * v[i]).sum())
+        .collect()
+}
+
+type Series = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
+fn modal(
+    model: &Model,
+    modes: &Modes,
+    t: &[f64],
+    par: Parallelism,
+) -> Result<MdofResponse, Error> {
+    let sys = model.system();
+    let n = sys.n();
+    let phi = modes.shapes();
+    let q0 = mat_t_vec(phi, &mat_vec(sys.m(), model.y0()));
+    let q1 = mat_t_vec(phi, &mat_vec(sys.m(), model.y1()));
+    let cs = modes.modal_c();
+    let cmax = cs.iter().copied().fold(0.0, f64::max);
+    let forces = model.forces();
+    // one harmonic (kind, ω) for every forced degree of freedom: one modal force per mode
+    let mut harmonic: Option<(HarmonicKind, f64)> = None;
+    let mut all_harmonic = true;
+    for f in forces {
+        match f.kind() {
+            ForceKind::None => {}
+            ForceKind::Harmonic { kind, omega, .. } => match harmonic {
+                None => harmonic = Some((kind, omega)),
+                Some((k0, w0)) if k0 == kind && w0 == omega => {}
+                Some(_) => all_harmonic = false,
+            },
+            _ => all_harmonic = false,
+        }
+    }
+    let solve_mode = |i: usize| -> Result<Series, Error> {
+        // modal damping below rounding of the largest is zero
+        let c = if cs[i] <= 1e-13 * cmax { 0.0 } else { cs[i] };
+        let osc = sdof::oscillator(1.0, c, modes.omega2()[i], sys.alpha())?;
+        let ic = InitialConditions::new(q0[i], q1[i], model.derivative())?;
+        let one = |ic: &InitialConditions, f: &Force| -> Result<Series, Error> {
+            let r = fracosc_response::solve(
+                &osc,
+                ic,
+                f,
+                &Method::Auto,
+                t,
+                Parallelism::Sequential,
+            )?;
+            Ok((r.y, r.ydot, r.y_error, r.ydot_error))
+        };
+        if all_harmonic && let Some((kind, omega)) = harmonic {
+            let mut a = 0.0;
+            for (j, f) in forces.iter().enumerate() {
+                if let ForceKind::Harmonic { amplitude, .. } = f.kind() {
+                    a += phi[(j, i)] * amplitude;
+                }
+            }
+            let f = if a == 0.0 {
+                Force::none()
+            } else {
+                Force::harmonic(kind, omega, a)?
+            };
+            return one(&ic, &f);
+        }
+        let m = t.len();
+        let mut acc: Series = (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        let mut add = |s: Series, w: f64| {
+            for k in 0..m {
+                acc.0[k] += w * s.0[k];
+                acc.1[k] += w * s.1[k];
+                acc.2[k] += w.abs() * s.2[k];
+                acc.3[k] += w.abs() * s.3[k];
+            }
+        };
+        if q0[i] != 0.0 || q1[i] != 0.0 {
+            add(one(&ic, &Force::none())?, 1.0);
+        }
+        for (j, f) in forces.iter().enumerate() {
+            if matches!(f.kind(), ForceKind::None) || phi[(j, i)] == 0.0 {
+                continue;
+            }
+            add(one(&InitialConditions::rest(), f)?, phi[(j, i)]);
+        }
+        Ok(acc)
+    };
+    let per_mode: Vec<Series> = match par {
+        Parallelism::Sequential => (0..n).map(solve_mode).collect::<Result<_, _>>()?,
+        Parallelism::Rayon => (0..n)
+            .into_par_iter()
+            .map(solve_mode)
+            .collect::<Result<_, _>>()?,
+    };
+    let m = t.len();
+    let eps = f64::EPSILON;
+    let mut y = vec![vec![0.0; m]; n];
+    let mut yd = vec![vec![0.0; m]; n];
+    let mut ye = vec![vec![0.0; m]; n];
+    let mut yde = vec![vec![0.0; m]; n];
+    for d in 0..n {
+        for (i, s) in per_mode.iter().enumerate() {
+            let p = phi[(d, i)];
+            for k in 0..m {
+                y[d][k] += p * s.0[k];
+                yd[d][k] += p * s.1[k];
+                ye[d][k] += p.abs() * (s.2[k] + 2.0 * eps * (n as f64) * s.0[k].abs());
+                yde[d][k] += p.abs() * (s.3[k] + 2.0 * eps * (n as f64) * s.1[k].abs());
+            }
+        }
+    }
+    finish(t, y, yd, ye, yde, MdofMethod::Modal)
+}
+
+fn finish(
+    t: &[f64],
+    y: Vec<Vec<f64>>,
+    ydot: Vec<Vec<f64>>,
+    y_error: Vec<Vec<f64>>,
+    ydot_error: Vec<Vec<f64>>,
+    method: MdofMethod,
+) -> Result<MdofResponse, Error> {
+    for (q, a) in [
+        ("y", &y),
+        ("ydot", &ydot),
+        ("the error estimate of y", &y_error),
+        ("the error estimate of ydot", &ydot_error),
+    ] {
+        for row in a.iter() {
+            for (k, v) in row.iter().enumerate() {
+                if !v.is_finite() {
+                    return Err(Error::Overflow {
+                        quantity: q,
+                        t: t[k],
+                    });
+                }
+            }
+        }
+    }
+    Ok(MdofResponse {
+        t: t.to_vec(),
+        y,
+        ydot,
+        y_error,
+        ydot_error,
+        method,
+    })
+}
+
+/// `∫_0^t e^{μ(t−τ)} e^{λτ} dτ`, stable for `μ ≈ λ`.
+pub(crate) fn exp_conv(mu: Complex64, lambda: Complex64, t: f64) -> Complex64 {
+    let z = (mu - lambda) * t;
+    if z.norm() < 0.5 {
+        // t e^{λt} Σ z^k/(k+1)!
+        let mut term = Complex64::new(1.0, 0.0);
+        let mut sum = term;
+        for k in 1..30 {
+            term *= z / (k as f64 + 1.0);
+            sum += term;
+            if term.norm() < 1e-17 * sum.norm() {
+                break;
+            }
+        }
+        (lambda * t).exp() * sum * t
+    } else {
+        ((mu * t).exp() - (lambda * t).exp()) / (mu - lambda)
+    }
+}
+
+/// The forces as `Re Σ b e^{λt}` (vector amplitudes grouped by equal `λ`).
+fn exponential_forces(model: &Model) -> Result<Vec<(Complex64, Vec<Complex64>)>, Error> {
+    let n = model.system().n();
+    let mut out: Vec<(Complex64, Vec<Complex64>)> = Vec::new();
+    for (j, f) in model.forces().iter().enumerate() {
+        let (lambda, b) = match f.kind() {
+            ForceKind::None => continue,
+            ForceKind::Exp { h, v, theta } => (
+                Complex64::new(v * h.ln(), 0.0),
+                Complex64::new(h.powf(theta), 0.0),
+            ),
+            ForceKind::Harmonic {
+                kind,
+                omega,
+                amplitude,
+            } => (
+                Complex64::new(0.0, omega),
+                match kind {
+                    HarmonicKind::Sin => Complex64::new(0.0, -amplitude),
+                    HarmonicKind::Cos => Complex64::new(amplitude, 0.0),
+                },
+            ),
+            _ => {
+                return Err(Error::MethodNotApplicable {
+                    method: "matrix",
+                    reason: format!(
+                        "the force of degree of freedom {} is a formula or sampled data; the matrix method takes exponential, harmonic or no forces (formula and sampled forces need proportional damping and the modal method)",
+                        j + 1
+                    ),
+                });
+            }
+        };
+        if !(b.re.is_finite() && b.im.is_finite()) {
+            return Err(Error::Overflow {
+                quantity: "the force amplitude h^theta",
+                t: 0.0,
+            });
+        }
+        if let Some(e) = out.iter_mut().find(|e| e.0 == lambda) {
+            e.1[j] += b;
+        } else {
+            let mut v = vec![Complex64::new(0.0, 0.0); n];
+            v[j] = b;
+            out.push((lambda, v));
+        }
+    }
+    Ok(out)
+}
+
+fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Error> {
+    let sys = model.system();
+    let n = sys.n();
+    let alpha = sys.alpha();
+    let caputo = model.derivative() == Derivative::Caputo;
+    let y0 = model.y0();
+    let y1 = model.y1();
+    let has_y0 = y0.iter().any(|v| *v != 0.0);
+    let has_y1 = y1.iter().any(|v| *v != 0.0);
+    let need_h = caputo && (has_y0 || (alpha > 1.0 && has_y1));
+    let forces = exponential_forces(model)?;
+    let g = MatrixGreen::with_kernels(sys, t, need_h)?;
+    let my0 = mat_vec(sys.m(), y0);
+    let my1 = mat_vec(sys.m(), y1);
+    let cy0 = mat_vec(sys.c(), y0);
+    let cy1 = mat_vec(sys.c(), y1);
+    let ky0 = mat_vec(sys.k(), y0);
+    // forced part: per exponential of G and per force exponential, W b
+    let exps = g.exponentials();
+    let wb: Vec<Vec<Vec<Complex64>>> = exps
+        .iter()
+        .map(|(_, w)| {
+            forces
+                .iter()
+                .map(|(_, b)| {
+                    (0..n)
+                        .map(|i| (0..n).map(|j| w[(i, j)] * b[j]).sum())
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    let cut_rel = g.cut_error();
+    let eps = f64::EPSILON;
+    let point = |tk: f64| -> Result<[Vec<f64>; 4], Error> {
+        let mut y = vec![0.0; n];
+        let mut yd = vec![0.0; n];
+        let mut ya = vec![0.0; n];
+        let mut yda = vec![0.0; n];
+        let apply = |kernel: MatrixKernel, v: &[f64], sign: f64, out: &mut Vec<f64>, abs: &mut Vec<f64>| -> Result<(), Error> {
+            if v.iter().all(|x| *x == 0.0) {
+                return Ok(());
+            }
+            let k = g.eval_flat(tk, kernel)?;
+            for i in 0..n {
+                let mut s = 0.0;
+                let mut a = 0.0;
+                for j in 0..n {
+                    s += k[i * n + j] * v[j];
+                    a += (k[i * n + j] * v[j]).abs();
+                }
+                out[i] += sign * s;
+                abs[i] += a;
+            }
+            Ok(())
+        };
+        match (model.derivative(), has_y0 || has_y1) {
+            (_, false) => {}
+            (Derivative::RiemannLiouville, true) => {
+                apply(MatrixKernel::DG, &my0, 1.0, &mut y, &mut ya)?;
+                apply(MatrixKernel::G, &my1, 1.0, &mut y, &mut ya)?;
+                apply(MatrixKernel::D2G, &my0, 1.0, &mut yd, &mut yda)?;
+                apply(MatrixKernel::DG, &my1, 1.0, &mut yd, &mut yda)?;
+            }
+            (Derivative::Caputo, true) => {
+                apply(MatrixKernel::DG, &my0, 1.0, &mut y, &mut ya)?;
+                apply(MatrixKernel::CaputoH, &cy0, 1.0, &mut y, &mut ya)?;
+                apply(MatrixKernel::G, &my1, 1.0, &mut y, &mut ya)?;
+                apply(MatrixKernel::G, &ky0, -1.0, &mut yd, &mut yda)?;
+                apply(MatrixKernel::DG, &my1, 1.0, &mut yd, &mut yda)?;
+                if alpha > 1.0 {
+                    apply(MatrixKernel::CaputoH2, &cy1, 1.0, &mut y, &mut ya)?;
+                    apply(MatrixKernel::CaputoH, &cy1, 1.0, &mut yd, &mut yda)?;
+                }
+            }
+        }
+        if tk > 0.0 {
+            // y_F = Re Y, Y = Σ W b E(μ, λ, t); ẏ_F = Re(λ Y + G(t) b) (from E' = λE + e^{μt}),
+            // which needs G only at t > 0, not the cut's far tail
+            for (q, (lambda, _)) in forces.iter().enumerate() {
+                let mut big_y = vec![Complex64::new(0.0, 0.0); n];
+                let mut gb = vec![Complex64::new(0.0, 0.0); n];
+                let mut abs_y = vec![0.0; n];
+                let mut abs_g = vec![0.0; n];
+                for ((mu, _), wbm) in exps.iter().zip(&wb) {
+                    let e = exp_conv(*mu, *lambda, tk);
+                    let em = (*mu * tk).exp();
+                    for i in 0..n {
+                        let a = wbm[q][i] * e;
+                        let g = wbm[q][i] * em;
+                        big_y[i] += a;
+                        gb[i] += g;
+                        abs_y[i] += a.norm();
+                        abs_g[i] += g.norm();
+                    }
+                }
+                for i in 0..n {
+                    y[i] += big_y[i].re;
+                    yd[i] += (*lambda * big_y[i] + gb[i]).re;
+                    ya[i] += abs_y[i];
+                    yda[i] += lambda.norm() * abs_y[i] + abs_g[i];
+                }
+            }
+        }
+        let terms = (exps.len() + 4) as f64;
+        let ye = ya.iter().map(|a| (8.0 * eps * terms.sqrt() + cut_rel) * a).collect();
+        let yde = yda.iter().map(|a| (8.0 * eps * terms.sqrt() + cut_rel) * a).collect();
+        Ok([y, yd, ye, yde])
+    };
+    let rows: Vec<[Vec<f64>; 4]> = match par {
+        Parallelism::Sequential => t.iter().map(|&x| point(x)).collect::<Result<_, _>>()?,
+        Parallelism::Rayon => t.par_iter().map(|&x| point(x)).collect::<Result<_, _>>()?,
+    };
+    let m = t.len();
+    let mut out = [
+        vec![vec![0.0; m]; n],
+        vec![vec![0.0; m]; n],
+        vec![vec![0.0; m]; n],
+        vec![vec![0.0; m]; n],
+    ];
+    for (k, r) in rows.iter().enumerate() {
+        for q in 0..4 {
+            for i in 0..n {
+                out[q][i][k] = r[q][i];
+            }
+        }
+    }
+    let [y, yd, ye, yde] = out;
+    finish(t, y, yd, ye, yde, MdofMethod::Matrix)
+}
