@@ -122,8 +122,8 @@ fn error_messages() {
         to(Oscillator::new(1.0, 1.0, f64::NAN, 0.5).expect_err("NaN")),
     );
     line(
-        "alpha = 1.2",
-        to(Oscillator::new(1.0, 1.0, 1.0, 1.2).expect_err("alpha")),
+        "alpha = 2",
+        to(Oscillator::new(1.0, 1.0, 1.0, 2.0).expect_err("alpha")),
     );
     line(
         "alpha = inf",

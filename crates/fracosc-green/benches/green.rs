@@ -2,8 +2,8 @@
 //! arbitrary-precision series, plus the arbitrary-precision targets (paper's case).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fracosc_green::mp::{self, Method, ParamsMp};
-use fracosc_green::{Green, Kernel, Parallelism, Params};
+use fracosc_green::mp::{self, Method, OscillatorMp};
+use fracosc_green::{Green, Kernel, Oscillator, Parallelism};
 use num_complex::Complex64;
 use rug::Float;
 use std::f64::consts::{FRAC_PI_4, PI};
@@ -65,7 +65,7 @@ const WG: [f64; 4] = [
 ];
 
 impl Baseline {
-    fn new(p: &Params) -> Baseline {
+    fn new(p: &Oscillator) -> Baseline {
         let s1 = fracosc_green::principal_zeros(p).expect("zero")[0];
         let (m, c, k, a) = (p.m(), p.c(), p.k(), p.alpha());
         let dp = 2.0 * m * s1 + c * a * s1.powf(a - 1.0);
@@ -128,14 +128,14 @@ fn config() -> Criterion {
 }
 
 fn bench(c: &mut Criterion) {
-    let p = Params::new(1.0, 20.0, 400.0, FRAC_PI_4).expect("params");
+    let p = Oscillator::new(1.0, 20.0, 400.0, FRAC_PI_4).expect("params");
     let g = Green::new(p).expect("green");
     let ts = points(10_000, 0.01, 50.0, 42);
     let base = Baseline::new(&p);
     let few = &ts[..200];
 
     // accuracy of the baseline and of the fast path against 30-digit values on the same points
-    let pm = ParamsMp::new(
+    let pm = OscillatorMp::new(
         Float::with_val(64, 1),
         Float::with_val(64, 20),
         Float::with_val(64, 400),

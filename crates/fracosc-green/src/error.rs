@@ -5,13 +5,23 @@
 #[non_exhaustive]
 pub enum Error {
     /// An oscillator parameter is outside its allowed range (or not finite).
-    #[error("parameter {name} = {value} is not allowed: {name} must be {allowed}")]
+    #[error("{name} = {value} is not allowed: {allowed}")]
     InvalidParameter {
         /// Parameter name (`m`, `c`, `k` or `alpha`).
         name: &'static str,
         /// The value given, as text (f64 or arbitrary precision).
         value: String,
         /// What is allowed.
+        allowed: &'static str,
+    },
+    /// A valid parameter that this evaluator does not cover; the message says which path does.
+    #[error("{name} = {value} is outside the range of this evaluator: {allowed}")]
+    OutOfRange {
+        /// Parameter name.
+        name: &'static str,
+        /// The value given, as text.
+        value: String,
+        /// What this evaluator covers.
         allowed: &'static str,
     },
     /// A time is negative or not finite.
@@ -84,13 +94,14 @@ impl Error {
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::Params;
-    /// assert!(Params::new(-1.0, 1.0, 1.0, 0.5).unwrap_err().is_bad_input());
+    /// use fracosc_green::Oscillator;
+    /// assert!(Oscillator::new(-1.0, 1.0, 1.0, 0.5).unwrap_err().is_bad_input());
     /// ```
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
             Error::InvalidParameter { .. }
+                | Error::OutOfRange { .. }
                 | Error::InvalidTime(_)
                 | Error::InvalidDigits { .. }
                 | Error::TooExpensive { .. }

@@ -5,7 +5,7 @@ use crate::cut::{CutRule, Shape};
 use crate::pole::Pole;
 use crate::roots::{self, Zeros};
 use crate::series::SeriesF64;
-use crate::{Error, Kernel, Parallelism, Params};
+use crate::{Error, Kernel, Oscillator, Parallelism};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use rug::Float;
@@ -44,8 +44,8 @@ const MAX_NODES: usize = 400_000;
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::{Green, Kernel, Params};
-/// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+/// use fracosc_green::{Green, Kernel, Oscillator};
+/// let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
 /// let v = g.eval(1.0, Kernel::G)?;
 /// assert!((v - 1.728289669297621424832378321792344423806e-4).abs() < 1e-17);
 /// assert_eq!(g.eval(0.0, Kernel::DG)?, 1.0);
@@ -56,7 +56,7 @@ const MAX_NODES: usize = 400_000;
 /// Hong, Kim & Wang (2006), Eqs. (10), (17)–(20); docs/green.md for the cut representation.
 #[derive(Debug, Clone)]
 pub struct Green {
-    params: Params,
+    params: Oscillator,
     shape: Shape,
     /// Principal-sheet zeros `s` in the upper half-plane.
     zeros: Vec<Complex64>,
@@ -82,23 +82,27 @@ impl Green {
     ///
     /// # Errors
     /// [`Error::RootFinding`] if the zeros of `P` cannot be located (the count is checked by
-    /// the argument principle).
+    /// the argument principle); [`Error::OutOfRange`] for `α ≥ 1`, which this evaluator does
+    /// not cover.
     ///
     /// # Accuracy
     /// See [`Green`].
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::{Green, Params};
-    /// let g = Green::new(Params::new(1.0, 1.0, 1.0, 0.5)?)?;
-    /// assert_eq!(g.params().k(), 1.0);
+    /// use fracosc_green::{Green, Oscillator};
+    /// let g = Green::new(Oscillator::new(1.0, 1.0, 1.0, 0.5)?)?;
+    /// assert_eq!(g.oscillator().k(), 1.0);
     /// # Ok::<(), fracosc_green::Error>(())
     /// ```
     ///
     /// # References
     /// Hong, Kim & Wang (2006), Eq. (10).
-    pub fn new(p: Params) -> Result<Green, Error> {
+    pub fn new(p: Oscillator) -> Result<Green, Error> {
         let (m, c, k, alpha) = (p.m(), p.c(), p.k(), p.alpha());
+        if alpha >= 1.0 {
+            return Err(crate::mp::alpha_out_of_range(alpha));
+        }
         let shape = Shape::new(m, c, k, alpha);
         let series = std::sync::OnceLock::new();
         let mut zero_pole = [0.0; 5];
@@ -156,7 +160,7 @@ impl Green {
         }
         // zeros and residues from the zero refined at 128 bits: the zero as a double-double
         // (the phase Im(s)·t is reduced in double-double), the residues correctly rounded
-        let pm = crate::mp::ParamsMp::from_f64(&p);
+        let pm = crate::mp::OscillatorMp::from_f64(&p);
         let mut poles = Vec::with_capacity(z.principal.len());
         let mut residues: Vec<Vec<Complex64>> = (0..5).map(|_| Vec::new()).collect();
         for zz in &z.principal {
@@ -199,7 +203,7 @@ impl Green {
     }
 
     /// The parameters.
-    pub fn params(&self) -> &Params {
+    pub fn oscillator(&self) -> &Oscillator {
         &self.params
     }
 
@@ -210,8 +214,8 @@ impl Green {
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::{Green, Params};
-    /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+    /// use fracosc_green::{Green, Oscillator};
+    /// let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
     /// assert!((g.zeros()[0].im - 21.4769412321771).abs() < 1e-12);
     /// assert!(g.t_max() > 1e10 && g.series_threshold() < 0.04 && g.cut_strip() > 1.3);
     /// # Ok::<(), fracosc_green::Error>(())
@@ -263,8 +267,8 @@ impl Green {
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::{Green, Kernel, Params};
-    /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+    /// use fracosc_green::{Green, Kernel, Oscillator};
+    /// let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
     /// let tail = g.eval(50.0, Kernel::G)?;
     /// assert!((tail / 2.145439264048592103295226846752260234421e-8 - 1.0).abs() < 1e-14);
     /// assert!(matches!(g.eval(-1.0, Kernel::G), Err(fracosc_green::Error::InvalidTime(_))));
@@ -280,7 +284,7 @@ impl Green {
         }
         // G and its kernels are bounded for t ≥ 0: a non-finite f64 value is a breakdown of
         // the f64 rule (extreme cancellation), never the answer; the verified rug path decides
-        let pm = crate::mp::ParamsMp::from_f64(&self.params);
+        let pm = crate::mp::OscillatorMp::from_f64(&self.params);
         let tt = Float::with_val(53, t);
         let w = crate::mp::eval(&pm, &tt, kernel, 17, crate::mp::Method::PolesCut)?
             .value
@@ -339,7 +343,7 @@ impl Green {
             // a zero close to the cut (the f64 rule is then off by up to 1e-13 relative), or
             // the residues and the cut cancel (∫G with a small k): f64 cannot hold the
             // contract; redo at raised precision
-            let pm = crate::mp::ParamsMp::from_f64(&self.params);
+            let pm = crate::mp::OscillatorMp::from_f64(&self.params);
             let tt = Float::with_val(53, t);
             return Ok(
                 crate::mp::eval(&pm, &tt, kernel, 17, crate::mp::Method::PolesCut)?
@@ -400,8 +404,8 @@ impl Green {
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::{Green, Kernel, Parallelism, Params};
-    /// let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+    /// use fracosc_green::{Green, Kernel, Parallelism, Oscillator};
+    /// let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
     /// let ts = [0.0, 0.5, 1.0, 2.0];
     /// let a = g.eval_batch(&ts, Kernel::G, Parallelism::Sequential)?;
     /// let b = g.eval_batch(&ts, Kernel::G, Parallelism::Rayon)?;

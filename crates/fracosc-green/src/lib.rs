@@ -27,8 +27,8 @@
 //! an error; requests beyond [`mp::WORK_BUDGET`] are refused before computing.
 //!
 //! ```
-//! use fracosc_green::{Green, Kernel, Params};
-//! let g = Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
+//! use fracosc_green::{Green, Kernel, Oscillator};
+//! let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?)?;
 //! assert!((g.eval(0.5, Kernel::G)? + 3.356663747061116638681166661803651833404e-3).abs() < 1e-17);
 //! # Ok::<(), fracosc_green::Error>(())
 //! ```
@@ -47,5 +47,5 @@ mod series;
 
 pub use error::Error;
 pub use green::Green;
-pub use params::{Kernel, Parallelism, Params};
+pub use params::{Kernel, Oscillator, Parallelism};
 pub use roots::{principal_zero_count, principal_zeros};

@@ -3,7 +3,7 @@
 
 use crate::cut::{self, SUBTRACT_BELOW, Shape};
 use crate::roots;
-use crate::{Error, Kernel, Parallelism, Params};
+use crate::{Error, Kernel, Oscillator, Parallelism};
 use rayon::prelude::*;
 use rug::float::Constant;
 use rug::ops::Pow;
@@ -21,15 +21,15 @@ pub const MAX_BITS: u64 = 1 << 20;
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::mp::ParamsMp;
+/// use fracosc_green::mp::OscillatorMp;
 /// use rug::Float;
-/// let p = ParamsMp::new(Float::with_val(64, 1), Float::with_val(64, 20), Float::with_val(64, 400),
+/// let p = OscillatorMp::new(Float::with_val(64, 1), Float::with_val(64, 20), Float::with_val(64, 400),
 ///     Float::with_val(200, rug::float::Constant::Pi) / 4u32)?;
 /// assert_eq!(p.alpha().prec(), 200);
 /// # Ok::<(), fracosc_green::Error>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
-pub struct ParamsMp {
+pub struct OscillatorMp {
     m: Float,
     c: Float,
     k: Float,
@@ -48,8 +48,8 @@ fn check_mp(name: &'static str, v: &Float, ok: bool, allowed: &'static str) -> R
     }
 }
 
-impl ParamsMp {
-    /// Checks `m > 0`, `c ≥ 0`, `k ≥ 0`, `0 < α < 1` (finite) and stores the values unchanged.
+impl OscillatorMp {
+    /// Checks `m > 0`, `c ≥ 0`, `k ≥ 0`, `0 < α < 2` (finite) and stores the values unchanged.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] naming the first bad parameter.
@@ -59,18 +59,18 @@ impl ParamsMp {
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::mp::ParamsMp;
+    /// use fracosc_green::mp::OscillatorMp;
     /// use rug::Float;
     /// let f = |x: f64| Float::with_val(53, x);
     /// assert!(matches!(
-    ///     ParamsMp::new(f(1.0), f(1.0), f(1.0), f(1.0)),
+    ///     OscillatorMp::new(f(1.0), f(1.0), f(1.0), f(2.0)),
     ///     Err(fracosc_green::Error::InvalidParameter { name: "alpha", .. })
     /// ));
     /// ```
     ///
     /// # References
     /// Hong, Kim & Wang (2006), Eq. (1).
-    pub fn new(m: Float, c: Float, k: Float, alpha: Float) -> Result<ParamsMp, Error> {
+    pub fn new(m: Float, c: Float, k: Float, alpha: Float) -> Result<OscillatorMp, Error> {
         check_mp(
             "m",
             &m,
@@ -82,18 +82,18 @@ impl ParamsMp {
         check_mp(
             "alpha",
             &alpha,
-            alpha > 0 && alpha < 1,
-            "finite and in (0, 1)",
+            alpha > 0 && alpha < 2,
+            crate::params::ALPHA_ALLOWED,
         )?;
-        let approx = ParamsMp { m, c, k, alpha };
+        let approx = OscillatorMp { m, c, k, alpha };
         approx.approx()?;
         Ok(approx)
     }
 
     /// The f64 parameters, exactly.
-    pub fn from_f64(p: &Params) -> ParamsMp {
+    pub fn from_f64(p: &Oscillator) -> OscillatorMp {
         let f = |x: f64| Float::with_val(53, x);
-        ParamsMp {
+        OscillatorMp {
             m: f(p.m()),
             c: f(p.c()),
             k: f(p.k()),
@@ -119,12 +119,12 @@ impl ParamsMp {
     }
 
     /// Nearby f64 parameters, used only to plan (root guesses, step sizes, precisions).
-    fn approx(&self) -> Result<Params, Error> {
+    fn approx(&self) -> Result<Oscillator, Error> {
         let a = self
             .alpha
             .to_f64()
-            .clamp(f64::MIN_POSITIVE, 1.0 - f64::EPSILON);
-        let p = Params::new(self.m.to_f64(), self.c.to_f64(), self.k.to_f64(), a)?;
+            .clamp(f64::MIN_POSITIVE, 2.0 - f64::EPSILON);
+        let p = Oscillator::new(self.m.to_f64(), self.c.to_f64(), self.k.to_f64(), a)?;
         let ok = |x: f64, orig: &Float| {
             (x == 0.0) == orig.is_zero() && x.is_finite() && (x == 0.0 || x.abs() > 1e-300)
         };
@@ -141,6 +141,15 @@ impl ParamsMp {
             });
         }
         Ok(p)
+    }
+}
+
+/// The refusal of `α ≥ 1` by the evaluators that cover `0 < α < 1` only.
+pub(crate) fn alpha_out_of_range(alpha: f64) -> Error {
+    Error::OutOfRange {
+        name: "alpha",
+        value: format!("{alpha}"),
+        allowed: "this evaluator covers 0 < alpha < 1",
     }
 }
 
@@ -187,10 +196,10 @@ impl MpValue {
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::{Kernel, mp::{self, Method, ParamsMp}};
+    /// use fracosc_green::{Kernel, mp::{self, Method, OscillatorMp}};
     /// use rug::Float;
     /// let f = |x: f64| Float::with_val(53, x);
-    /// let p = ParamsMp::new(f(1.0), f(0.0), f(1.0), f(0.5))?;
+    /// let p = OscillatorMp::new(f(1.0), f(0.0), f(1.0), f(0.5))?;
     /// let v = mp::eval(&p, &f(0.0), Kernel::DG, 20, Method::Auto)?;
     /// assert_eq!(v.to_decimal(5), "1.0000");
     /// # Ok::<(), fracosc_green::Error>(())
@@ -240,9 +249,9 @@ where
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::{Kernel, mp::{self, Method, ParamsMp}};
+/// use fracosc_green::{Kernel, mp::{self, Method, OscillatorMp}};
 /// use rug::Float;
-/// let p = ParamsMp::new(Float::with_val(64, 1), Float::with_val(64, 20), Float::with_val(64, 400),
+/// let p = OscillatorMp::new(Float::with_val(64, 1), Float::with_val(64, 20), Float::with_val(64, 400),
 ///     Float::with_val(200, rug::float::Constant::Pi) / 4u32)?;
 /// let v = mp::eval(&p, &Float::with_val(64, 50), Kernel::G, 30, Method::Auto)?;
 /// assert_eq!(v.to_decimal(20), "2.1454392640485921033e-8");
@@ -252,7 +261,7 @@ where
 /// # References
 /// Hong, Kim & Wang (2006), Eqs. (17)–(20); docs/green.md.
 pub fn eval(
-    p: &ParamsMp,
+    p: &OscillatorMp,
     t: &Float,
     kernel: Kernel,
     digits: u32,
@@ -267,6 +276,9 @@ pub fn eval(
             min: 1,
             max: MAX_DIGITS,
         });
+    }
+    if p.alpha >= 1 {
+        return Err(alpha_out_of_range(p.alpha.to_f64()));
     }
     let out_bits = bits_for(f64::from(digits) + 2.0);
     let ap = p.approx()?;
@@ -323,10 +335,10 @@ pub fn eval(
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::{Kernel, Parallelism, mp::{self, Method, ParamsMp}};
+/// use fracosc_green::{Kernel, Parallelism, mp::{self, Method, OscillatorMp}};
 /// use rug::Float;
 /// let f = |x: f64| Float::with_val(53, x);
-/// let p = ParamsMp::new(f(1.0), f(1.0), f(1.0), f(0.5))?;
+/// let p = OscillatorMp::new(f(1.0), f(1.0), f(1.0), f(0.5))?;
 /// let ts = [f(0.5), f(2.0)];
 /// let a = mp::eval_batch(&p, &ts, Kernel::G, 25, Method::Auto, Parallelism::Sequential)?;
 /// let b = mp::eval_batch(&p, &ts, Kernel::G, 25, Method::Auto, Parallelism::Rayon)?;
@@ -337,7 +349,7 @@ pub fn eval(
 /// # References
 /// See [`eval`].
 pub fn eval_batch(
-    p: &ParamsMp,
+    p: &OscillatorMp,
     ts: &[Float],
     kernel: Kernel,
     digits: u32,
@@ -356,7 +368,7 @@ pub fn eval_batch(
     }
 }
 
-fn classical_mp(p: &ParamsMp, t: &Float, kernel: Kernel, bits: u32) -> Float {
+fn classical_mp(p: &OscillatorMp, t: &Float, kernel: Kernel, bits: u32) -> Float {
     let prec = bits + 32 + (t.to_f64().abs().max(1.0).log2() as u32);
     let m = fl(prec, &p.m);
     let k = fl(prec, &p.k);
@@ -390,8 +402,8 @@ fn classical_mp(p: &ParamsMp, t: &Float, kernel: Kernel, bits: u32) -> Float {
 
 /// The double series at raised precision.
 fn series_mp(
-    p: &ParamsMp,
-    ap: &Params,
+    p: &OscillatorMp,
+    ap: &Oscillator,
     t: &Float,
     kernel: Kernel,
     digits: u32,
@@ -517,7 +529,7 @@ fn log2_add(a: f64, b: f64) -> f64 {
 
 /// Sums the rows `j` of the double series at precision `prec`, truncating relative to the sum.
 fn sum_series(
-    p: &ParamsMp,
+    p: &OscillatorMp,
     t: &Float,
     kernel: Kernel,
     prec: u32,
@@ -659,8 +671,8 @@ impl AssignExt for Float {
 
 /// Residues + branch cut at arbitrary precision.
 fn poles_cut_mp(
-    p: &ParamsMp,
-    ap: &Params,
+    p: &OscillatorMp,
+    ap: &Oscillator,
     t: &Float,
     kernel: Kernel,
     digits: u32,
@@ -825,7 +837,7 @@ fn poles_cut_mp(
 /// A principal-sheet zero for the f64 evaluator: `s = e^z` refined at 128 bits and split into
 /// double-doubles, and the residue factors `s^d / P'(s)` of the five kernels, correctly rounded.
 pub(crate) fn pole_f64(
-    p: &ParamsMp,
+    p: &OscillatorMp,
     z0: num_complex::Complex64,
 ) -> Result<(crate::pole::Pole, [num_complex::Complex64; 5]), Error> {
     let prec = 128;
@@ -857,7 +869,7 @@ pub(crate) fn pole_f64(
 }
 
 /// Newton's method for `f(z) = m e^{2z} + c e^{αz} + k` at precision `prec` from an f64 zero.
-fn refine_zero(p: &ParamsMp, z0: num_complex::Complex64, prec: u32) -> Result<Complex, Error> {
+fn refine_zero(p: &OscillatorMp, z0: num_complex::Complex64, prec: u32) -> Result<Complex, Error> {
     let m = fl(prec, &p.m);
     let c = fl(prec, &p.c);
     let k = fl(prec, &p.k);
@@ -900,7 +912,7 @@ fn refine_zero(p: &ParamsMp, z0: num_complex::Complex64, prec: u32) -> Result<Co
 }
 
 /// `(s^d / P'(s), s)` for `z = ln s`.
-fn residue_coef(p: &ParamsMp, z: &Complex, kernel: Kernel, prec: u32) -> (Complex, Complex) {
+fn residue_coef(p: &OscillatorMp, z: &Complex, kernel: Kernel, prec: u32) -> (Complex, Complex) {
     let a = fl(prec, &p.alpha);
     let d = crate::series::kernel_exponent_mp(kernel, &a);
     let s = Complex::with_val(prec, z.exp_ref());
@@ -928,7 +940,7 @@ struct CutValue {
 /// squares when the step halves).
 #[allow(clippy::too_many_arguments)]
 fn cut_mp(
-    p: &ParamsMp,
+    p: &OscillatorMp,
     shape: &Shape,
     t: &Float,
     kernel: Kernel,
@@ -1199,7 +1211,7 @@ fn cut_plan(shape: &Shape, kernel: Kernel, tf: f64, dd: f64, strip: f64, h_div: 
 /// The first `count` terms `(b, a)` of the small-`r` expansion of `W_d`, in the order of
 /// [`cut::expansion_terms`], at precision `prec`.
 fn expansion_terms_mp(
-    p: &ParamsMp,
+    p: &OscillatorMp,
     d: &Float,
     prec: u32,
     count: usize,

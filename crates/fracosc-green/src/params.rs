@@ -4,56 +4,55 @@ use crate::Error;
 
 /// Parameters of the fractional oscillator `m y'' + c D^α y + k y = f`, validated once.
 ///
-/// `m > 0`, `c ≥ 0`, `k ≥ 0`, `0 < α < 1`, all finite.
+/// `m > 0`, `c ≥ 0`, `k ≥ 0`, `0 < α < 2`, all finite (`α = 1` is the classical damped
+/// oscillator, `c = 0` the undamped one, `c = k = 0` the free mass).
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::Params;
-/// let p = Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+/// use fracosc_green::Oscillator;
+/// let p = Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
 /// assert_eq!(p.k(), 400.0);
 /// assert!(matches!(
-///     Params::new(0.0, 1.0, 1.0, 0.5),
+///     Oscillator::new(0.0, 1.0, 1.0, 0.5),
 ///     Err(fracosc_green::Error::InvalidParameter { name: "m", .. })
 /// ));
 /// # Ok::<(), fracosc_green::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Params {
+pub struct Oscillator {
     m: f64,
     c: f64,
     k: f64,
     alpha: f64,
 }
 
-impl Params {
+impl Oscillator {
     /// Checks and stores `m, c, k, α`.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] when `m ≤ 0`, `c < 0`, `k < 0`, `α ∉ (0, 1)` or any value is
-    /// not finite.
+    /// [`Error::InvalidParameter`] when `m ≤ 0`, `c < 0`, `k < 0`, `α ∉ (0, 2)` or any value is
+    /// not finite; the message names the parameter, quotes the value and says what is allowed
+    /// (`alpha = 2 is not allowed: finite and in (0, 2)`).
     ///
     /// # Accuracy
     /// Exact (the values are stored as given).
     ///
     /// # Examples
     /// ```
-    /// use fracosc_green::{Error, Params};
-    /// assert!(matches!(Params::new(1.0, -1.0, 1.0, 0.5), Err(Error::InvalidParameter { name: "c", .. })));
+    /// use fracosc_green::{Error, Oscillator};
+    /// assert!(matches!(Oscillator::new(1.0, -1.0, 1.0, 0.5), Err(Error::InvalidParameter { name: "c", .. })));
+    /// let e = Oscillator::new(1.0, 1.0, 1.0, 2.0).unwrap_err();
+    /// assert_eq!(e.to_string(), "alpha = 2 is not allowed: finite and in (0, 2)");
     /// ```
     ///
     /// # References
     /// Hong, Kim & Wang (2006), Eq. (1).
-    pub fn new(m: f64, c: f64, k: f64, alpha: f64) -> Result<Params, Error> {
+    pub fn new(m: f64, c: f64, k: f64, alpha: f64) -> Result<Oscillator, Error> {
         check("m", m, m > 0.0, "finite and > 0")?;
         check("c", c, c >= 0.0, "finite and >= 0")?;
         check("k", k, k >= 0.0, "finite and >= 0")?;
-        check(
-            "alpha",
-            alpha,
-            alpha > 0.0 && alpha < 1.0,
-            "finite and in (0, 1)",
-        )?;
-        Ok(Params { m, c, k, alpha })
+        check("alpha", alpha, alpha > 0.0 && alpha < 2.0, ALPHA_ALLOWED)?;
+        Ok(Oscillator { m, c, k, alpha })
     }
     /// The mass `m`.
     pub fn m(&self) -> f64 {
@@ -72,6 +71,9 @@ impl Params {
         self.alpha
     }
 }
+
+/// What `α` may be, in every message.
+pub(crate) const ALPHA_ALLOWED: &str = "finite and in (0, 2)";
 
 fn check(name: &'static str, v: f64, ok: bool, allowed: &'static str) -> Result<(), Error> {
     if v.is_finite() && ok {

@@ -6,12 +6,12 @@
 //! on the principal sheet satisfy `ρ_min ≤ |s| ≤ s₊` with `m ρ_min² + c ρ_min^α = k` and
 //! `m s₊² = c s₊^α + k`, so every zero lies in a bounded rectangle of the z-plane.
 
-use crate::{Error, Params};
+use crate::{Error, Oscillator};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// `f(z)` and `f'(z)`.
-pub(crate) fn fz(p: &Params, z: Complex64) -> (Complex64, Complex64) {
+pub(crate) fn fz(p: &Oscillator, z: Complex64) -> (Complex64, Complex64) {
     let e2 = (2.0 * z).exp();
     let ea = (p.alpha() * z).exp();
     let f = p.m() * e2 + p.c() * ea + p.k();
@@ -20,14 +20,14 @@ pub(crate) fn fz(p: &Params, z: Complex64) -> (Complex64, Complex64) {
 }
 
 /// Positive root `s₊` of `m s² = c s^α + k` (the growth rate of the series' absolute sum).
-pub(crate) fn s_plus(p: &Params) -> f64 {
+pub(crate) fn s_plus(p: &Oscillator) -> f64 {
     // g(x) = m e^{2x} − c e^{αx} − k is increasing where it crosses zero; bisection in x = ln s.
     let g = |x: f64| p.m() * (2.0 * x).exp() - p.c() * (p.alpha() * x).exp() - p.k();
     bisect_log(g)
 }
 
 /// Root `ρ_min` of `m ρ² + c ρ^α = k` (0 when k = 0).
-pub(crate) fn rho_min(p: &Params) -> f64 {
+pub(crate) fn rho_min(p: &Oscillator) -> f64 {
     if p.k() == 0.0 {
         return 0.0;
     }
@@ -69,7 +69,7 @@ pub(crate) struct Rect {
 
 /// Change of `arg f` from `za` to `zb`, refined until each step turns by less than 0.25 rad.
 fn arg_change(
-    p: &Params,
+    p: &Oscillator,
     za: Complex64,
     zb: Complex64,
     fa: Complex64,
@@ -93,7 +93,7 @@ fn arg_change(
 }
 
 /// Number of zeros of `f` inside `r` (argument principle along the boundary).
-pub(crate) fn count_zeros(p: &Params, r: Rect) -> Result<usize, Error> {
+pub(crate) fn count_zeros(p: &Oscillator, r: Rect) -> Result<usize, Error> {
     let corners = [
         Complex64::new(r.x1, r.y1),
         Complex64::new(r.x2, r.y1),
@@ -126,7 +126,7 @@ pub(crate) fn count_zeros(p: &Params, r: Rect) -> Result<usize, Error> {
 }
 
 /// Newton's method on `f` from `z0`; `None` if it does not converge.
-pub(crate) fn newton(p: &Params, z0: Complex64) -> Option<Complex64> {
+pub(crate) fn newton(p: &Oscillator, z0: Complex64) -> Option<Complex64> {
     let mut z = z0;
     for _ in 0..100 {
         let (f, df) = fz(p, z);
@@ -154,7 +154,7 @@ fn inside(r: &Rect, z: Complex64) -> bool {
 
 /// All zeros of `f` in `r` (each simple zero once), by recursive subdivision with the argument
 /// principle and Newton polishing.
-pub(crate) fn zeros_in_rect(p: &Params, r: Rect) -> Result<Vec<Complex64>, Error> {
+pub(crate) fn zeros_in_rect(p: &Oscillator, r: Rect) -> Result<Vec<Complex64>, Error> {
     let n = count_zeros(p, r)?;
     let mut out = Vec::new();
     zeros_rec(p, r, n, 0, &mut out)?;
@@ -162,7 +162,7 @@ pub(crate) fn zeros_in_rect(p: &Params, r: Rect) -> Result<Vec<Complex64>, Error
 }
 
 fn zeros_rec(
-    p: &Params,
+    p: &Oscillator,
     r: Rect,
     n: usize,
     depth: u32,
@@ -214,7 +214,7 @@ pub(crate) struct Zeros {
 }
 
 /// Locate the zeros of `P` for `c > 0` (`c = 0` is the classical oscillator, handled apart).
-pub(crate) fn find_zeros(p: &Params) -> Result<Zeros, Error> {
+pub(crate) fn find_zeros(p: &Oscillator) -> Result<Zeros, Error> {
     let (m, c, alpha) = (p.m(), p.c(), p.alpha());
     if p.k() == 0.0 {
         // f(z) = e^{αz}(m e^{(2−α)z} + c): closed form, z = (ln(c/m) + iπ(2n+1))/(2−α).
@@ -272,15 +272,15 @@ pub(crate) fn find_zeros(p: &Params) -> Result<Zeros, Error> {
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::{Params, principal_zero_count};
-/// let p = Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+/// use fracosc_green::{Oscillator, principal_zero_count};
+/// let p = Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
 /// assert_eq!(principal_zero_count(&p)?, 1);
 /// # Ok::<(), fracosc_green::Error>(())
 /// ```
 ///
 /// # References
 /// Argument principle; the zero for the paper's case is −5.2379 + 21.4769i.
-pub fn principal_zero_count(p: &Params) -> Result<usize, Error> {
+pub fn principal_zero_count(p: &Oscillator) -> Result<usize, Error> {
     if p.c() == 0.0 {
         return Ok(usize::from(p.k() > 0.0));
     }
@@ -316,8 +316,8 @@ pub fn principal_zero_count(p: &Params) -> Result<usize, Error> {
 ///
 /// # Examples
 /// ```
-/// use fracosc_green::{Params, principal_zeros};
-/// let p = Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+/// use fracosc_green::{Oscillator, principal_zeros};
+/// let p = Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
 /// let z = principal_zeros(&p)?;
 /// assert!((z[0].re + 5.23789959024583).abs() < 1e-12 && (z[0].im - 21.4769412321771).abs() < 1e-12);
 /// # Ok::<(), fracosc_green::Error>(())
@@ -325,7 +325,7 @@ pub fn principal_zero_count(p: &Params) -> Result<usize, Error> {
 ///
 /// # References
 /// Paper Eq. (10); poles + branch-cut representation.
-pub fn principal_zeros(p: &Params) -> Result<Vec<Complex64>, Error> {
+pub fn principal_zeros(p: &Oscillator) -> Result<Vec<Complex64>, Error> {
     if p.c() == 0.0 {
         return Ok(if p.k() > 0.0 {
             vec![Complex64::new(0.0, (p.k() / p.m()).sqrt())]

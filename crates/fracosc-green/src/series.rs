@@ -5,7 +5,7 @@
 //! `β = 2n + (2−α)j + 2 − d`; within a row `j` the ratio of consecutive terms is
 //! `−(n+j+1)/(n+1) · (k/m) t² / (β(β+1))`.
 
-use crate::{Error, Kernel, Params};
+use crate::{Error, Kernel, Oscillator};
 use rug::Float;
 use rug::ops::Pow;
 
@@ -34,7 +34,7 @@ const MAX_ROWS: u32 = 32;
 
 impl SeriesF64 {
     /// Builds the rows of every kernel, sharing the Γ evaluations between them.
-    pub(crate) fn all(p: &Params) -> Vec<SeriesF64> {
+    pub(crate) fn all(p: &Oscillator) -> Vec<SeriesF64> {
         let prec = 64;
         let alpha = Float::with_val(prec, p.alpha());
         let rows = if p.c() == 0.0 { 1 } else { MAX_ROWS };
@@ -53,7 +53,7 @@ impl SeriesF64 {
             .collect()
     }
 
-    fn new(p: &Params, kernel: Kernel, cache: &[(Float, Float, Float)]) -> SeriesF64 {
+    fn new(p: &Oscillator, kernel: Kernel, cache: &[(Float, Float, Float)]) -> SeriesF64 {
         let prec = 64;
         let d = kernel.exponent(p.alpha());
         let mut rows = Vec::new();

@@ -167,6 +167,9 @@ pub enum Error {
         /// what is allowed
         allowed: &'static str,
     },
+    /// An error from the Green's-function crate (oscillator parameters, kernel evaluation).
+    #[error(transparent)]
+    Green(#[from] fracosc_green::Error),
     /// An error from the Coiflet crate.
     #[error("coiflet: {0}")]
     Coiflet(#[from] fracosc_coiflet::Error),

@@ -6,111 +6,70 @@
 //! is then exact mode by mode.
 
 use crate::error::Error;
+pub use fracosc_green::Oscillator;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
-/// The fractional oscillator `m y'' + c D^α y + k y = f`, validated.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Oscillator {
-    m: f64,
-    c: f64,
-    k: f64,
-    alpha: f64,
+/// What response needs from the oscillator beyond its parameters.
+pub(crate) trait OscillatorExt {
+    /// `P(s) = m s² + c s^α + k` on the principal sheet.
+    fn p(&self, s: Complex64) -> Complex64;
+    /// `P'(s) = 2 m s + c α s^{α−1}`.
+    fn dp(&self, s: Complex64) -> Complex64;
+    /// The branch-cut density.
+    fn cut_density(&self, r: f64) -> f64;
+    /// The zero `s₁` of `P` in the upper half plane.
+    fn pole(&self) -> Result<Complex64, Error>;
 }
 
-impl Oscillator {
-    /// Validates `m > 0`, `c ≥ 0`, `k ≥ 0` (not both zero), `0 < α < 1`, all finite.
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] naming the first bad parameter.
-    ///
-    /// # Examples
-    /// ```
-    /// let osc = fracosc_response::Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
-    /// assert_eq!(osc.k(), 400.0);
-    /// assert!(matches!(fracosc_response::Oscillator::new(1.0, 20.0, 400.0, 1.5),
-    ///     Err(fracosc_response::Error::Parameter { name: "alpha", .. })));
-    /// # Ok::<(), fracosc_response::Error>(())
-    /// ```
-    pub fn new(m: f64, c: f64, k: f64, alpha: f64) -> Result<Oscillator, Error> {
-        if !(m.is_finite() && m > 0.0) {
-            return Err(Error::Parameter {
-                name: "m",
-                value: m,
-                allowed: "a finite mass m > 0",
-            });
-        }
-        if !(c.is_finite() && c >= 0.0) {
-            return Err(Error::Parameter {
-                name: "c",
-                value: c,
-                allowed: "a finite damping c >= 0",
-            });
-        }
-        if !(k.is_finite() && k >= 0.0) {
-            return Err(Error::Parameter {
-                name: "k",
-                value: k,
-                allowed: "a finite stiffness k >= 0",
-            });
-        }
-        if !(alpha.is_finite() && alpha > 0.0 && alpha < 1.0) {
-            return Err(Error::Parameter {
-                name: "alpha",
-                value: alpha,
-                allowed: "an order 0 < alpha < 1",
-            });
-        }
-        if c == 0.0 && k == 0.0 {
-            return Err(Error::Parameter {
-                name: "k",
-                value: k,
-                allowed: "c and k not both zero (the free mass m y'' = f is not handled)",
-            });
-        }
-        Ok(Oscillator { m, c, k, alpha })
+/// The oscillators the response paths cover: `0 < α < 1`, `c` and `k` not both zero.
+///
+/// # Errors
+/// [`Error::Parameter`] naming `alpha` or `k`.
+pub(crate) fn supported(m: f64, c: f64, k: f64, alpha: f64) -> Result<(), Error> {
+    let _ = m;
+    if alpha >= 1.0 {
+        return Err(Error::Parameter {
+            name: "alpha",
+            value: alpha,
+            allowed: "the response paths cover 0 < alpha < 1",
+        });
     }
-    /// The mass `m`.
-    pub fn m(&self) -> f64 {
-        self.m
+    if c == 0.0 && k == 0.0 {
+        return Err(Error::Parameter {
+            name: "k",
+            value: k,
+            allowed: "c and k not both zero (the free mass m y'' = f is not handled)",
+        });
     }
-    /// The damping coefficient `c`.
-    pub fn c(&self) -> f64 {
-        self.c
-    }
-    /// The stiffness `k`.
-    pub fn k(&self) -> f64 {
-        self.k
-    }
-    /// The order `α`.
-    pub fn alpha(&self) -> f64 {
-        self.alpha
-    }
+    Ok(())
+}
 
+impl OscillatorExt for Oscillator {
     /// `P(s) = m s² + c s^α + k` on the principal sheet.
-    pub(crate) fn p(&self, s: Complex64) -> Complex64 {
-        self.m * s * s + self.c * s.powf(self.alpha) + self.k
+    fn p(&self, s: Complex64) -> Complex64 {
+        self.m() * s * s + self.c() * s.powf(self.alpha()) + self.k()
     }
 
     /// `P'(s) = 2 m s + c α s^{α−1}`.
-    pub(crate) fn dp(&self, s: Complex64) -> Complex64 {
-        2.0 * self.m * s + self.c * self.alpha * s.powf(self.alpha - 1.0)
+    fn dp(&self, s: Complex64) -> Complex64 {
+        2.0 * self.m() * s + self.c() * self.alpha() * s.powf(self.alpha() - 1.0)
     }
 
     /// The branch-cut density `K(r) = c r^α sin(απ) / |m r² + c r^α e^{iαπ} + k|²`.
-    pub(crate) fn cut_density(&self, r: f64) -> f64 {
-        let ra = r.powf(self.alpha);
-        let (sn, cs) = (self.alpha * PI).sin_cos();
-        if self.k > 0.0 {
-            let re = self.m * r * r + self.c * ra * cs + self.k;
-            let im = self.c * ra * sn;
-            self.c * ra * sn / (re * re + im * im)
+    fn cut_density(&self, r: f64) -> f64 {
+        let ra = r.powf(self.alpha());
+        let (sn, cs) = (self.alpha() * PI).sin_cos();
+        if self.k() > 0.0 {
+            let re = self.m() * r * r + self.c() * ra * cs + self.k();
+            let im = self.c() * ra * sn;
+            self.c() * ra * sn / (re * re + im * im)
         } else {
             // k = 0: divide r^{2α} out of |m r² + c r^α e^{iαπ}|² (it underflows for tiny r)
-            let x = self.m * r.powf(2.0 - self.alpha);
-            let re = x + self.c * cs;
-            let im = self.c * sn;
-            self.c * sn / (ra * (re * re + im * im))
+            let x = self.m() * r.powf(2.0 - self.alpha());
+            let re = x + self.c() * cs;
+            let im = self.c() * sn;
+            self.c() * sn / (ra * (re * re + im * im))
         }
     }
 
@@ -118,18 +77,18 @@ impl Oscillator {
     ///
     /// Found by continuation in the damping ratio `ε = c ω₀^α / k`, `ω₀ = √(k/m)`, from the
     /// undamped zero `i ω₀`, then polished by Newton's method on `P`.
-    pub(crate) fn pole(&self) -> Result<Complex64, Error> {
-        let alpha = self.alpha;
-        let s1 = if self.c == 0.0 {
-            Complex64::new(0.0, (self.k / self.m).sqrt())
-        } else if self.k == 0.0 {
+    fn pole(&self) -> Result<Complex64, Error> {
+        let alpha = self.alpha();
+        let s1 = if self.c() == 0.0 {
+            Complex64::new(0.0, (self.k() / self.m()).sqrt())
+        } else if self.k() == 0.0 {
             Complex64::from_polar(
-                (self.c / self.m).powf(1.0 / (2.0 - alpha)),
+                (self.c() / self.m()).powf(1.0 / (2.0 - alpha)),
                 PI / (2.0 - alpha),
             )
         } else {
-            let w0 = (self.k / self.m).sqrt();
-            let eps = self.c * w0.powf(alpha) / self.k;
+            let w0 = (self.k() / self.m()).sqrt();
+            let eps = self.c() * w0.powf(alpha) / self.k();
             // σ² + ε σ^α + 1 = 0 in w = ln σ (0 < Im w < π on the principal sheet),
             // continued in ε from 1e-3 (σ ≈ i) with adaptive steps
             let solve_at = |e: f64, start: Complex64| -> Option<Complex64> {
@@ -210,7 +169,7 @@ impl Oscillator {
             }
             s = next;
         }
-        let size = (self.m * s.norm_sqr()) + self.c * s.norm().powf(alpha) + self.k;
+        let size = (self.m() * s.norm_sqr()) + self.c() * s.norm().powf(alpha) + self.k();
         let residual = self.p(s).norm();
         if residual.is_nan() || residual > 1e-10 * size {
             return Err(Error::Root {
@@ -323,10 +282,10 @@ impl ExpSum {
         let mut wh = Vec::new();
         let mut lump_h = 0.0;
         let mut lump_h_error = 0.0;
-        let res_h = s1.powf(osc.alpha - 1.0) * res;
+        let res_h = s1.powf(osc.alpha() - 1.0) * res;
         let mut h = 1.0;
         let mut u_last = 0.0;
-        if osc.c > 0.0 {
+        if osc.c() > 0.0 {
             // half-width of the strip of analyticity in u: e^{-r τ} bounded for |Im u| ≤ π/2,
             // K has poles at Im u = ±(π − arg s₁)
             let strip = (PI / 2.0).min(PI - s1.arg());
@@ -341,7 +300,7 @@ impl ExpSum {
             // the Caputo kernel's density J(r) = K(r) (m r² + k)/(c r)
             let term_h = |u: f64| {
                 let rr: f64 = u.exp();
-                term(u) * (osc.m * rr * rr + osc.k) / (osc.c * rr)
+                term(u) * (osc.m() * rr * rr + osc.k()) / (osc.c() * rr)
             };
             let mut tmax: f64 = 0.0;
             let mut tmax_h: f64 = 0.0;
@@ -382,41 +341,41 @@ impl ExpSum {
                 }
                 if u < -700.0 {
                     // below f64 range: the leading powers K ≈ A r^p, J ≈ B r^q carry the rest
-                    let sn = (osc.alpha * PI).sin();
-                    let (a, p, b, qq) = if osc.k > 0.0 {
+                    let sn = (osc.alpha() * PI).sin();
+                    let (a, p, b, qq) = if osc.k() > 0.0 {
                         (
-                            osc.c * sn / (osc.k * osc.k),
-                            osc.alpha,
-                            sn / osc.k,
-                            osc.alpha - 1.0,
+                            osc.c() * sn / (osc.k() * osc.k()),
+                            osc.alpha(),
+                            sn / osc.k(),
+                            osc.alpha() - 1.0,
                         )
                     } else {
                         (
-                            sn / osc.c,
-                            -osc.alpha,
-                            osc.m * sn / (osc.c * osc.c),
-                            1.0 - osc.alpha,
+                            sn / osc.c(),
+                            -osc.alpha(),
+                            osc.m() * sn / (osc.c() * osc.c()),
+                            1.0 - osc.alpha(),
                         )
                     };
                     let r0 = (u + 0.5 * h).exp();
                     lump += a * r0.powf(p + 1.0) / (p + 1.0) / PI;
-                    if osc.k > 0.0 {
+                    if osc.k() > 0.0 {
                         // J's mass below r0 in closed form (m r² underflows there): with
                         // x = c r^α / k, ∫ J dr = (1/(α c)) ∫ sin θ dx / (1 + 2x cos θ + x²),
                         // θ = απ; its leading power B r^α/α alone is off by O(r0^α), which is
                         // not small for small α
                         // (Euler–Maclaurin at the lowest node u_lo = u + h, where the
                         // lattice's terms behave like e^{αu}: Σ_{q≥lo} = ∫_{u_lo} + T/2 − αhT/12)
-                        let theta = osc.alpha * PI;
+                        let theta = osc.alpha() * PI;
                         let u_lo = u + h;
-                        let x0 = osc.c * u_lo.exp().powf(osc.alpha) / osc.k;
+                        let x0 = osc.c() * u_lo.exp().powf(osc.alpha()) / osc.k();
                         let (st, ct) = theta.sin_cos();
                         let mass = ((x0 + ct) / st).atan() - (PI / 2.0 - theta);
                         let t_lo = term_h(u_lo);
-                        lump_h += mass / (osc.alpha * osc.c) / PI - t_lo / 2.0
-                            + osc.alpha * h * t_lo / 12.0;
+                        lump_h += mass / (osc.alpha() * osc.c()) / PI - t_lo / 2.0
+                            + osc.alpha() * h * t_lo / 12.0;
                         // the neglected higher Euler–Maclaurin terms, generously
-                        lump_h_error = t_lo.abs() * (osc.alpha * h).powi(2);
+                        lump_h_error = t_lo.abs() * (osc.alpha() * h).powi(2);
                     } else {
                         lump_h += b * r0.powf(qq + 1.0) / (qq + 1.0) / PI;
                     }
@@ -439,13 +398,14 @@ impl ExpSum {
                 }
             }
             u_last = u0 + (hi - 1) as f64 * h;
-            if osc.k == 0.0 {
+            if osc.k() == 0.0 {
                 // s^{α−1}/P ~ 1/(c s) at s = 0: the pole's residue is a constant mode of H
-                lump_h += 1.0 / osc.c;
+                lump_h += 1.0 / osc.c();
             }
         }
         let dp = osc.dp(s1);
-        let d2p = 2.0 * osc.m + osc.c * osc.alpha * (osc.alpha - 1.0) * s1.powf(osc.alpha - 2.0);
+        let d2p = 2.0 * osc.m()
+            + osc.c() * osc.alpha() * (osc.alpha() - 1.0) * s1.powf(osc.alpha() - 2.0);
         let s1_error = osc.p(s1).norm() / dp.norm() + 4.0 * f64::EPSILON * s1.norm();
         let res_sensitivity = (d2p / dp).norm();
         Ok(ExpSum {
@@ -476,7 +436,7 @@ impl ExpSum {
         if t == 0.0 {
             // exact: G(0) = 0, G'(0) = 1/m, G''(0) = 0 (paper Eq. 20)
             return if d == Deriv::D1 {
-                1.0 / self.osc.m
+                1.0 / self.osc.m()
             } else {
                 0.0
             };
@@ -635,7 +595,7 @@ impl ExpSum {
         }
         let s = self.s1.norm();
         let pole = 2.0 * self.res_h.norm() * (self.s1.re * t).exp();
-        let sens = self.res_sensitivity + (1.0 - self.osc.alpha) / s;
+        let sens = self.res_sensitivity + (1.0 - self.osc.alpha()) / s;
         let mut err = pole * (eps * (8.0 + s * t) + self.s1_error * (t + sens));
         let mut abs = pole + self.lump_h.abs();
         err += 16.0 * eps * self.lump_h.abs() + self.lump_h_error;

@@ -51,7 +51,7 @@ mod wavelet;
 
 pub use error::Error;
 pub use force::{Force, ForceKind, Formula, HarmonicKind, Samples};
-pub use kernel::Oscillator;
+pub use fracosc_green::{Kernel, Oscillator};
 pub use mp::{
     ForceMp, MAX_DIGITS, MAX_TERMS, MAX_WORK, MAX_WORKING_BITS, OscillatorMp, ResponseMp, solve_mp,
 };

@@ -24,61 +24,7 @@ use rug::ops::Pow;
 /// Largest number of digits the arbitrary-precision path accepts.
 pub const MAX_DIGITS: u32 = 10_000;
 
-/// The oscillator with arbitrary-precision parameters.
-#[derive(Debug, Clone, PartialEq)]
-pub struct OscillatorMp {
-    m: Float,
-    c: Float,
-    k: Float,
-    alpha: Float,
-}
-
-impl OscillatorMp {
-    /// Validates `m > 0`, `c ≥ 0`, `k ≥ 0` (not both zero), `0 < α < 1`.
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] naming the first bad parameter.
-    ///
-    /// # Examples
-    /// ```
-    /// use rug::Float;
-    /// let o = fracosc_response::OscillatorMp::new(
-    ///     Float::with_val(200, 1), Float::with_val(200, 20), Float::with_val(200, 400),
-    ///     Float::with_val(200, rug::float::Constant::Pi) / 4u32)?;
-    /// assert_eq!(o.k().to_f64(), 400.0);
-    /// # Ok::<(), fracosc_response::Error>(())
-    /// ```
-    pub fn new(m: Float, c: Float, k: Float, alpha: Float) -> Result<OscillatorMp, Error> {
-        // validation is shared with the f64 oscillator on the rounded values, plus exact checks
-        let check =
-            crate::kernel::Oscillator::new(m.to_f64(), c.to_f64(), k.to_f64(), alpha.to_f64());
-        check?;
-        if !(alpha > 0 && alpha < 1) || m <= 0 || c < 0 || k < 0 {
-            return Err(Error::Parameter {
-                name: "alpha",
-                value: alpha.to_f64(),
-                allowed: "0 < alpha < 1 exactly, m > 0, c >= 0, k >= 0",
-            });
-        }
-        Ok(OscillatorMp { m, c, k, alpha })
-    }
-    /// `m`.
-    pub fn m(&self) -> &Float {
-        &self.m
-    }
-    /// `c`.
-    pub fn c(&self) -> &Float {
-        &self.c
-    }
-    /// `k`.
-    pub fn k(&self) -> &Float {
-        &self.k
-    }
-    /// `α`.
-    pub fn alpha(&self) -> &Float {
-        &self.alpha
-    }
-}
+pub use fracosc_green::mp::OscillatorMp;
 
 /// Forces with closed forms in arbitrary precision: none, `h^{vt+θ}` and `A sin ωt`,
 /// `A cos ωt`, built only through the validating constructors.
@@ -280,9 +226,9 @@ fn budget(what: &'static str, planned: f64, limit: f64) -> Error {
 
 /// Estimated terms of one point at `bits`: rows × powers per row × series.
 fn terms_estimate(osc: &OscillatorMp, rate: f64, t: f64, bits: f64, series: f64) -> f64 {
-    let two_minus_a = 2.0 - osc.alpha.to_f64();
+    let two_minus_a = 2.0 - osc.alpha().to_f64();
     let powers = powers_needed(rate * t, bits);
-    let rows = if osc.c.is_zero() {
+    let rows = if osc.c().is_zero() {
         1.0
     } else {
         powers_needed(rate * t, bits) / two_minus_a + 1.0
@@ -392,11 +338,21 @@ pub fn solve_mp(
             });
         }
     }
+    crate::kernel::supported(
+        osc.m().to_f64(),
+        osc.c().to_f64(),
+        osc.k().to_f64(),
+        if *osc.alpha() >= 1 {
+            1.0
+        } else {
+            osc.alpha().to_f64()
+        },
+    )?;
     let sp = s_plus(
-        osc.m.to_f64(),
-        osc.c.to_f64(),
-        osc.k.to_f64(),
-        osc.alpha.to_f64(),
+        osc.m().to_f64(),
+        osc.c().to_f64(),
+        osc.k().to_f64(),
+        osc.alpha().to_f64(),
     );
     let terms = build_terms(osc, y0, y1, derivative, force);
     let constant = match derivative {
@@ -488,7 +444,7 @@ fn build_terms(
                 coef: Coef::MTimes(y0.clone()),
             }),
             Derivative::Caputo => {
-                if !osc.k.is_zero() {
+                if !osc.k().is_zero() {
                     v.push(TermSpec::Ic {
                         sigma_y: 2,
                         coef: Coef::MinusKTimes(y0.clone()),
@@ -571,8 +527,8 @@ impl TermSpec {
                 sigma_y: *sigma_y,
                 rate: Rate::Zero,
                 coef: match coef {
-                    Coef::MTimes(x) => Float::with_val(p, &osc.m * x),
-                    Coef::MinusKTimes(x) => -Float::with_val(p, &osc.k * x),
+                    Coef::MTimes(x) => Float::with_val(p, osc.m() * x),
+                    Coef::MinusKTimes(x) => -Float::with_val(p, osc.k() * x),
                 },
                 part: Part::Re,
             },
@@ -744,7 +700,7 @@ fn point(
         });
     }
     // inputs are used exactly: never below their own precision
-    let input_prec = [&osc.m, &osc.c, &osc.k, &osc.alpha, t, y0]
+    let input_prec = [osc.m(), osc.c(), osc.k(), osc.alpha(), t, y0]
         .iter()
         .map(|x| x.prec())
         .max()

@@ -263,11 +263,4 @@ impl MethodUsed {
     }
 }
 
-/// Whether to spread independent time points over threads. Results are identical either way.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Parallelism {
-    /// one thread
-    Sequential,
-    /// rayon's global pool
-    Rayon,
-}
+pub use fracosc_green::Parallelism;

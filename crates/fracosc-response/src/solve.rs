@@ -85,6 +85,7 @@ pub fn solve(
             });
         }
     }
+    crate::kernel::supported(osc.m(), osc.c(), osc.k(), osc.alpha())?;
     let resolved = resolve(method, force)?;
     let units = Units::of(osc)?;
     if units.scaled() && matches!(resolved, Method::Wavelet(_)) {
@@ -326,7 +327,7 @@ impl Units {
         // c / T^α / K, with 2^{−α nt} in two halves (no overflow)
         let half = (-a * f64::from(self.nt) / 2.0).exp2();
         let c = scale2(osc.c() * half * half, -self.nk);
-        Oscillator::new(m, c, k, a)
+        Ok(Oscillator::new(m, c, k, a)?)
     }
 }
 

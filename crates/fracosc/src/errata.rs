@@ -209,7 +209,7 @@ pub fn m1_of(a: &[f64]) -> f64 {
 /// # Ok::<(), fracosc::Error>(())
 /// ```
 pub fn f64_series_limit(m: f64, c: f64, k: f64, alpha: f64) -> Result<f64, Error> {
-    let g = fracosc_green::Green::new(fracosc_green::Params::new(m, c, k, alpha)?)?;
+    let g = fracosc_green::Green::new(fracosc_green::Oscillator::new(m, c, k, alpha)?)?;
     let s_plus = g.s_plus();
     let mut scale = 0.0f64;
     for i in 1..100_000 {

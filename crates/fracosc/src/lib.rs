@@ -310,11 +310,6 @@ pub fn green(
     t: &[f64],
     par: Parallelism,
 ) -> Result<Vec<f64>, Error> {
-    let p = fracosc_green::Params::new(osc.m(), osc.c(), osc.k(), osc.alpha())?;
-    let g = fracosc_green::Green::new(p)?;
-    let gp = match par {
-        Parallelism::Sequential => fracosc_green::Parallelism::Sequential,
-        Parallelism::Rayon => fracosc_green::Parallelism::Rayon,
-    };
-    Ok(g.eval_batch(t, kernel, gp)?)
+    let g = fracosc_green::Green::new(*osc)?;
+    Ok(g.eval_batch(t, kernel, par)?)
 }

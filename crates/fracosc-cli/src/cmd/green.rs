@@ -4,7 +4,7 @@
 use crate::common::{self, Format, OscArgs, Table, TimeArgs, check_digits, fmt_f64};
 use crate::error::{CliError, CliResult};
 use clap::Args;
-use fracosc::green::{self, Green, Kernel, Parallelism, Params, mp};
+use fracosc::green::{self, Green, Kernel, Oscillator, Parallelism, mp};
 use serde_json::json;
 
 /// Flags of `fracosc green`.
@@ -44,7 +44,7 @@ pub fn run(a: &GreenArgs, format: Format) -> CliResult<String> {
     })?;
     let times = a.times.read()?;
     let values: Vec<String> = if digits <= 15 {
-        let p = Params::new(osc.m.f, osc.c.f, osc.k.f, osc.alpha.f).map_err(map_err)?;
+        let p = Oscillator::new(osc.m.f, osc.c.f, osc.k.f, osc.alpha.f).map_err(map_err)?;
         let g = Green::new(p).map_err(map_err)?;
         let t_max = g.t_max();
         if times.f.iter().all(|&t| t <= t_max) {
@@ -84,7 +84,7 @@ fn eval_mp(
     shown: u32,
 ) -> CliResult<Vec<String>> {
     let prec = common::flag_precision(digits);
-    let p = mp::ParamsMp::new(
+    let p = mp::OscillatorMp::new(
         osc.m.mp(prec)?,
         osc.c.mp(prec)?,
         osc.k.mp(prec)?,

@@ -125,6 +125,7 @@ fn map_err(e: response::Error) -> CliError {
     match e {
         E::NotConverged { .. } | E::Root { .. } => CliError::Compute(e.to_string()),
         E::Coiflet(_) | E::Overflow { .. } => CliError::Compute(e.to_string()),
+        E::Green(g) => super::green::map_err(g),
         other => CliError::BadInput(other.to_string()),
     }
 }
@@ -341,7 +342,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         osc_flags.k.f,
         osc_flags.alpha.f,
     )
-    .map_err(map_err)?;
+    .map_err(|e| map_err(e.into()))?;
     let derivative = derivative_of(a.derivative);
     let ic = InitialConditions::new(y0.f, y1.f, derivative).map_err(map_err)?;
     let r = response::solve(&osc, &ic, &force, &method, &times.f, Parallelism::Rayon)
@@ -455,7 +456,7 @@ fn run_mp(
         osc.k.mp(prec)?,
         osc.alpha.mp(prec)?,
     )
-    .map_err(map_err)?;
+    .map_err(|e| map_err(e.into()))?;
     let ts = times.mp(prec)?;
     let r = solve_mp(
         &om,

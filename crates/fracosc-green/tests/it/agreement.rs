@@ -2,8 +2,8 @@
 //! evaluator against arbitrary precision on a parameter grid.
 
 use crate::tolerance::*;
-use fracosc_green::mp::{self, Method, ParamsMp};
-use fracosc_green::{Green, Kernel, Params};
+use fracosc_green::mp::{self, Method, OscillatorMp};
+use fracosc_green::{Green, Kernel, Oscillator};
 use rug::Float;
 
 const SETS: [(f64, f64, f64, f64); 9] = [
@@ -23,7 +23,7 @@ const SETS: [(f64, f64, f64, f64); 9] = [
 fn series_and_poles_cut_agree() {
     let digits = 50;
     for &(m, c, k, a) in &SETS {
-        let p = ParamsMp::from_f64(&Params::new(m, c, k, a).unwrap());
+        let p = OscillatorMp::from_f64(&Oscillator::new(m, c, k, a).unwrap());
         for t in [0.01, 0.3, 1.0] {
             let tt = Float::with_val(53, t);
             for kern in Kernel::ALL {
@@ -49,9 +49,9 @@ fn f64_agrees_with_arbitrary_precision() {
     let ts = [0.001, 0.01, 0.1, 0.3, 1.0, 3.0, 10.0, 50.0, 300.0];
     let mut worst = 0.0f64;
     for &(m, c, k, a) in &SETS {
-        let p = Params::new(m, c, k, a).unwrap();
+        let p = Oscillator::new(m, c, k, a).unwrap();
         let g = Green::new(p).unwrap();
-        let pm = ParamsMp::from_f64(&p);
+        let pm = OscillatorMp::from_f64(&p);
         for kern in Kernel::ALL {
             let vals: Vec<(f64, f64, f64)> = ts
                 .iter()

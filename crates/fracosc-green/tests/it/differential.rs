@@ -8,8 +8,8 @@
 //! the parameter decades to 10⁻⁶…10⁶.
 
 use crate::tolerance::*;
-use fracosc_green::mp::{self, Method, ParamsMp};
-use fracosc_green::{Error, Green, Kernel, Params};
+use fracosc_green::mp::{self, Method, OscillatorMp};
+use fracosc_green::{Error, Green, Kernel, Oscillator};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use rug::Float;
@@ -60,9 +60,9 @@ fn alpha() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn params() -> impl Strategy<Value = Params> {
+fn params() -> impl Strategy<Value = Oscillator> {
     (coef(false), coef(true), coef(true), alpha())
-        .prop_map(|(m, c, k, a)| Params::new(m, c, k, a).expect("accepted parameters"))
+        .prop_map(|(m, c, k, a)| Oscillator::new(m, c, k, a).expect("accepted parameters"))
 }
 
 fn kernel() -> impl Strategy<Value = Kernel> {
@@ -93,8 +93,8 @@ fn fl(x: f64) -> Float {
 }
 
 /// The arbitrary-precision value at 20 digits (`None` if it refuses with a typed error).
-fn reference(p: &Params, t: f64, kernel: Kernel) -> Result<Option<f64>, TestCaseError> {
-    let pm = ParamsMp::from_f64(p);
+fn reference(p: &Oscillator, t: f64, kernel: Kernel) -> Result<Option<f64>, TestCaseError> {
+    let pm = OscillatorMp::from_f64(p);
     match mp::eval(&pm, &fl(t), kernel, 20, Method::Auto) {
         Ok(v) => Ok(Some(v.value.to_f64())),
         Err(e) if is_refusal(&e) => Ok(None),
@@ -103,7 +103,7 @@ fn reference(p: &Params, t: f64, kernel: Kernel) -> Result<Option<f64>, TestCase
 }
 
 /// Checks the f64 value at `t` against the rug path within the f64 contract.
-pub fn check_f64(p: Params, kernel: Kernel, t: f64) -> Result<(), TestCaseError> {
+pub fn check_f64(p: Oscillator, kernel: Kernel, t: f64) -> Result<(), TestCaseError> {
     let g = match Green::new(p) {
         Ok(g) => g,
         Err(e) if is_refusal(&e) => return Ok(()),
@@ -165,8 +165,8 @@ pub fn check_f64(p: Params, kernel: Kernel, t: f64) -> Result<(), TestCaseError>
 
 /// Checks the rug path at `digits` against `digits + 10` (the other representation where the
 /// series is affordable).
-pub fn check_mp(p: Params, kernel: Kernel, t: f64, digits: u32) -> Result<(), TestCaseError> {
-    let pm = ParamsMp::from_f64(&p);
+pub fn check_mp(p: Oscillator, kernel: Kernel, t: f64, digits: u32) -> Result<(), TestCaseError> {
+    let pm = OscillatorMp::from_f64(&p);
     let tt = fl(t);
     let a = match mp::eval(&pm, &tt, kernel, digits, Method::Auto) {
         Ok(v) => v,

@@ -1,7 +1,7 @@
 //! Typed errors for bad input.
 
-use fracosc_green::mp::{self, Method, ParamsMp};
-use fracosc_green::{Error, Green, Kernel, Params};
+use fracosc_green::mp::{self, Method, OscillatorMp};
+use fracosc_green::{Error, Green, Kernel, Oscillator};
 use rug::Float;
 
 #[test]
@@ -14,30 +14,44 @@ fn bad_parameters() {
         (1.0, f64::INFINITY, 1.0, 0.5, "c"),
         (1.0, 1.0, -1.0, 0.5, "k"),
         (1.0, 1.0, 1.0, 0.0, "alpha"),
-        (1.0, 1.0, 1.0, 1.0, "alpha"),
+        (1.0, 1.0, 1.0, 2.0, "alpha"),
+        (1.0, 1.0, 1.0, -0.5, "alpha"),
         (1.0, 1.0, 1.0, f64::NAN, "alpha"),
     ];
     for (m, c, k, a, name) in bad {
-        match Params::new(m, c, k, a) {
+        match Oscillator::new(m, c, k, a) {
             Err(Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
             other => panic!("{m} {c} {k} {a}: {other:?}"),
         }
         let f = |x: f64| Float::with_val(53, x);
         assert!(matches!(
-            ParamsMp::new(f(m), f(c), f(k), f(a)),
+            OscillatorMp::new(f(m), f(c), f(k), f(a)),
             Err(Error::InvalidParameter { .. })
         ));
     }
-    let msg = Params::new(1.0, 1.0, 1.0, 1.5).unwrap_err().to_string();
-    assert_eq!(
-        msg,
-        "parameter alpha = 1.5 is not allowed: alpha must be finite and in (0, 1)"
-    );
+    let msg = Oscillator::new(1.0, 1.0, 1.0, 2.0).unwrap_err().to_string();
+    assert_eq!(msg, "alpha = 2 is not allowed: finite and in (0, 2)");
+    let msg = Oscillator::new(0.0, 1.0, 1.0, 0.5).unwrap_err().to_string();
+    assert_eq!(msg, "m = 0 is not allowed: finite and > 0");
+}
+
+#[test]
+fn alpha_from_one_on_is_refused_by_the_f64_and_rug_evaluators() {
+    let f = |x: f64| Float::with_val(53, x);
+    for a in [1.0, 1.5, 1.99] {
+        let p = Oscillator::new(1.0, 1.0, 1.0, a).unwrap();
+        let e = Green::new(p).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { name: "alpha", .. }), "{e}");
+        assert!(e.is_bad_input());
+        let pm = OscillatorMp::new(f(1.0), f(1.0), f(1.0), f(a)).unwrap();
+        let e = mp::eval(&pm, &f(1.0), Kernel::G, 20, Method::Auto).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { name: "alpha", .. }), "{e}");
+    }
 }
 
 #[test]
 fn bad_times_and_digits() {
-    let g = Green::new(Params::new(1.0, 1.0, 1.0, 0.5).unwrap()).unwrap();
+    let g = Green::new(Oscillator::new(1.0, 1.0, 1.0, 0.5).unwrap()).unwrap();
     for t in [-1.0, -0.0 - 1e-300, f64::NAN, f64::INFINITY] {
         assert!(
             matches!(g.eval(t, Kernel::G), Err(Error::InvalidTime(_))),
@@ -48,7 +62,7 @@ fn bad_times_and_digits() {
         g.eval(1e300, Kernel::G),
         Err(Error::TimeTooLarge { .. })
     ));
-    let p = ParamsMp::from_f64(g.params());
+    let p = OscillatorMp::from_f64(g.oscillator());
     let f = |x: f64| Float::with_val(53, x);
     assert!(matches!(
         mp::eval(&p, &f(-1.0), Kernel::G, 20, Method::Auto),

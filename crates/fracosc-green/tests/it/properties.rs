@@ -2,16 +2,16 @@
 //! `m G' + c H + k ∫G = 1`, the zero count, and batch determinism.
 
 use crate::tolerance::*;
-use fracosc_green::{Green, Kernel, Parallelism, Params, principal_zero_count};
+use fracosc_green::{Green, Kernel, Oscillator, Parallelism, principal_zero_count};
 use proptest::prelude::*;
 
 fn gamma(x: f64) -> f64 {
     rug::Float::with_val(64, x).gamma().to_f64()
 }
 
-fn params() -> impl Strategy<Value = Params> {
+fn params() -> impl Strategy<Value = Oscillator> {
     (0.2f64..5.0, 0.0f64..50.0, 0.0f64..500.0, 0.02f64..0.98)
-        .prop_map(|(m, c, k, a)| Params::new(m, c, k, a).unwrap())
+        .prop_map(|(m, c, k, a)| Oscillator::new(m, c, k, a).unwrap())
 }
 
 proptest! {
@@ -73,7 +73,7 @@ fn zero_count_in_hard_corners() {
         (1.0, 1e-6, 1.0, 0.5),
     ] {
         assert_eq!(
-            principal_zero_count(&Params::new(m, c, k, a).unwrap()).unwrap(),
+            principal_zero_count(&Oscillator::new(m, c, k, a).unwrap()).unwrap(),
             1,
             "{m} {c} {k} {a}"
         );
@@ -98,7 +98,7 @@ fn alpha_to_one_limit() {
     let ts: Vec<f64> = (1..=200).map(|i| 0.05 * f64::from(i)).collect();
     let mut errs = Vec::new();
     for eps in [1e-3, 1e-4, 1e-5] {
-        let g = Green::new(Params::new(m, c, k, 1.0 - eps).unwrap()).unwrap();
+        let g = Green::new(Oscillator::new(m, c, k, 1.0 - eps).unwrap()).unwrap();
         let mut worst = 0.0f64;
         for (ki, kern) in [Kernel::G, Kernel::DG, Kernel::D2G].into_iter().enumerate() {
             let max = ts
@@ -122,8 +122,8 @@ fn alpha_to_one_limit() {
 
 #[test]
 fn batch_is_identical_for_any_thread_count() {
-    let g =
-        Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap()).unwrap();
+    let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap())
+        .unwrap();
     let ts: Vec<f64> = (0..5000).map(|i| 0.01 * f64::from(i)).collect();
     for kern in Kernel::ALL {
         let seq = g.eval_batch(&ts, kern, Parallelism::Sequential).unwrap();
@@ -150,8 +150,8 @@ fn batch_is_identical_for_any_thread_count() {
 #[test]
 fn long_times_stay_accurate_relative_to_the_tail() {
     // 1000 periods (2π/21.48 each) and beyond; the tail is G ~ −c t^{−1−α}/(k² Γ(−α))
-    let g =
-        Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap()).unwrap();
+    let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap())
+        .unwrap();
     let a = std::f64::consts::FRAC_PI_4;
     for t in [300.0, 1e3, 1e5, 1e8] {
         let v = g.eval(t, Kernel::G).unwrap();
@@ -169,6 +169,6 @@ fn long_times_stay_accurate_relative_to_the_tail() {
 fn evaluators_are_send_sync_clone() {
     fn check<T: Send + Sync + Clone>() {}
     check::<Green>();
-    check::<fracosc_green::mp::ParamsMp>();
+    check::<fracosc_green::mp::OscillatorMp>();
     check::<fracosc_green::mp::MpValue>();
 }

@@ -1,8 +1,8 @@
 //! Comparisons with `tests/reference/green.json` (mpmath, two methods, 40 digits).
 
 use crate::tolerance::*;
-use fracosc_green::mp::{self, Method, ParamsMp};
-use fracosc_green::{Green, Kernel, Params};
+use fracosc_green::mp::{self, Method, OscillatorMp};
+use fracosc_green::{Green, Kernel, Oscillator};
 use rug::Float;
 use serde_json::Value;
 
@@ -42,8 +42,8 @@ fn parameters_are_the_papers() {
 
 #[test]
 fn f64_matches_reference() {
-    let g =
-        Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap()).unwrap();
+    let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap())
+        .unwrap();
     let pts = points();
     for (ki, kern) in KERNELS.into_iter().enumerate() {
         let refs: Vec<(f64, f64)> = pts
@@ -85,16 +85,16 @@ fn f64_pole_matches_reference() {
     let pole = &v["parameter_sets"][0]["poles_upper_half_principal_sheet"][0];
     let re: f64 = pole["re"].as_str().unwrap().parse().unwrap();
     let im: f64 = pole["im"].as_str().unwrap().parse().unwrap();
-    let g =
-        Green::new(Params::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap()).unwrap();
+    let g = Green::new(Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap())
+        .unwrap();
     let z = g.zeros();
     assert_eq!(z.len(), 1);
     assert!((z[0].re - re).abs() <= 4.0 * f64::EPSILON * re.abs());
     assert!((z[0].im - im).abs() <= 4.0 * f64::EPSILON * im.abs());
 }
 
-pub fn paper_mp(prec: u32) -> ParamsMp {
-    ParamsMp::new(
+pub fn paper_mp(prec: u32) -> OscillatorMp {
+    OscillatorMp::new(
         Float::with_val(prec, 1),
         Float::with_val(prec, 20),
         Float::with_val(prec, 400),

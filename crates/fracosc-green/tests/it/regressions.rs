@@ -4,12 +4,12 @@
 
 use crate::differential::{check_f64, check_mp};
 use crate::tolerance::*;
-use fracosc_green::mp::{self, Method, ParamsMp, WORK_BUDGET};
-use fracosc_green::{Error, Green, Kernel, Params};
+use fracosc_green::mp::{self, Method, OscillatorMp, WORK_BUDGET};
+use fracosc_green::{Error, Green, Kernel, Oscillator};
 use rug::Float;
 
-fn params(m: f64, c: f64, k: f64, a: f64) -> Params {
-    Params::new(m, c, k, a).expect("accepted parameters")
+fn params(m: f64, c: f64, k: f64, a: f64) -> Oscillator {
+    Oscillator::new(m, c, k, a).expect("accepted parameters")
 }
 
 fn run(r: Result<(), proptest::test_runner::TestCaseError>) {
@@ -40,7 +40,7 @@ fn heavy_damping_alpha_near_one() {
     let p = params(1.0, 20.0, 1.0, 0.999);
     let g = Green::new(p).expect("constructs");
     assert!(g.cut_strip() < 0.01);
-    let pm = ParamsMp::from_f64(&p);
+    let pm = OscillatorMp::from_f64(&p);
     for (kernel, t) in [(Kernel::DG, 0.2187761623949553), (Kernel::G, 0.06)] {
         let v = g.eval(t, kernel).expect("f64");
         let r = mp::eval(&pm, &Float::with_val(53, t), kernel, 20, Method::Auto)
@@ -108,7 +108,7 @@ fn rug_self_agreement_found_cases() {
     ));
 }
 
-fn paper() -> ParamsMp {
+fn paper() -> OscillatorMp {
     crate::reference::paper_mp(512)
 }
 
@@ -151,7 +151,7 @@ fn thousand_digits_is_refused_up_front_naming_the_budget() {
 #[test]
 fn the_series_at_a_large_time_is_refused_up_front() {
     // Method::Series at s₊t ≈ 5e4 once ran without end
-    let p = ParamsMp::from_f64(&params(0.2075, 1.22, 887.2, 0.998));
+    let p = OscillatorMp::from_f64(&params(0.2075, 1.22, 887.2, 0.998));
     let e = mp::eval(
         &p,
         &Float::with_val(64, 783.8),
@@ -197,7 +197,7 @@ fn extreme_scales_give_a_typed_error_or_a_verified_value() {
                 }
             }
         }
-        let pm = ParamsMp::from_f64(&p);
+        let pm = OscillatorMp::from_f64(&p);
         for method in [Method::Auto, Method::Series, Method::PolesCut] {
             match mp::eval(&pm, &Float::with_val(64, 2.0), Kernel::G, 20, method) {
                 Ok(v) => {

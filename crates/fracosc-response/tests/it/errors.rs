@@ -49,11 +49,11 @@ fn bad_parameters_are_rejected() {
         (Oscillator::new(0.0, 1.0, 1.0, 0.5), "m"),
         (Oscillator::new(1.0, -1.0, 1.0, 0.5), "c"),
         (Oscillator::new(1.0, 1.0, f64::NAN, 0.5), "k"),
-        (Oscillator::new(1.0, 1.0, 1.0, 1.0), "alpha"),
+        (Oscillator::new(1.0, 1.0, 1.0, 2.0), "alpha"),
     ] {
         let e = osc.unwrap_err();
         assert!(
-            matches!(e, Error::Parameter { name: n, .. } if n == name),
+            matches!(e, fracosc_green::Error::InvalidParameter { name: n, .. } if n == name),
             "{e}"
         );
     }

@@ -1,7 +1,7 @@
 //! The exponential-sum Green's function used here against `fracosc-green`'s evaluator.
 
 use crate::allowance::ALLOWANCE_GREEN;
-use fracosc_green::{Green, Kernel, Params};
+use fracosc_green::{Green, Kernel, Oscillator};
 use fracosc_response::*;
 use proptest::prelude::*;
 
@@ -33,7 +33,7 @@ proptest! {
     fn agrees_with_fracosc_green(alpha in 0.05f64..0.97, c in 0.01f64..200.0, kk in 0.0f64..500.0, m in 0.5f64..2.0, kzero in proptest::bool::ANY) {
         let k = if kzero { 0.0 } else { kk };
         let osc = Oscillator::new(m, c, k, alpha).unwrap();
-        let green = Green::new(Params::new(m, c, k, alpha).unwrap()).unwrap();
+        let green = Green::new(Oscillator::new(m, c, k, alpha).unwrap()).unwrap();
         let t: Vec<f64> = (0..=200).map(|i| i as f64 * 0.1).collect();
         let (g, dg, d2g) = mine(&osc, &t);
         // Caputo free response from y0 = 1: m G' + c H, H = L⁻¹[s^{α−1}/P]
