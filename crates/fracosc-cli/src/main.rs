@@ -39,6 +39,8 @@ enum Command {
     Response(Box<cmd::response::ResponseArgs>),
     /// Recompute the paper's Figures 1–4 (SVG, PNG and CSV).
     Figure(cmd::figure::FigureArgs),
+    /// Several degrees of freedom M y'' + C D^α y + K y = F(t) from a JSON model file.
+    Mdof(Box<cmd::mdof::MdofArgs>),
 }
 
 fn run(cli: Cli) -> Result<String, CliError> {
@@ -48,6 +50,7 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Coiflet(a) => cmd::coiflet::run(&a, cli.format),
         Command::Response(a) => cmd::response::run(&a, cli.format),
         Command::Figure(a) => cmd::figure::run(&a, cli.format),
+        Command::Mdof(a) => cmd::mdof::run(&a, cli.format),
     }
 }
 

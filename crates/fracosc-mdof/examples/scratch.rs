@@ -7,7 +7,7 @@ fn main() {
     let ts: Vec<f64> = (0..=20).map(|i| i as f64 * 0.25).collect();
     let g = MatrixGreen::new(&s, &ts).unwrap();
     println!("nodes {} zeros {:?} cut_err {:e}", g.cut_nodes(), g.zeros(), g.cut_error());
-    let gr = fracosc_green::Green::new(fracosc_green::Params::new(1.0, 20.0, 400.0, 0.75).unwrap()).unwrap();
+    let gr = fracosc_green::Green::new(fracosc_green::Oscillator::new(1.0, 20.0, 400.0, 0.75).unwrap()).unwrap();
     let mut worst: f64 = 0.0;
     for &t in &ts {
         let a = g.eval(t, MatrixKernel::G).unwrap()[0][0];

@@ -413,7 +413,6 @@ impl MatrixGreen {
         }
         let mut out = self.pole_part(t, kernel);
         let alpha = self.alpha;
-        let n = self.n;
         match kernel.integer() {
             Some(d) => {
                 for nd in &self.nodes {

@@ -6,7 +6,7 @@ use num_complex::Complex64;
 
 /// Zeros `s` (`0 < arg s < π`) of `m s² + c s^α + k`.
 pub(crate) fn zeros(m: f64, c: f64, k: f64, alpha: f64) -> Result<Vec<Complex64>, Error> {
-    let p = fracosc_green::Params::new(m, c, k, alpha)?;
+    let p = fracosc_green::Oscillator::new(m, c, k, alpha)?;
     Ok(fracosc_green::principal_zeros(&p)?)
 }
 

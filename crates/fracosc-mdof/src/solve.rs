@@ -97,16 +97,17 @@ pub fn solve(
         }
     }
     let modes = Modes::new(model.system())?;
-    let chosen = match method {
-        MdofMethod::Auto => {
-            if modes.proportional() {
-                MdofMethod::Modal
-            } else {
-                MdofMethod::Matrix
+    if method == MdofMethod::Auto {
+        if modes.proportional() {
+            match modal(model, &modes, t, par) {
+                // the single-oscillator solver does not cover this α: the matrix route does
+                Err(Error::Response(fracosc_response::Error::Parameter { name: "alpha", .. })) => {}
+                other => return other,
             }
         }
-        m => m,
-    };
+        return matrix(model, t, par);
+    }
+    let chosen = method;
     match chosen {
         MdofMethod::Modal => {
             if !modes.proportional() {

@@ -191,8 +191,19 @@ pub(crate) fn find(sys: &System, modes: &Modes) -> Result<Zeros, Error> {
     let total = count(sys, rect)?;
     let mut found: Vec<Complex64> = Vec::new();
     // starts: the per-mode zeros of the proportional approximation
-    for zs in modes.zeros(sys.alpha())? {
+    // (where the single-oscillator zero finder does not cover α, the undamped i ω_i)
+    let starts = modes.zeros(sys.alpha()).unwrap_or_else(|_| {
+        modes
+            .omega()
+            .iter()
+            .map(|w| vec![Complex64::new(-1e-3 * w, *w)])
+            .collect()
+    });
+    for zs in starts {
         for s in zs {
+            if s.norm() == 0.0 {
+                continue;
+            }
             if let Some(z) = newton(sys, s.ln()) {
                 push_new(&mut found, z, &rect);
             }

@@ -47,6 +47,7 @@ pub mod paper;
 pub use error::Error;
 pub use fracosc_coiflet as coiflet;
 pub use fracosc_green as green;
+pub use fracosc_mdof as mdof;
 pub use fracosc_response as response;
 pub use fracosc_special as special;
 

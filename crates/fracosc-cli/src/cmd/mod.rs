@@ -3,5 +3,6 @@
 pub mod coiflet;
 pub mod figure;
 pub mod green;
+pub mod mdof;
 pub mod ml;
 pub mod response;

@@ -241,7 +241,7 @@ fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> Cli
     Ok(out)
 }
 
-fn read_csv(path: &std::path::Path) -> CliResult<Force> {
+pub(crate) fn read_csv(path: &std::path::Path) -> CliResult<Force> {
     let shown = path.display().to_string();
     let bad = |why: String| CliError::BadInput(format!("--force-csv {shown}: {why}"));
     let bytes = read_limited(path, &bad)?;

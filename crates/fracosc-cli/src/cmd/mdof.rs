@@ -1,0 +1,242 @@
+//! `fracosc mdof`: responses, modes and the matrix Green's function of
+//! `M ÿ + C D^α y + K y = F(t)` read from a JSON model file.
+
+use crate::common::{self, Format, Table, TimeArgs, check_digits, fmt_f64};
+use crate::error::{CliError, CliResult};
+use clap::{Args, ValueEnum};
+use fracosc::mdof::{self, MatrixGreen, MatrixKernel, MdofMethod, Model, Modes};
+use fracosc::response::{ForceKind, Parallelism, Samples};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Route of the solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Modal for proportional damping, matrix otherwise.
+    Auto,
+    /// Uncoupled modes (proportional damping only).
+    Modal,
+    /// The matrix Green's function (any damping).
+    Matrix,
+}
+
+/// Flags of `fracosc mdof` (the time points are optional here: `--modes` takes none).
+#[derive(Debug, Clone, Args)]
+#[command(mut_group("TimeArgs", |g| g.required(false)))]
+pub struct MdofArgs {
+    /// The model file (JSON; see docs/cli.md).
+    #[arg(long, value_name = "FILE")]
+    model: PathBuf,
+    /// Print the undamped modes, modal damping and the modal zeros instead of a response.
+    #[arg(long, conflicts_with_all = ["green", "method"])]
+    modes: bool,
+    /// Print the matrix Green's function G(t) (row-major) instead of a response.
+    #[arg(long)]
+    green: bool,
+    /// Route: auto (modal when the damping is proportional), modal or matrix.
+    #[arg(long, value_enum)]
+    method: Option<MethodArg>,
+    /// Correct significant digits wanted (at most 15: this command computes in f64).
+    #[arg(long, value_name = "D", default_value_t = 15)]
+    digits: u32,
+    #[command(flatten)]
+    times: Option<TimeArgs>,
+}
+
+/// Largest model file read, in bytes.
+const MAX_MODEL_BYTES: u64 = 64 << 20;
+
+/// Maps a library error to the CLI's exit-code classes.
+fn map_err(e: mdof::Error) -> CliError {
+    if e.is_bad_input() {
+        CliError::BadInput(e.to_string())
+    } else {
+        CliError::Compute(e.to_string())
+    }
+}
+
+fn read_model(path: &Path) -> CliResult<Model> {
+    use std::io::Read;
+    let shown = path.display().to_string();
+    let bad = |why: String| CliError::BadInput(format!("--model {shown}: {why}"));
+    let file = std::fs::File::open(path).map_err(|e| bad(format!("cannot read the file: {e}")))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_MODEL_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| bad(format!("cannot read the file: {e}")))?;
+    if bytes.len() as u64 > MAX_MODEL_BYTES {
+        return Err(bad("the file is larger than 64 MiB".into()));
+    }
+    let text = String::from_utf8(bytes).map_err(|_| bad("the file is not UTF-8 text".into()))?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let load = |file: &str| -> Result<Samples, String> {
+        let p = Path::new(file);
+        let p = if p.is_absolute() {
+            p.to_path_buf()
+        } else {
+            dir.join(p)
+        };
+        let f = super::response::read_csv(&p).map_err(|e| {
+            let m = e.to_string();
+            let prefix = format!("--force-csv {}: ", p.display());
+            m.strip_prefix(&prefix).map(str::to_string).unwrap_or(m)
+        })?;
+        match f.kind() {
+            ForceKind::Sampled(s) => Ok(s.clone()),
+            _ => Err("not sampled data".into()),
+        }
+    };
+    Model::from_json(&text, &load).map_err(|e| bad(e.to_string()))
+}
+
+/// Runs the command and returns its output.
+pub fn run(a: &MdofArgs, format: Format) -> CliResult<String> {
+    let digits = check_digits(a.digits)?;
+    if digits > 15 {
+        return Err(CliError::flag(
+            "--digits",
+            &digits.to_string(),
+            "mdof computes in f64: at most 15 digits are available",
+        ));
+    }
+    let model = read_model(&a.model)?;
+    if a.modes {
+        if a.times.is_some() {
+            return Err(CliError::BadInput(
+                "--modes prints the modes; it takes no --t or --t-range".into(),
+            ));
+        }
+        return modes(&model, format);
+    }
+    let times = a
+        .times
+        .as_ref()
+        .ok_or_else(|| {
+            CliError::BadInput(
+                "one of --t or --t-range is required (or --modes for the modes)".into(),
+            )
+        })?
+        .read()?;
+    if a.green {
+        if a.method.is_some_and(|m| m != MethodArg::Matrix) {
+            return Err(CliError::BadInput(
+                "--green computes the matrix Green's function; --method must be matrix or absent"
+                    .into(),
+            ));
+        }
+        return green(&model, &times.f, format);
+    }
+    let method = match a.method.unwrap_or(MethodArg::Auto) {
+        MethodArg::Auto => MdofMethod::Auto,
+        MethodArg::Modal => MdofMethod::Modal,
+        MethodArg::Matrix => MdofMethod::Matrix,
+    };
+    let r = mdof::solve(&model, method, &times.f, Parallelism::Rayon).map_err(map_err)?;
+    let n = model.system().n();
+    let mut header = vec!["t".to_string()];
+    header.extend((1..=n).map(|i| format!("y{i}")));
+    header.extend((1..=n).map(|i| format!("ydot{i}")));
+    let rows = (0..times.f.len())
+        .map(|k| {
+            let mut row = vec![fmt_f64(times.f[k])];
+            row.extend((0..n).map(|i| fmt_f64(r.y[i][k])));
+            row.extend((0..n).map(|i| fmt_f64(r.ydot[i][k])));
+            row
+        })
+        .collect();
+    let table = Table { header, rows };
+    let js = json!({
+        "t": times.f,
+        "y": r.y,
+        "ydot": r.ydot,
+        "y_error": r.y_error,
+        "ydot_error": r.ydot_error,
+        "method": r.method.name(),
+    });
+    common::render(format, &table, &js)
+}
+
+fn modes(model: &Model, format: Format) -> CliResult<String> {
+    let sys = model.system();
+    let m = Modes::new(sys).map_err(map_err)?;
+    let zeros = m.zeros(sys.alpha()).map_err(map_err)?;
+    let n = sys.n();
+    let shapes: Vec<Vec<f64>> = (0..n).map(|i| m.shape(i)).collect();
+    let mut header = vec![
+        "mode".to_string(),
+        "omega".into(),
+        "modal_c".into(),
+        "zero_re".into(),
+        "zero_im".into(),
+    ];
+    header.extend((1..=n).map(|i| format!("phi{i}")));
+    let c = m.modal_c();
+    let mut rows = Vec::new();
+    for i in 0..n {
+        let z = zeros[i].first().copied();
+        let mut row = vec![
+            (i + 1).to_string(),
+            fmt_f64(m.omega()[i]),
+            fmt_f64(c[i]),
+            z.map_or_else(|| "0".into(), |z| fmt_f64(z.re)),
+            z.map_or_else(|| "0".into(), |z| fmt_f64(z.im)),
+        ];
+        row.extend(shapes[i].iter().map(|v| fmt_f64(*v)));
+        rows.push(row);
+    }
+    let table = Table { header, rows };
+    let js = json!({
+        "omega": m.omega(),
+        "shapes": shapes,
+        "modal_c": c,
+        "proportional": m.proportional(),
+        "coupling": m.coupling(),
+        "zeros": zeros
+            .iter()
+            .map(|zs| zs.iter().map(|z| json!({"re": z.re, "im": z.im})).collect::<Vec<_>>())
+            .collect::<Vec<_>>(),
+    });
+    common::render(format, &table, &js)
+}
+
+fn green(model: &Model, t: &[f64], format: Format) -> CliResult<String> {
+    let sys = model.system();
+    let n = sys.n();
+    let g = MatrixGreen::new(sys, t).map_err(map_err)?;
+    let values: Vec<Vec<f64>> = t
+        .iter()
+        .map(|&ti| {
+            g.eval(ti, MatrixKernel::G)
+                .map(|m| m.into_iter().flatten().collect())
+        })
+        .collect::<Result<_, _>>()
+        .map_err(map_err)?;
+    let mut header = vec!["t".to_string()];
+    for i in 1..=n {
+        for j in 1..=n {
+            // g11..gNN; from 10 degrees of freedom on the indices are separated: g1_10
+            header.push(if n < 10 {
+                format!("g{i}{j}")
+            } else {
+                format!("g{i}_{j}")
+            });
+        }
+    }
+    let rows = t
+        .iter()
+        .zip(&values)
+        .map(|(ti, v)| {
+            let mut row = vec![fmt_f64(*ti)];
+            row.extend(v.iter().map(|x| fmt_f64(*x)));
+            row
+        })
+        .collect();
+    let table = Table { header, rows };
+    let js = json!({
+        "t": t,
+        "g": values,
+        "zeros": g.zeros().iter().map(|z| json!({"re": z.re, "im": z.im})).collect::<Vec<_>>(),
+        "zero_count": g.zero_count(),
+    });
+    common::render(format, &table, &js)
+}
