@@ -4,6 +4,7 @@
 mod bad_input;
 mod coiflet;
 mod green;
+mod mdof;
 mod messages;
 mod ml;
 mod reference;

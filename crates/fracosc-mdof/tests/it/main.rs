@@ -1,1 +1,10 @@
+//! Tests of fracosc-mdof's public API: the model checks, the modes, both solution routes
+//! against each other, against the single-oscillator solver and against mpmath.
+
+mod agreement;
+mod allowance;
 mod model;
+mod modes;
+mod reference;
+mod support;
+mod zeros;

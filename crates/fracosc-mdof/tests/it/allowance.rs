@@ -1,0 +1,14 @@
+//! The one allowance table of this crate: what each comparison may differ by, set to what
+//! the code achieves (measured values in the comments).
+
+/// Matrix route vs mpmath, `G(t)`: relative to `max|G|` over the reference times
+/// (measured: ≤ 3e-16).
+pub const G_VS_MPMATH: f64 = 1e-14;
+/// Matrix route vs mpmath, responses: relative to `max|y|` (measured: ≤ 2e-15).
+pub const Y_VS_MPMATH: f64 = 1e-12;
+/// Modal vs matrix route on proportional systems, relative to `max|y|` (measured: ≤ 3e-15).
+pub const MODAL_VS_MATRIX: f64 = 1e-12;
+/// n = 1 modal route vs fracosc-response, relative to `max|y|` (measured: 0 with unit mass).
+pub const SDOF: f64 = 1e-15;
+/// Modes: `‖Kφ − ω²Mφ‖ / (‖K‖ ‖φ‖)` and `‖ΦᵀMΦ − I‖` (measured: ≤ 2e-15).
+pub const MODES: f64 = 1e-13;
