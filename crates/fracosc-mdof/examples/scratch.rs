@@ -1,52 +1,33 @@
-//! scratch
+//! scratch timing
 use fracosc_mdof::*;
 use fracosc_response::Parallelism;
-fn main() {
-    // n = 1 vs green
-    let s = System::new(0.75, &[vec![1.0]], &[vec![20.0]], &[vec![400.0]]).unwrap();
-    let ts: Vec<f64> = (0..=20).map(|i| i as f64 * 0.25).collect();
-    let g = MatrixGreen::new(&s, &ts).unwrap();
-    println!("nodes {} zeros {:?} cut_err {:e}", g.cut_nodes(), g.zeros(), g.cut_error());
-    let gr = fracosc_green::Green::new(fracosc_green::Oscillator::new(1.0, 20.0, 400.0, 0.75).unwrap()).unwrap();
-    let mut worst: f64 = 0.0;
-    for &t in &ts {
-        let a = g.eval(t, MatrixKernel::G).unwrap()[0][0];
-        let b = gr.eval(t, fracosc_green::Kernel::G).unwrap();
-        worst = worst.max((a - b).abs());
+use std::time::Instant;
+fn chain(n: usize, c_np: bool) -> String {
+    let mut m = vec![vec![0.0; n]; n];
+    let mut k = vec![vec![0.0; n]; n];
+    let mut c = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        m[i][i] = 1.0;
+        k[i][i] = if i + 1 < n { 2.0 } else { 1.0 };
+        if i + 1 < n { k[i][i+1] = -1.0; k[i+1][i] = -1.0; }
     }
-    println!("n=1 worst |G - green| = {worst:e}");
-    // proportional 2-DOF: modal vs matrix
-    let text = r#"{"alpha": 0.6, "M": [[1,0],[0,2]], "C": [[0.6,-0.2],[-0.2,0.4]], "K": [[3,-1],[-1,2]],
-      "y0": [1, -0.5], "y1": [0.3, 0.2], "force": [{"harmonic": ["sin", 1.3, 0.7]}, {"exp": [2.718281828459045, -0.5, 0]}]}"#;
-    let m = Model::from_json(text, &|_| unreachable!()).unwrap();
-    let md = Modes::new(m.system()).unwrap();
-    println!("proportional {} coupling {:e}", md.proportional(), md.coupling());
-    let a = solve(&m, MdofMethod::Modal, &ts, Parallelism::Sequential).unwrap();
-    let b = solve(&m, MdofMethod::Matrix, &ts, Parallelism::Sequential).unwrap();
-    let mut worst: f64 = 0.0; let mut ymax: f64 = 0.0;
-    let mut wd: f64 = 0.0;
-    for i in 0..2 { for k in 0..ts.len() { worst = worst.max((a.y[i][k]-b.y[i][k]).abs()); wd = wd.max((a.ydot[i][k]-b.ydot[i][k]).abs()); ymax = ymax.max(a.y[i][k].abs()); } }
-    println!("modal vs matrix: {:e} rel, ydot {:e}", worst / ymax, wd/ymax);
-    for k in 0..ts.len() { println!("t={} dy={:e} dyd={:e} err_a={:e} err_b={:e}", ts[k], a.y[0][k]-b.y[0][k], a.ydot[0][k]-b.ydot[0][k], a.y_error[0][k], b.y_error[0][k]); }
-    // free only / force only
-    for t2 in [text.replace("\"force\"", "\"xforce\"").replace(", \"xforce\": [{\"harmonic\": [\"sin\", 1.3, 0.7]}, {\"exp\": [2.718281828459045, -0.5, 0]}]", ""),
-               text.replace("\"y0\": [1, -0.5], \"y1\": [0.3, 0.2], ", "")] {
-        let m = Model::from_json(&t2, &|_| unreachable!()).unwrap();
-        let a = solve(&m, MdofMethod::Modal, &ts, Parallelism::Sequential).unwrap();
-        let b = solve(&m, MdofMethod::Matrix, &ts, Parallelism::Sequential).unwrap();
-        let mut worst: f64 = 0.0; let mut wd: f64 = 0.0;
-        for i in 0..2 { for k in 0..ts.len() { worst = worst.max((a.y[i][k]-b.y[i][k]).abs()); wd = wd.max((a.ydot[i][k]-b.ydot[i][k]).abs()); } }
-        println!("part: {worst:e} {wd:e}");
-    }
-    for c in ["rl", "caputo"] {
-        let t2 = text.replace("\"y1\"", &format!("\"derivative\": \"{c}\", \"y1\""));
-        let m = Model::from_json(&t2, &|_| unreachable!()).unwrap();
-        let a = solve(&m, MdofMethod::Modal, &ts, Parallelism::Sequential).unwrap();
-        let b = solve(&m, MdofMethod::Matrix, &ts, Parallelism::Sequential).unwrap();
-        let mut worst: f64 = 0.0; let mut ymax: f64 = 0.0;
-        for i in 0..2 { for k in 0..ts.len() { worst = worst.max((a.y[i][k]-b.y[i][k]).abs()).max((a.ydot[i][k]-b.ydot[i][k]).abs()); ymax = ymax.max(a.y[i][k].abs()); } }
-        println!("{c}: modal vs matrix: {:e} rel; y[0][4] {} {}", worst / ymax, a.y[0][4], b.y[0][4]);
-    }
+    for i in 0..n { for j in 0..n { c[i][j] = if c_np { 0.0 } else { 0.02 * m[i][j] + 0.05 * k[i][j] }; } }
+    if c_np { c[0][0] = 0.5; c[n/2][n/2] = 0.3; c[n/2][n/2+1] = -0.3; c[n/2+1][n/2] = -0.3; c[n/2+1][n/2+1] = 0.3; }
+    let mut f = vec!["null".to_string(); n];
+    f[n-1] = r#"{"harmonic": ["sin", 0.7, 1]}"#.into();
+    format!(r#"{{"alpha": 0.6, "M": {:?}, "C": {:?}, "K": {:?}, "force": [{}]}}"#, m, c, k, f.join(","))
 }
-#[allow(dead_code)]
-fn detail() {}
+fn main() {
+    let t: Vec<f64> = (0..1000).map(|i| 0.05 * (i + 1) as f64).collect();
+    let m = Model::from_json(&chain(200, false), &|_| unreachable!()).unwrap();
+    let t0 = Instant::now();
+    let r = solve(&m, MdofMethod::Modal, &t, Parallelism::Rayon).unwrap();
+    println!("200-DOF modal: {:?} y_top(50)={}", t0.elapsed(), r.y[199][999]);
+    let m = Model::from_json(&chain(20, true), &|_| unreachable!()).unwrap();
+    let t0 = Instant::now();
+    let g = MatrixGreen::new(m.system(), &t).unwrap();
+    let t1 = t0.elapsed();
+    let mut s = 0.0;
+    for &x in &t { s += g.eval(x, MatrixKernel::G).unwrap()[3][7]; }
+    println!("20-DOF G: setup {:?} total {:?} nodes {} zeros {} sum {s}", t1, t0.elapsed(), g.cut_nodes(), g.zeros().len());
+}

@@ -253,7 +253,7 @@ impl MatrixGreen {
         };
         let mut h = 0.25;
         let mut nodes = self.nodes_at(sys, x_lo, x_hi, h)?;
-        let mut prev = cut_sums(&nodes, &probes, self.n);
+        let (mut prev, _) = cut_sums(&nodes, &probes, self.n);
         loop {
             // halve: the new nodes sit between the old ones
             let fine = self.nodes_at(sys, x_lo + 0.5 * h, x_hi, h)?;
@@ -263,7 +263,7 @@ impl MatrixGreen {
                 nd.w *= 0.5;
             }
             all.sort_by(|a, b| a.r.total_cmp(&b.r));
-            let cur = cut_sums(&all, &probes, self.n);
+            let (cur, abs_sum) = cut_sums(&all, &probes, self.n);
             // scale: the pole part at the probes plus the cut part
             let mut scale = 0.0f64;
             let mut diff = 0.0f64;
@@ -276,9 +276,11 @@ impl MatrixGreen {
             }
             nodes = all;
             prev = cur;
-            if diff <= CUT_RTOL * scale || scale == 0.0 {
+            // settled: below the target, or at the rounding level of the sums
+            let floor = 8.0 * f64::EPSILON * abs_sum;
+            if diff <= (CUT_RTOL * scale).max(floor) || scale == 0.0 {
                 self.cut_error = if scale > 0.0 {
-                    (diff / scale).max(f64::EPSILON)
+                    (diff.max(floor) / scale).max(f64::EPSILON)
                 } else {
                     f64::EPSILON
                 };
@@ -502,24 +504,29 @@ fn max_abs(a: &[f64]) -> f64 {
     a.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
-/// Cut part of `G` at each probe time (row-major).
-fn cut_sums(nodes: &[Node], probes: &[f64], n: usize) -> Vec<Vec<f64>> {
-    probes
+/// Cut part of `G` at each probe time (row-major), and the largest sum of absolute terms.
+fn cut_sums(nodes: &[Node], probes: &[f64], n: usize) -> (Vec<Vec<f64>>, f64) {
+    let mut abs_max = 0.0f64;
+    let sums = probes
         .iter()
         .map(|&t| {
             let mut out = vec![0.0; n * n];
+            let mut abs = vec![0.0; n * n];
             for nd in nodes {
                 let f = nd.w * (-nd.r * t).exp();
                 if f == 0.0 {
                     continue;
                 }
-                for (o, v) in out.iter_mut().zip(&nd.im) {
+                for ((o, a), v) in out.iter_mut().zip(abs.iter_mut()).zip(&nd.im) {
                     *o += f * v;
+                    *a += (f * v).abs();
                 }
             }
+            abs_max = abs.iter().copied().fold(abs_max, f64::max);
             out
         })
-        .collect()
+        .collect();
+    (sums, abs_max)
 }
 
 /// Residue `R = u uᵀ / (uᵀ P'(s) u)` of `P⁻¹` at a simple zero (`u` by inverse iteration).

@@ -53,8 +53,11 @@ pub struct MdofResponse {
 /// Responses of `M ÿ + C D^α y + K y = F(t)`, `y(0) = y0`, `ẏ(0) = y1`.
 ///
 /// Modal (`ΦᵀCΦ` diagonal): `y = Σ φ_i q_i`, `q_i'' + c_i D^α q_i + ω_i² q_i = φ_iᵀF`,
-/// `q_i(0) = φ_iᵀ M y0`, `q_i'(0) = φ_iᵀ M y1`, each solved by fracosc-response (in parallel
-/// over modes, results independent of the thread count).
+/// `q_i(0) = φ_iᵀ M y0`, `q_i'(0) = φ_iᵀ M y1`, in parallel over modes (results independent
+/// of the thread count). Each mode is solved by its own poles + cut exponential sum in
+/// closed form for exponential, harmonic or no forces (when `n > 1` and K is positive
+/// definite), otherwise by fracosc-response (formula and sampled forces, rigid-body modes,
+/// and `n = 1`, which is the single oscillator).
 ///
 /// Matrix: Riemann–Liouville `y = G' M y0 + G M y1 + G∗F`, `ẏ = G'' M y0 + G' M y1 + G'∗F`;
 /// Caputo `y = G' M y0 + H C y0 + G M y1 (+ H₂ C y1 for α > 1) + G∗F`,
@@ -153,6 +156,50 @@ fn modal(
     let q1 = mat_t_vec(phi, &mat_vec(sys.m(), model.y1()));
     let cs = modes.modal_c();
     let cmax = cs.iter().copied().fold(0.0, f64::max);
+    let modal_c = |i: usize| if cs[i] <= 1e-13 * cmax { 0.0 } else { cs[i] };
+    // closed-form forces and no rigid-body mode: each mode by its own exponential sum (one
+    // degree of freedom is the single oscillator itself: its solver below)
+    if n > 1
+        && let Ok(ef) = exponential_forces(model)
+        && modes.omega2().iter().all(|w| *w > 0.0)
+    {
+        let one = |i: usize| -> Result<Series, Error> {
+            let s = crate::System::new(
+                sys.alpha(),
+                &[vec![1.0]],
+                &[vec![modal_c(i)]],
+                &[vec![modes.omega2()[i]]],
+            )?;
+            let fi: Vec<(Complex64, Vec<Complex64>)> = ef
+                .iter()
+                .map(|(l, b)| {
+                    let v: Complex64 = (0..n).map(|j| b[j] * phi[(j, i)]).sum();
+                    (*l, vec![v])
+                })
+                .filter(|(_, v)| v[0] != Complex64::new(0.0, 0.0))
+                .collect();
+            let [y, yd, ye, yde] = matrix_core(
+                &s,
+                &[q0[i]],
+                &[q1[i]],
+                model.derivative(),
+                &fi,
+                t,
+                Parallelism::Sequential,
+            )?;
+            Ok((y[0].clone(), yd[0].clone(), ye[0].clone(), yde[0].clone()))
+        };
+        let per_mode: Result<Vec<Series>, Error> = match par {
+            Parallelism::Sequential => (0..n).map(one).collect(),
+            Parallelism::Rayon => (0..n).into_par_iter().map(one).collect(),
+        };
+        match per_mode {
+            Ok(p) => return combine(phi, &p, t),
+            // a mode the exponential sum does not cover (e.g. Caputo at very small α)
+            Err(Error::MethodNotApplicable { .. }) => {}
+            Err(e) => return Err(e),
+        }
+    }
     let forces = model.forces();
     // one harmonic (kind, ω) for every forced degree of freedom: one modal force per mode
     let mut harmonic: Option<(HarmonicKind, f64)> = None;
@@ -170,8 +217,7 @@ fn modal(
     }
     let solve_mode = |i: usize| -> Result<Series, Error> {
         // modal damping below rounding of the largest is zero
-        let c = if cs[i] <= 1e-13 * cmax { 0.0 } else { cs[i] };
-        let osc = sdof::oscillator(1.0, c, modes.omega2()[i], sys.alpha())?;
+        let osc = sdof::oscillator(1.0, modal_c(i), modes.omega2()[i], sys.alpha())?;
         let ic = InitialConditions::new(q0[i], q1[i], model.derivative())?;
         let one = |ic: &InitialConditions, f: &Force| -> Result<Series, Error> {
             let r = fracosc_response::solve(
@@ -226,6 +272,12 @@ fn modal(
             .map(solve_mode)
             .collect::<Result<_, _>>()?,
     };
+    combine(phi, &per_mode, t)
+}
+
+/// `y = Σ φ_i q_i` (and the error estimates), in mode order.
+fn combine(phi: &Mat<f64>, per_mode: &[Series], t: &[f64]) -> Result<MdofResponse, Error> {
+    let n = phi.nrows();
     let m = t.len();
     let eps = f64::EPSILON;
     let mut y = vec![vec![0.0; m]; n];
@@ -351,16 +403,38 @@ fn exponential_forces(model: &Model) -> Result<Vec<(Complex64, Vec<Complex64>)>,
 }
 
 fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Error> {
-    let sys = model.system();
+    let forces = exponential_forces(model)?;
+    let [y, yd, ye, yde] = matrix_core(
+        model.system(),
+        model.y0(),
+        model.y1(),
+        model.derivative(),
+        &forces,
+        t,
+        par,
+    )?;
+    finish(t, y, yd, ye, yde, MdofMethod::Matrix)
+}
+
+/// Forces as `Re Σ b e^{λt}`.
+type ExpForces = [(Complex64, Vec<Complex64>)];
+
+/// The matrix route: `[y, ẏ, err y, err ẏ]`, each `[dof][time]`.
+fn matrix_core(
+    sys: &crate::System,
+    y0: &[f64],
+    y1: &[f64],
+    derivative: Derivative,
+    forces: &ExpForces,
+    t: &[f64],
+    par: Parallelism,
+) -> Result<[Vec<Vec<f64>>; 4], Error> {
     let n = sys.n();
     let alpha = sys.alpha();
-    let caputo = model.derivative() == Derivative::Caputo;
-    let y0 = model.y0();
-    let y1 = model.y1();
+    let caputo = derivative == Derivative::Caputo;
     let has_y0 = y0.iter().any(|v| *v != 0.0);
     let has_y1 = y1.iter().any(|v| *v != 0.0);
     let need_h = caputo && (has_y0 || (alpha > 1.0 && has_y1));
-    let forces = exponential_forces(model)?;
     let g = MatrixGreen::with_kernels(sys, t, need_h)?;
     let my0 = mat_vec(sys.m(), y0);
     let my1 = mat_vec(sys.m(), y1);
@@ -381,6 +455,11 @@ fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Er
                 })
                 .collect()
         })
+        .collect();
+    // 1/(μ − λ) per exponential of G and force
+    let inv: Vec<Vec<Complex64>> = exps
+        .iter()
+        .map(|(mu, _)| forces.iter().map(|(l, _)| (*mu - *l).inv()).collect())
         .collect();
     let cut_rel = g.cut_error();
     let eps = f64::EPSILON;
@@ -406,7 +485,7 @@ fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Er
             }
             Ok(())
         };
-        match (model.derivative(), has_y0 || has_y1) {
+        match (derivative, has_y0 || has_y1) {
             (_, false) => {}
             (Derivative::RiemannLiouville, true) => {
                 apply(MatrixKernel::DG, &my0, 1.0, &mut y, &mut ya)?;
@@ -430,20 +509,30 @@ fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Er
             // y_F = Re Y, Y = Σ W b E(μ, λ, t); ẏ_F = Re(λ Y + G(t) b) (from E' = λE + e^{μt}),
             // which needs G only at t > 0, not the cut's far tail
             for (q, (lambda, _)) in forces.iter().enumerate() {
+                let el = (*lambda * tk).exp();
                 let mut big_y = vec![Complex64::new(0.0, 0.0); n];
                 let mut gb = vec![Complex64::new(0.0, 0.0); n];
                 let mut abs_y = vec![0.0; n];
                 let mut abs_g = vec![0.0; n];
-                for ((mu, _), wbm) in exps.iter().zip(&wb) {
-                    let e = exp_conv(*mu, *lambda, tk);
-                    let em = (*mu * tk).exp();
+                for (((mu, _), wbm), invm) in exps.iter().zip(&wb).zip(&inv) {
+                    let em = if mu.im == 0.0 {
+                        Complex64::new((mu.re * tk).exp(), 0.0)
+                    } else {
+                        (*mu * tk).exp()
+                    };
+                    let e = if ((*mu - *lambda) * tk).norm() < 0.5 {
+                        exp_conv(*mu, *lambda, tk)
+                    } else {
+                        (em - el) * invm[q]
+                    };
                     for i in 0..n {
                         let a = wbm[q][i] * e;
                         let g = wbm[q][i] * em;
                         big_y[i] += a;
                         gb[i] += g;
-                        abs_y[i] += a.norm();
-                        abs_g[i] += g.norm();
+                        // |re| + |im| bounds the modulus (cheaper than hypot)
+                        abs_y[i] += a.re.abs() + a.im.abs();
+                        abs_g[i] += g.re.abs() + g.im.abs();
                     }
                 }
                 for i in 0..n {
@@ -477,6 +566,5 @@ fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Er
             }
         }
     }
-    let [y, yd, ye, yde] = out;
-    finish(t, y, yd, ye, yde, MdofMethod::Matrix)
+    Ok(out)
 }

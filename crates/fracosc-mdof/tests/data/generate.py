@@ -120,7 +120,10 @@ for S in SYSTEMS:
                 def Y(s, i=i):
                     rhs = M * (s * y0 + y1)
                     if deriv == "caputo":
+                        # L[D^a y] = s^a Y - s^(a-1) y0 (- s^(a-2) y1 when 1 < a < 2)
                         rhs += C * (s ** (a - 1)) * y0
+                        if a > 1:
+                            rhs += C * (s ** (a - 2)) * y1
                     for j in range(n):
                         rhs[j] += force_transform(S["force"][j], s)
                     return (p_inv(S, s) * rhs)[i]

@@ -1,7 +1,7 @@
 //! The two routes against each other on proportional systems, and n = 1 against the
 //! single-oscillator solver.
 
-use crate::allowance::{MODAL_VS_MATRIX, SDOF};
+use crate::allowance::{MATRIX_VS_SDOF, MODAL_VS_MATRIX, SDOF};
 use crate::support::{max_abs, max_diff, model};
 use fracosc_mdof::{MdofMethod, solve};
 use fracosc_response::{
@@ -36,9 +36,19 @@ fn one_degree_of_freedom_reproduces_the_oscillator_solver() {
         let ic = InitialConditions::new(0.8, -0.4, d).expect("ic");
         let s = fracosc_response::solve(&osc, &ic, &f.expect("force"), &Method::Auto, &t, Parallelism::Sequential)
             .expect("sdof");
-        let err = max_diff(&r.y, &[s.y.clone()]).max(max_diff(&r.ydot, &[s.ydot.clone()]));
+        let err = max_diff(&r.y, &[s.y.clone()]);
         let scale = max_abs(&[s.y.clone()]);
         assert!(err <= SDOF * scale, "m = {m} {deriv} {force}: {:e} of max|y|", err / scale);
+        let err = max_diff(&r.ydot, &[s.ydot.clone()]);
+        let scale = max_abs(&[s.ydot.clone()]);
+        assert!(err <= SDOF * scale, "m = {m} {deriv} {force}: {:e} of max|ydot|", err / scale);
+        // the matrix route (its own zeros, residue and cut rule) on the same oscillator
+        if !force.contains("expr") {
+            let r = solve(&model(&text), MdofMethod::Matrix, &t, Parallelism::Sequential).expect("matrix");
+            let err = max_diff(&r.y, &[s.y.clone()]).max(max_diff(&r.ydot, &[s.ydot.clone()]));
+            let scale = max_abs(&[s.y.clone()]).max(max_abs(&[s.ydot.clone()]));
+            assert!(err <= MATRIX_VS_SDOF * scale, "matrix, m = {m} {deriv} {force}: {:e}", err / scale);
+        }
     }
 }
 

@@ -12,3 +12,5 @@ pub const MODAL_VS_MATRIX: f64 = 1e-12;
 pub const SDOF: f64 = 1e-15;
 /// Modes: `‖Kφ − ω²Mφ‖ / (‖K‖ ‖φ‖)` and `‖ΦᵀMΦ − I‖` (measured: ≤ 2e-15).
 pub const MODES: f64 = 1e-13;
+/// n = 1 matrix route vs fracosc-response, relative to `max(|y|, |ẏ|)` (measured: ≤ 3e-15).
+pub const MATRIX_VS_SDOF: f64 = 1e-14;
