@@ -8,7 +8,9 @@ pub enum Error {
     #[error("model file: {0}")]
     Syntax(String),
     /// A matrix is empty or not square.
-    #[error("matrix {matrix} is not square: row {row} has {len} entries, the matrix has {rows} rows")]
+    #[error(
+        "matrix {matrix} is not square: row {row} has {len} entries, the matrix has {rows} rows"
+    )]
     NotSquare {
         /// `M`, `C` or `K`.
         matrix: &'static str,
@@ -58,7 +60,9 @@ pub enum Error {
         tol: f64,
     },
     /// `M` is not positive definite (its Cholesky factorisation fails).
-    #[error("matrix M is not positive definite (its Cholesky factorisation fails): M must be symmetric positive definite")]
+    #[error(
+        "matrix M is not positive definite (its Cholesky factorisation fails): M must be symmetric positive definite"
+    )]
     NotPositiveDefinite,
     /// `C` or `K` has a negative eigenvalue beyond rounding.
     #[error(
@@ -95,9 +99,7 @@ pub enum Error {
         reason: String,
     },
     /// The zeros of `det(M s² + C s^α + K)` could not be certified.
-    #[error(
-        "the zeros of det(M s^2 + C s^alpha + K) could not be certified: {detail}"
-    )]
+    #[error("the zeros of det(M s^2 + C s^alpha + K) could not be certified: {detail}")]
     NotCertified {
         /// What failed (the argument-principle count and the zeros found).
         detail: String,

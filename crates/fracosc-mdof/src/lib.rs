@@ -38,6 +38,9 @@
 //! Hong, Kim & Wang (2006) for the single oscillator; docs/theory.md ("Several degrees of
 //! freedom") for the matrix form.
 
+// index loops over matrix entries read as the formulas they implement
+#![allow(clippy::needless_range_loop)]
+
 mod error;
 mod frf;
 mod linalg;
@@ -51,7 +54,7 @@ mod zeros;
 
 pub use error::Error;
 pub use frf::receptance;
-pub use matrix::{CUT_RTOL, MAX_CUT_NODES, MatrixGreen, MatrixKernel};
+pub use matrix::{CUT_RTOL, MAX_CUT_NODES, MAX_MATRIX_DOF, MatrixGreen, MatrixKernel};
 pub use model::{CsvLoader, ForceSpec, Model};
 pub use modes::{Modes, PROPORTIONAL_RTOL};
 pub use solve::{MdofMethod, MdofResponse, solve};

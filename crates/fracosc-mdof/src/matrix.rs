@@ -50,6 +50,10 @@ impl MatrixKernel {
     }
 }
 
+/// Largest number of degrees of freedom the matrix route takes (its zero search factorises
+/// `n × n` complex matrices thousands of times); refused before computing above it.
+pub const MAX_MATRIX_DOF: usize = 100;
+
 /// Largest number of cut nodes (trapezoid points in `ln r`) the matrix method uses.
 pub const MAX_CUT_NODES: usize = 200_000;
 
@@ -146,17 +150,21 @@ impl MatrixGreen {
     /// assert!(g.eval(1.0, MatrixKernel::CaputoH)?[0][0].is_finite());
     /// # Ok::<(), fracosc_mdof::Error>(())
     /// ```
-    pub fn with_kernels(
-        sys: &System,
-        t: &[f64],
-        caputo: bool,
-    ) -> Result<MatrixGreen, Error> {
+    pub fn with_kernels(sys: &System, t: &[f64], caputo: bool) -> Result<MatrixGreen, Error> {
         for &ti in t {
             if !(ti.is_finite() && ti >= 0.0) {
                 return Err(Error::Time(ti));
             }
         }
         let n = sys.n();
+        if n > MAX_MATRIX_DOF {
+            return Err(Error::MethodNotApplicable {
+                method: "matrix",
+                reason: format!(
+                    "{n} degrees of freedom; the matrix route takes at most {MAX_MATRIX_DOF} (the modal route has no such limit)"
+                ),
+            });
+        }
         let alpha = sys.alpha();
         let modes = Modes::new(sys)?;
         let Zeros { z, count } = zeros::find(sys, &modes)?;
@@ -168,7 +176,11 @@ impl MatrixGreen {
         }
         let minv = inverse_real(sys.m());
         let minv_c_minv = &minv * sys.c() * &minv;
-        let t_pos = t.iter().copied().filter(|&x| x > 0.0).fold(f64::INFINITY, f64::min);
+        let t_pos = t
+            .iter()
+            .copied()
+            .filter(|&x| x > 0.0)
+            .fold(f64::INFINITY, f64::min);
         let t_max = t.iter().copied().fold(0.0, f64::max);
         let mut g = MatrixGreen {
             n,
@@ -212,7 +224,13 @@ impl MatrixGreen {
         self.cut_error
     }
 
-    fn build_cut(&mut self, sys: &System, t: &[f64], t_pos: f64, caputo: bool) -> Result<(), Error> {
+    fn build_cut(
+        &mut self,
+        sys: &System,
+        t: &[f64],
+        t_pos: f64,
+        caputo: bool,
+    ) -> Result<(), Error> {
         let alpha = self.alpha;
         // scales: the zeros' moduli
         let (lo, hi) = self
@@ -302,13 +320,7 @@ impl MatrixGreen {
     }
 
     /// Nodes `x = x0 + j·step` up to `x1` (in parallel, deterministic order).
-    fn nodes_at(
-        &self,
-        sys: &System,
-        x0: f64,
-        x1: f64,
-        step: f64,
-    ) -> Result<Vec<Node>, Error> {
+    fn nodes_at(&self, sys: &System, x0: f64, x1: f64, step: f64) -> Result<Vec<Node>, Error> {
         let count = ((x1 - x0) / step).floor() as usize + 1;
         if count > MAX_CUT_NODES {
             return Err(Error::NotConverged {

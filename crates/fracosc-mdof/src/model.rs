@@ -237,14 +237,18 @@ fn number(what: &str, v: &Value) -> Result<f64, Error> {
             .ok_or_else(|| Error::Syntax(format!("{what}: {x} is not an f64 number"))),
         Value::String(s) => fracosc_expr::number(s)
             .map_err(|e| Error::Syntax(format!("{what}: invalid number \"{s}\": {e}"))),
-        other => Err(Error::Syntax(format!("{what}: expected a number, got {other}"))),
+        other => Err(Error::Syntax(format!(
+            "{what}: expected a number, got {other}"
+        ))),
     }
 }
 
 fn rows(name: &'static str, v: Option<&Value>) -> Result<Vec<Vec<f64>>, Error> {
     let v = v.ok_or_else(|| Error::Syntax(format!("the key \"{name}\" is missing")))?;
     let a = v.as_array().ok_or_else(|| {
-        Error::Syntax(format!("{name} must be an array of rows (arrays of numbers)"))
+        Error::Syntax(format!(
+            "{name} must be an array of rows (arrays of numbers)"
+        ))
     })?;
     a.iter()
         .enumerate()
@@ -324,7 +328,12 @@ fn force_spec(dof: usize, v: &Value) -> Result<ForceSpec, Error> {
             let kind = match a[0].as_str() {
                 Some("sin") => HarmonicKind::Sin,
                 Some("cos") => HarmonicKind::Cos,
-                _ => return Err(bad(format!("harmonic kind {} must be \"sin\" or \"cos\"", a[0]))),
+                _ => {
+                    return Err(bad(format!(
+                        "harmonic kind {} must be \"sin\" or \"cos\"",
+                        a[0]
+                    )));
+                }
             };
             Ok(ForceSpec::Harmonic {
                 kind,

@@ -78,8 +78,7 @@ impl Modes {
         let s = evd.S().column_vector();
         // Φ = L⁻ᵀ Q: solve Lᵀ Φ = Q
         let mut phi = q.to_owned();
-        l.transpose()
-            .solve_upper_triangular_in_place(phi.as_mut());
+        l.transpose().solve_upper_triangular_in_place(phi.as_mut());
         let mut omega2 = Vec::with_capacity(n);
         for j in 0..n {
             omega2.push(s[j].max(0.0));
@@ -135,7 +134,9 @@ impl Modes {
     }
     /// Mode shape `i` (M-normalised), one entry per degree of freedom.
     pub fn shape(&self, i: usize) -> Vec<f64> {
-        (0..self.shapes.nrows()).map(|r| self.shapes[(r, i)]).collect()
+        (0..self.shapes.nrows())
+            .map(|r| self.shapes[(r, i)])
+            .collect()
     }
     /// The matrix Φ, one mode per column.
     pub fn shapes(&self) -> &Mat<f64> {
@@ -143,7 +144,9 @@ impl Modes {
     }
     /// Modal damping coefficients `c_i = φᵢᵀ C φᵢ` (negative rounding clamped to 0).
     pub fn modal_c(&self) -> Vec<f64> {
-        (0..self.len()).map(|i| self.modal_c[(i, i)].max(0.0)).collect()
+        (0..self.len())
+            .map(|i| self.modal_c[(i, i)].max(0.0))
+            .collect()
     }
     /// The full `Φᵀ C Φ`.
     pub fn modal_c_matrix(&self) -> &Mat<f64> {

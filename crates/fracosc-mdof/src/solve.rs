@@ -104,7 +104,9 @@ pub fn solve(
         if modes.proportional() {
             match modal(model, &modes, t, par) {
                 // the single-oscillator solver does not cover this α: the matrix route does
-                Err(Error::Response(fracosc_response::Error::Parameter { name: "alpha", .. })) => {}
+                Err(Error::Response(fracosc_response::Error::Parameter {
+                    name: "alpha", ..
+                })) => {}
                 other => return other,
             }
         }
@@ -143,12 +145,7 @@ fn mat_t_vec(a: &Mat<f64>, v: &[f64]) -> Vec<f64> {
 
 type Series = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
 
-fn modal(
-    model: &Model,
-    modes: &Modes,
-    t: &[f64],
-    par: Parallelism,
-) -> Result<MdofResponse, Error> {
+fn modal(model: &Model, modes: &Modes, t: &[f64], par: Parallelism) -> Result<MdofResponse, Error> {
     let sys = model.system();
     let n = sys.n();
     let phi = modes.shapes();
@@ -220,14 +217,8 @@ fn modal(
         let osc = sdof::oscillator(1.0, modal_c(i), modes.omega2()[i], sys.alpha())?;
         let ic = InitialConditions::new(q0[i], q1[i], model.derivative())?;
         let one = |ic: &InitialConditions, f: &Force| -> Result<Series, Error> {
-            let r = fracosc_response::solve(
-                &osc,
-                ic,
-                f,
-                &Method::Auto,
-                t,
-                Parallelism::Sequential,
-            )?;
+            let r =
+                fracosc_response::solve(&osc, ic, f, &Method::Auto, t, Parallelism::Sequential)?;
             Ok((r.y, r.ydot, r.y_error, r.ydot_error))
         };
         if all_harmonic && let Some((kind, omega)) = harmonic {
@@ -462,13 +453,19 @@ fn matrix_core(
         .map(|(mu, _)| forces.iter().map(|(l, _)| (*mu - *l).inv()).collect())
         .collect();
     let cut_rel = g.cut_error();
+    let smax = g.zeros().iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let eps = f64::EPSILON;
     let point = |tk: f64| -> Result<[Vec<f64>; 4], Error> {
         let mut y = vec![0.0; n];
         let mut yd = vec![0.0; n];
         let mut ya = vec![0.0; n];
         let mut yda = vec![0.0; n];
-        let apply = |kernel: MatrixKernel, v: &[f64], sign: f64, out: &mut Vec<f64>, abs: &mut Vec<f64>| -> Result<(), Error> {
+        let apply = |kernel: MatrixKernel,
+                     v: &[f64],
+                     sign: f64,
+                     out: &mut Vec<f64>,
+                     abs: &mut Vec<f64>|
+         -> Result<(), Error> {
             if v.iter().all(|x| *x == 0.0) {
                 return Ok(());
             }
@@ -543,9 +540,10 @@ fn matrix_core(
                 }
             }
         }
-        let terms = (exps.len() + 4) as f64;
-        let ye = ya.iter().map(|a| (8.0 * eps * terms.sqrt() + cut_rel) * a).collect();
-        let yde = yda.iter().map(|a| (8.0 * eps * terms.sqrt() + cut_rel) * a).collect();
+        // rounding of the sums, the cut rule's estimate, and the phase |s| t eps of e^{st}
+        let rel = 8.0 * eps * ((exps.len() + 4) as f64).sqrt() + cut_rel + eps * smax * tk;
+        let ye = ya.iter().map(|a| rel * a).collect();
+        let yde = yda.iter().map(|a| rel * a).collect();
         Ok([y, yd, ye, yde])
     };
     let rows: Vec<[Vec<f64>; 4]> = match par {

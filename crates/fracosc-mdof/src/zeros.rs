@@ -135,8 +135,7 @@ pub(crate) fn newton(sys: &System, z0: Complex64) -> Option<Complex64> {
         if !(z.re.is_finite() && z.im.is_finite()) {
             return None;
         }
-        if dz.norm() <= 4.0 * f64::EPSILON * (1.0 + z.norm()) || (it > 100 && dz.norm() < 1e-12)
-        {
+        if dz.norm() <= 4.0 * f64::EPSILON * (1.0 + z.norm()) || (it > 100 && dz.norm() < 1e-12) {
             return Some(z);
         }
     }
@@ -162,15 +161,14 @@ fn annulus(sys: &System) -> Result<(f64, f64), Error> {
     if k_lo <= 1e-14 * k_hi || k_lo == 0.0 {
         return Err(Error::MethodNotApplicable {
             method: "matrix",
-            reason: "K is singular (a rigid-body mode): the matrix method needs K positive definite; \
+            reason:
+                "K is singular (a rigid-body mode): the matrix method needs K positive definite; \
                      use the modal method for proportional damping"
-                .into(),
+                    .into(),
         });
     }
     let a = sys.alpha();
-    let s_plus = sdof::bisect_log(|x| {
-        m_lo * (2.0 * x).exp() - c_hi * (a * x).exp() - k_hi
-    });
+    let s_plus = sdof::bisect_log(|x| m_lo * (2.0 * x).exp() - c_hi * (a * x).exp() - k_hi);
     let rho = sdof::bisect_log(|x| m_hi * (2.0 * x).exp() + c_hi * (a * x).exp() - k_lo);
     Ok((rho, s_plus))
 }
@@ -335,7 +333,10 @@ fn classical(sys: &System) -> Result<Zeros, Error> {
             s0.ln()
         };
         let z = newton_classical(sys, z0, is_real).unwrap_or(z0);
-        if out.iter().any(|w| (w - z).norm() <= 1e-9 * (1.0 + z.norm())) {
+        if out
+            .iter()
+            .any(|w| (w - z).norm() <= 1e-9 * (1.0 + z.norm()))
+        {
             return Err(Error::NotCertified {
                 detail: format!("a multiple zero of det(M s^2 + C s + K) at s = {}", z.exp()),
             });

@@ -23,7 +23,13 @@ const BUILDING: &str = r#"{"alpha": 0.6,
 #[test]
 fn the_response_has_the_contract_columns_and_the_reference_values() {
     let p = model_file("building", BUILDING);
-    let out = ok(&["mdof", "--model", p.to_str().expect("path"), "--t", "0,1,10"]);
+    let out = ok(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--t",
+        "0,1,10",
+    ]);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("t,y1,y2,y3,ydot1,ydot2,ydot3"));
     let rows: Vec<Vec<f64>> = lines
@@ -34,13 +40,20 @@ fn the_response_has_the_contract_columns_and_the_reference_values() {
     assert_eq!(&rows[0][1..], &[0.0, 0.0, 0.1, 0.0, 0.2, 0.0]);
     // mpmath (crates/fracosc-mdof/tests/data/matrix_green.json), y at t = 1 and t = 10
     for (got, want) in [
-        (rows[1][1], 0.07013457746126165065),
-        (rows[1][2], 0.08895280513841828613),
-        (rows[1][3], 0.07155953376586469028),
+        (rows[1][1], "0.07013457746126165065"),
+        (rows[1][2], "0.08895280513841828613"),
+        (rows[1][3], "0.07155953376586469028"),
     ] {
+        let want: f64 = want.parse().expect("number");
         assert!((got - want).abs() < 1e-14, "{got} vs {want}");
     }
-    let js = json(&["mdof", "--model", p.to_str().expect("path"), "--t-range", "0:2:3"]);
+    let js = json(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--t-range",
+        "0:2:3",
+    ]);
     assert_eq!(js["method"], "matrix");
     assert_eq!(js["y"].as_array().expect("y").len(), 3);
     assert_eq!(js["y"][2].as_array().expect("series").len(), 3);
@@ -50,7 +63,14 @@ fn the_response_has_the_contract_columns_and_the_reference_values() {
 #[test]
 fn modes_of_the_three_storey_building() {
     let p = model_file("building-modes", BUILDING);
-    let out = ok(&["mdof", "--model", p.to_str().expect("path"), "--modes", "--format", "json"]);
+    let out = ok(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--modes",
+        "--format",
+        "json",
+    ]);
     let js: serde_json::Value = serde_json::from_str(&out).expect("json");
     assert_eq!(js["proportional"], false);
     for key in ["omega", "shapes", "modal_c", "zeros"] {
@@ -79,7 +99,14 @@ fn modes_of_the_three_storey_building() {
 #[test]
 fn the_green_matrix_is_printed_row_major() {
     let p = model_file("building-green", BUILDING);
-    let out = ok(&["mdof", "--model", p.to_str().expect("path"), "--green", "--t", "10"]);
+    let out = ok(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--green",
+        "--t",
+        "10",
+    ]);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("t,g11,g12,g13,g21,g22,g23,g31,g32,g33"));
     let row: Vec<f64> = lines
@@ -89,7 +116,11 @@ fn the_green_matrix_is_printed_row_major() {
         .map(|c| c.parse().expect("number"))
         .collect();
     // mpmath: G11(10)
-    assert!((row[1] - 0.004080816921292767120549).abs() < 1e-15, "{}", row[1]);
+    assert!(
+        (row[1] - "0.004080816921292767120549".parse::<f64>().expect("number")).abs() < 1e-15,
+        "{}",
+        row[1]
+    );
     assert_eq!(row[2], row[4], "G is symmetric");
 }
 
@@ -144,18 +175,38 @@ fn bad_model_files_name_the_matrix_and_entry() {
     ];
     for (name, text, needles) in cases {
         let p = model_file(name, text);
-        bad(&["mdof", "--model", p.to_str().expect("path"), "--t", "1"], needles);
+        bad(
+            &["mdof", "--model", p.to_str().expect("path"), "--t", "1"],
+            needles,
+        );
     }
-    bad(&["mdof", "--model", "/nonexistent/model.json", "--t", "1"], &["--model", "cannot read"]);
+    bad(
+        &["mdof", "--model", "/nonexistent/model.json", "--t", "1"],
+        &["--model", "cannot read"],
+    );
     let p = model_file("digits", BUILDING);
-    bad(&["mdof", "--model", p.to_str().expect("path"), "--t", "1", "--digits", "20"], &["--digits", "15"]);
+    bad(
+        &[
+            "mdof",
+            "--model",
+            p.to_str().expect("path"),
+            "--t",
+            "1",
+            "--digits",
+            "20",
+        ],
+        &["--digits", "15"],
+    );
     bad(&["mdof", "--model", p.to_str().expect("path")], &["--t"]);
     // formula forces on non-proportional damping: the matrix method does not take them
     let q = model_file(
         "formula-np",
         r#"{"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0.3,0],[0,0]], "K": [[2,-1],[-1,1]], "force": [{"expr": "sin(t)"}, null]}"#,
     );
-    bad(&["mdof", "--model", q.to_str().expect("path"), "--t", "1"], &["matrix", "formula"]);
+    bad(
+        &["mdof", "--model", q.to_str().expect("path"), "--t", "1"],
+        &["matrix", "formula"],
+    );
 }
 
 #[test]
@@ -166,7 +217,15 @@ fn an_uncertifiable_system_exits_1() {
         "double",
         r#"{"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0.3,0],[0,0.3]], "K": [[2,0],[0,2]], "y0": [1, 0]}"#,
     );
-    let r = fracosc(&["mdof", "--model", p.to_str().expect("path"), "--t", "1", "--method", "matrix"]);
+    let r = fracosc(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--t",
+        "1",
+        "--method",
+        "matrix",
+    ]);
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert!(r.stdout.is_empty());
     assert!(r.stderr.contains("could not be certified"), "{}", r.stderr);

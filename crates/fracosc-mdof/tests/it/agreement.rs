@@ -17,11 +17,26 @@ fn times() -> Vec<f64> {
 fn one_degree_of_freedom_reproduces_the_oscillator_solver() {
     let t = times();
     for (m, deriv, force, f) in [
-        (1.0, "rl", r#"{"harmonic": ["sin", 1.7, 0.9]}"#, Force::harmonic(HarmonicKind::Sin, 1.7, 0.9)),
-        (1.0, "caputo", r#"{"harmonic": ["cos", 0.4, -2]}"#, Force::harmonic(HarmonicKind::Cos, 0.4, -2.0)),
+        (
+            1.0,
+            "rl",
+            r#"{"harmonic": ["sin", 1.7, 0.9]}"#,
+            Force::harmonic(HarmonicKind::Sin, 1.7, 0.9),
+        ),
+        (
+            1.0,
+            "caputo",
+            r#"{"harmonic": ["cos", 0.4, -2]}"#,
+            Force::harmonic(HarmonicKind::Cos, 0.4, -2.0),
+        ),
         (1.0, "rl", "null", Ok(Force::none())),
         (4.0, "caputo", "null", Ok(Force::none())),
-        (1.0, "rl", r#"{"expr": "exp(-t)*sin(3*t)"}"#, Force::formula("exp(-t)*sin(3*t)")),
+        (
+            1.0,
+            "rl",
+            r#"{"expr": "exp(-t)*sin(3*t)"}"#,
+            Force::formula("exp(-t)*sin(3*t)"),
+        ),
     ] {
         let text = format!(
             r#"{{"alpha": 0.7, "M": [[{m}]], "C": [[{c}]], "K": [[{k}]], "y0": [0.8], "y1": [-0.4],
@@ -29,34 +44,83 @@ fn one_degree_of_freedom_reproduces_the_oscillator_solver() {
             c = 0.9 * m,
             k = 5.0 * m
         );
-        let r = solve(&model(&text), MdofMethod::Modal, &t, Parallelism::Sequential).expect("modal");
+        let r = solve(
+            &model(&text),
+            MdofMethod::Modal,
+            &t,
+            Parallelism::Sequential,
+        )
+        .expect("modal");
         // the mode of a unit mass is the oscillator itself (m = 4: φ = 1/2, exact scalings)
         let osc = Oscillator::new(1.0, 0.9, 5.0, 0.7).expect("osc");
-        let d = if deriv == "rl" { Derivative::RiemannLiouville } else { Derivative::Caputo };
+        let d = if deriv == "rl" {
+            Derivative::RiemannLiouville
+        } else {
+            Derivative::Caputo
+        };
         let ic = InitialConditions::new(0.8, -0.4, d).expect("ic");
-        let s = fracosc_response::solve(&osc, &ic, &f.expect("force"), &Method::Auto, &t, Parallelism::Sequential)
-            .expect("sdof");
-        let err = max_diff(&r.y, &[s.y.clone()]);
-        let scale = max_abs(&[s.y.clone()]);
-        assert!(err <= SDOF * scale, "m = {m} {deriv} {force}: {:e} of max|y|", err / scale);
-        let err = max_diff(&r.ydot, &[s.ydot.clone()]);
-        let scale = max_abs(&[s.ydot.clone()]);
-        assert!(err <= SDOF * scale, "m = {m} {deriv} {force}: {:e} of max|ydot|", err / scale);
+        let s = fracosc_response::solve(
+            &osc,
+            &ic,
+            &f.expect("force"),
+            &Method::Auto,
+            &t,
+            Parallelism::Sequential,
+        )
+        .expect("sdof");
+        let err = max_diff(&r.y, std::slice::from_ref(&s.y));
+        let scale = max_abs(std::slice::from_ref(&s.y));
+        assert!(
+            err <= SDOF * scale,
+            "m = {m} {deriv} {force}: {:e} of max|y|",
+            err / scale
+        );
+        let err = max_diff(&r.ydot, std::slice::from_ref(&s.ydot));
+        let scale = max_abs(std::slice::from_ref(&s.ydot));
+        assert!(
+            err <= SDOF * scale,
+            "m = {m} {deriv} {force}: {:e} of max|ydot|",
+            err / scale
+        );
         // the matrix route (its own zeros, residue and cut rule) on the same oscillator
         if !force.contains("expr") {
-            let r = solve(&model(&text), MdofMethod::Matrix, &t, Parallelism::Sequential).expect("matrix");
-            let err = max_diff(&r.y, &[s.y.clone()]).max(max_diff(&r.ydot, &[s.ydot.clone()]));
-            let scale = max_abs(&[s.y.clone()]).max(max_abs(&[s.ydot.clone()]));
-            assert!(err <= MATRIX_VS_SDOF * scale, "matrix, m = {m} {deriv} {force}: {:e}", err / scale);
+            let r = solve(
+                &model(&text),
+                MdofMethod::Matrix,
+                &t,
+                Parallelism::Sequential,
+            )
+            .expect("matrix");
+            let err = max_diff(&r.y, std::slice::from_ref(&s.y))
+                .max(max_diff(&r.ydot, std::slice::from_ref(&s.ydot)));
+            let scale =
+                max_abs(std::slice::from_ref(&s.y)).max(max_abs(std::slice::from_ref(&s.ydot)));
+            assert!(
+                err <= MATRIX_VS_SDOF * scale,
+                "matrix, m = {m} {deriv} {force}: {:e}",
+                err / scale
+            );
         }
     }
 }
 
 /// A proportional system `C = a M + b K` of size n from a seed.
-fn proportional(n: usize, seed: u64, alpha: f64, a: f64, b: f64, deriv: &str, forced: bool) -> String {
-    let mut x = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+fn proportional(
+    n: usize,
+    seed: u64,
+    alpha: f64,
+    a: f64,
+    b: f64,
+    deriv: &str,
+    forced: bool,
+) -> String {
+    let mut x = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     let mut rnd = || {
-        x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        x = x
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((x >> 11) as f64) / ((1u64 << 53) as f64)
     };
     let mut m = vec![vec![0.0; n]; n];
@@ -75,7 +139,9 @@ fn proportional(n: usize, seed: u64, alpha: f64, a: f64, b: f64, deriv: &str, fo
         m[i][i + 1] = mm;
         m[i + 1][i] = mm;
     }
-    let c: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| a * m[i][j] + b * k[i][j]).collect()).collect();
+    let c: Vec<Vec<f64>> = (0..n)
+        .map(|i| (0..n).map(|j| a * m[i][j] + b * k[i][j]).collect())
+        .collect();
     let y0: Vec<f64> = (0..n).map(|_| rnd() - 0.5).collect();
     let y1: Vec<f64> = (0..n).map(|_| rnd() - 0.5).collect();
     let force: Vec<String> = (0..n)
@@ -114,10 +180,18 @@ fn compare(text: &str) -> f64 {
 
 #[test]
 fn both_routes_agree_on_proportional_systems() {
-    for (n, seed, alpha, deriv) in [(2, 1, 0.5, "rl"), (3, 2, 0.3, "caputo"), (4, 3, 0.85, "rl"), (3, 4, 0.6, "caputo")] {
+    for (n, seed, alpha, deriv) in [
+        (2, 1, 0.5, "rl"),
+        (3, 2, 0.3, "caputo"),
+        (4, 3, 0.85, "rl"),
+        (3, 4, 0.6, "caputo"),
+    ] {
         let text = proportional(n, seed, alpha, 0.1, 0.05, deriv, true);
         let rel = compare(&text);
-        assert!(rel <= MODAL_VS_MATRIX, "n = {n}, seed {seed}: {rel:e} of max|y|");
+        assert!(
+            rel <= MODAL_VS_MATRIX,
+            "n = {n}, seed {seed}: {rel:e} of max|y|"
+        );
     }
 }
 
@@ -133,7 +207,11 @@ fn results_do_not_depend_on_the_thread_count() {
 }
 
 fn cases() -> u32 {
-    if std::env::var_os("FRACOSC_EXTENSIVE").is_some() { 400 } else { 24 }
+    if std::env::var_os("FRACOSC_EXTENSIVE").is_some() {
+        400
+    } else {
+        24
+    }
 }
 
 proptest! {

@@ -38,7 +38,10 @@ fn shapes_solve_the_eigenproblem_and_are_m_orthonormal() {
         }
         assert!(res < MODES * 4.0, "mode {j}: residual {res:e}");
         // the largest entry is positive
-        let big = phi.iter().copied().fold(0.0f64, |m, v| if v.abs() > m.abs() { v } else { m });
+        let big = phi
+            .iter()
+            .copied()
+            .fold(0.0f64, |m, v| if v.abs() > m.abs() { v } else { m });
         assert!(big > 0.0);
         for l in 0..n {
             let psi = md.shape(l);
@@ -53,7 +56,10 @@ fn shapes_solve_the_eigenproblem_and_are_m_orthonormal() {
         }
     }
     assert!(md.omega().windows(2).all(|w| w[0] <= w[1]));
-    assert!(!md.proportional(), "a damper at the top only couples the modes");
+    assert!(
+        !md.proportional(),
+        "a damper at the top only couples the modes"
+    );
 }
 
 #[test]

@@ -19,10 +19,14 @@ fn num(v: &Value) -> f64 {
 fn model_text(s: &Value, deriv: &str) -> String {
     let nums = |v: &Value| -> Value {
         match v {
-            Value::Array(a) => Value::Array(a.iter().map(|x| match x {
-                Value::String(t) => json!(t.parse::<f64>().expect("number")),
-                other => other.clone(),
-            }).collect()),
+            Value::Array(a) => Value::Array(
+                a.iter()
+                    .map(|x| match x {
+                        Value::String(t) => json!(t.parse::<f64>().expect("number")),
+                        other => other.clone(),
+                    })
+                    .collect(),
+            ),
             other => other.clone(),
         }
     };
@@ -53,17 +57,30 @@ fn the_matrix_green_function_matches_mpmath() {
         let t: Vec<f64> = s["t"].as_array().expect("t").iter().map(num).collect();
         let m = model(&model_text(s, "rl"));
         let g = MatrixGreen::new(m.system(), &t).expect("green");
-        let want: Vec<Vec<f64>> = s["G"].as_array().expect("G").iter()
-            .map(|r| r.as_array().expect("row").iter().map(num).collect()).collect();
+        let want: Vec<Vec<f64>> = s["G"]
+            .as_array()
+            .expect("G")
+            .iter()
+            .map(|r| r.as_array().expect("row").iter().map(num).collect())
+            .collect();
         let scale = want.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
         let mut worst = 0.0f64;
         for (k, &tk) in t.iter().enumerate() {
-            let got: Vec<f64> = g.eval(tk, MatrixKernel::G).expect("eval").into_iter().flatten().collect();
+            let got: Vec<f64> = g
+                .eval(tk, MatrixKernel::G)
+                .expect("eval")
+                .into_iter()
+                .flatten()
+                .collect();
             for (a, b) in got.iter().zip(&want[k]) {
                 worst = worst.max((a - b).abs());
             }
         }
-        assert!(worst <= G_VS_MPMATH * scale, "{name}: G off by {:e} of max|G|", worst / scale);
+        assert!(
+            worst <= G_VS_MPMATH * scale,
+            "{name}: G off by {:e} of max|G|",
+            worst / scale
+        );
     }
 }
 
@@ -75,20 +92,33 @@ fn responses_match_mpmath() {
         for deriv in ["rl", "caputo"] {
             let m = model(&model_text(s, deriv));
             let r = solve(&m, MdofMethod::Matrix, &t, Parallelism::Sequential).expect("solve");
-            let want: Vec<Vec<f64>> = s[format!("y_{deriv}")].as_array().expect("y").iter()
-                .map(|r| r.as_array().expect("row").iter().map(num).collect()).collect();
+            let want: Vec<Vec<f64>> = s[format!("y_{deriv}")]
+                .as_array()
+                .expect("y")
+                .iter()
+                .map(|r| r.as_array().expect("row").iter().map(num).collect())
+                .collect();
             let scale = want.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
             let mut worst = 0.0f64;
             for (k, row) in want.iter().enumerate() {
                 for (i, w) in row.iter().enumerate() {
                     worst = worst.max((r.y[i][k] - w).abs());
                     // the estimate is a bound
-                    assert!((r.y[i][k] - w).abs() <= r.y_error[i][k] + 1e-15 * scale,
+                    assert!(
+                        (r.y[i][k] - w).abs() <= r.y_error[i][k] + 1e-15 * scale,
                         "{name} {deriv} y{} at t = {}: error {:e} over the estimate {:e}",
-                        i + 1, t[k], (r.y[i][k] - w).abs(), r.y_error[i][k]);
+                        i + 1,
+                        t[k],
+                        (r.y[i][k] - w).abs(),
+                        r.y_error[i][k]
+                    );
                 }
             }
-            assert!(worst <= Y_VS_MPMATH * scale, "{name} {deriv}: y off by {:e} of max|y|", worst / scale);
+            assert!(
+                worst <= Y_VS_MPMATH * scale,
+                "{name} {deriv}: y off by {:e} of max|y|",
+                worst / scale
+            );
         }
     }
 }

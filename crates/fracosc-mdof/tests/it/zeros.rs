@@ -4,7 +4,11 @@ use fracosc_mdof::{MatrixGreen, System, principal_zero_count};
 use proptest::prelude::*;
 
 fn cases() -> u32 {
-    if std::env::var_os("FRACOSC_EXTENSIVE").is_some() { 3000 } else { 300 }
+    if std::env::var_os("FRACOSC_EXTENSIVE").is_some() {
+        3000
+    } else {
+        300
+    }
 }
 
 fn system(n: usize, v: &[f64], alpha: f64) -> System {
@@ -56,9 +60,17 @@ proptest! {
 fn a_shear_building_with_one_damper_has_one_zero_per_mode() {
     let s = System::new(
         0.6,
-        &[vec![2.0, 0.0, 0.0], vec![0.0, 1.5, 0.0], vec![0.0, 0.0, 1.0]],
+        &[
+            vec![2.0, 0.0, 0.0],
+            vec![0.0, 1.5, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ],
         &[vec![1.2, 0.0, 0.0], vec![0.0; 3], vec![0.0; 3]],
-        &[vec![30.0, -12.0, 0.0], vec![-12.0, 20.0, -8.0], vec![0.0, -8.0, 8.0]],
+        &[
+            vec![30.0, -12.0, 0.0],
+            vec![-12.0, 20.0, -8.0],
+            vec![0.0, -8.0, 8.0],
+        ],
     )
     .expect("valid");
     assert_eq!(principal_zero_count(&s).expect("count"), 3);
@@ -76,6 +88,9 @@ fn a_singular_stiffness_is_refused_by_the_matrix_method() {
     .expect("valid");
     assert!(matches!(
         MatrixGreen::new(&s, &[1.0]),
-        Err(fracosc_mdof::Error::MethodNotApplicable { method: "matrix", .. })
+        Err(fracosc_mdof::Error::MethodNotApplicable {
+            method: "matrix",
+            ..
+        })
     ));
 }
