@@ -16,9 +16,11 @@
 //! - [`solve`]: responses by either route ([`MdofMethod`]); [`receptance`]: `H(iω)`.
 //!
 //! # Accuracy
-//! Matrix route against mpmath (tests/data/, 30 digits): ≤ 1e-12 of max|y| on 2- and 3-DOF
-//! non-proportional systems; modal and matrix routes agree to ≤ 1e-12 of max|y| on
-//! proportional systems; n = 1 reproduces fracosc-response to ≤ 1e-15 of max|y|.
+//! Matrix route against mpmath (tests/data/, Talbot at 45 and 60 digits): ≤ 1.7e-15 of
+//! max|y| and ≤ 1.2e-15 of max|G| on 2- and 3-DOF non-proportional systems (α = 0.5, 0.6,
+//! 1.5 and 1; allowance 1e-12); modal and matrix routes agree to ≤ 1e-12 of max|y| on
+//! proportional systems; n = 1 is fracosc-response's solver. The error estimates of
+//! [`MdofResponse`] bound the measured errors on the reference systems.
 //!
 //! # Examples
 //! ```

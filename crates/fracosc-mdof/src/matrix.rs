@@ -113,8 +113,8 @@ impl MatrixGreen {
     /// within [`MAX_CUT_NODES`].
     ///
     /// # Accuracy
-    /// Against mpmath (tests/data/matrix_green.json, 30 digits): ≤ 1e-13 of max|G| on the
-    /// 2- and 3-degree-of-freedom reference systems.
+    /// Against mpmath (tests/data/matrix_green.json, Talbot at 45 and 60 digits): ≤ 1.2e-15
+    /// of max|G| on the 2- and 3-degree-of-freedom reference systems (α = 0.5, 0.6, 1.5, 1).
     ///
     /// # Examples
     /// ```
@@ -251,9 +251,9 @@ impl MatrixGreen {
             return Err(Error::MethodNotApplicable {
                 method: "matrix",
                 reason: format!(
-                    "with the Caputo derivative and alpha = {alpha} the branch-cut integrand decays as r^{beta} at r = 0, \
-                     too slowly for the cut rule (needs alpha >= 0.05 for 0 < alpha < 1, alpha >= 1.05 for 1 < alpha < 2); \
-                     use derivative rl or the modal method"
+                    "with the Caputo derivative and alpha = {alpha} the branch-cut integrand decays as r^{beta:.3} at r = 0, \
+                     too slowly for the cut rule (it needs alpha above about 0.06, or above about 1.06 for 1 < alpha < 2, \
+                     depending on the scale of the zeros); use derivative rl, or the modal method for proportional damping"
                 ),
             });
         }

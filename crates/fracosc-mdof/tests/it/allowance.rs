@@ -2,9 +2,9 @@
 //! the code achieves (measured values in the comments).
 
 /// Matrix route vs mpmath, `G(t)`: relative to `max|G|` over the reference times
-/// (measured: ≤ 3e-16).
+/// (measured: ≤ 1.2e-15 on the four reference systems).
 pub const G_VS_MPMATH: f64 = 1e-14;
-/// Matrix route vs mpmath, responses: relative to `max|y|` (measured: ≤ 2e-15).
+/// Matrix route vs mpmath, responses: relative to `max|y|` (measured: ≤ 1.7e-15).
 pub const Y_VS_MPMATH: f64 = 1e-12;
 /// Modal vs matrix route on proportional systems, relative to `max|y|` (measured: ≤ 3e-15).
 pub const MODAL_VS_MATRIX: f64 = 1e-12;

@@ -6,6 +6,7 @@
 
 mod agreement;
 mod allowance;
+mod frf;
 mod model;
 mod modes;
 mod reference;

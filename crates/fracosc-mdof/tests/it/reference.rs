@@ -76,6 +76,7 @@ fn the_matrix_green_function_matches_mpmath() {
                 worst = worst.max((a - b).abs());
             }
         }
+        eprintln!("{name}: G off by {:e} of max|G|", worst / scale);
         assert!(
             worst <= G_VS_MPMATH * scale,
             "{name}: G off by {:e} of max|G|",
@@ -114,6 +115,7 @@ fn responses_match_mpmath() {
                     );
                 }
             }
+            eprintln!("{name} {deriv}: y off by {:e} of max|y|", worst / scale);
             assert!(
                 worst <= Y_VS_MPMATH * scale,
                 "{name} {deriv}: y off by {:e} of max|y|",
