@@ -147,8 +147,8 @@ fn check_digits(digits: u32) -> Result<(), Error> {
 }
 
 enum GreenHow {
-    F64(Box<fracosc_green::Green>, fracosc_green::mp::ParamsMp),
-    Mp(fracosc_green::mp::ParamsMp),
+    F64(Box<fracosc_green::Green>, fracosc_green::mp::OscillatorMp),
+    Mp(fracosc_green::mp::OscillatorMp),
 }
 
 /// A Green's-function kernel prepared for a digits target: build once, evaluate in batches.
@@ -192,7 +192,7 @@ impl GreenTo {
     ) -> Result<GreenTo, Error> {
         check_digits(digits)?;
         let exact = || {
-            fracosc_green::mp::ParamsMp::new(
+            fracosc_green::mp::OscillatorMp::new(
                 m.to_float(),
                 c.to_float(),
                 k.to_float(),
@@ -200,7 +200,7 @@ impl GreenTo {
             )
         };
         let how = if digits <= F64_DIGITS {
-            let p = fracosc_green::Params::new(m.f, c.f, k.f, alpha.f)?;
+            let p = fracosc_green::Oscillator::new(m.f, c.f, k.f, alpha.f)?;
             GreenHow::F64(Box::new(fracosc_green::Green::new(p)?), exact()?)
         } else {
             GreenHow::Mp(exact()?)

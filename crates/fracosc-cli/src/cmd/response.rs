@@ -281,7 +281,7 @@ fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> Cli
 
 /// Reads `--force-csv`: the columns named `t` and `f` in the header (else the first two),
 /// `#` comment lines and blank lines skipped; `-` is standard input.
-fn read_csv(path: &std::path::Path) -> CliResult<Force> {
+pub(crate) fn read_csv(path: &std::path::Path) -> CliResult<Force> {
     let shown = crate::input::file_name(path);
     let bad = |why: String| CliError::BadInput(format!("--force-csv {shown}: {why}"));
     let bytes = read_limited(path, &bad)?;

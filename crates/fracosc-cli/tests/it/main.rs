@@ -5,6 +5,7 @@ mod bad_input;
 mod coiflet;
 mod green;
 mod inputs;
+mod mdof;
 mod messages;
 mod ml;
 mod outputs;
