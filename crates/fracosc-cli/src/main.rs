@@ -39,6 +39,10 @@ enum Command {
     Response(Box<cmd::response::ResponseArgs>),
     /// Recompute the paper's Figures 1–4 (SVG, PNG and CSV).
     Figure(cmd::figure::FigureArgs),
+    /// Frequency response H(iω) = 1/(k − mω² + c(iω)^α), damper element, resonance.
+    Frf(Box<cmd::frf::FrfArgs>),
+    /// Random vibration: stationary variances, or variances from rest under white noise.
+    Random(Box<cmd::random::RandomArgs>),
 }
 
 fn run(cli: Cli) -> Result<String, CliError> {
@@ -48,6 +52,8 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Coiflet(a) => cmd::coiflet::run(&a, cli.format),
         Command::Response(a) => cmd::response::run(&a, cli.format),
         Command::Figure(a) => cmd::figure::run(&a, cli.format),
+        Command::Frf(a) => cmd::frf::run(&a, cli.format),
+        Command::Random(a) => cmd::random::run(&a, cli.format),
     }
 }
 

@@ -47,8 +47,8 @@ mod random;
 mod resonance;
 
 pub use error::Error;
-pub use fracosc_green::Params as Oscillator;
-pub use fracosc_green::mp::ParamsMp as OscillatorMp;
+pub use fracosc_green::Oscillator;
+pub use fracosc_green::mp::OscillatorMp;
 pub use frf::{Element, Frf, Receptance, SteadyState};
 pub use psd::{Psd, PsdKind};
 pub use random::{FromRest, Stationary, from_rest, stationary};

@@ -139,6 +139,10 @@ fn moment(frf: &Frf, psd: &Psd, force_scale: f64, j: i32, bp: &[f64]) -> Result<
     let g0 = |u: f64| -> f64 {
         let v = 1.0 - u;
         let w = b0 * (-u / v).exp();
+        if w == 0.0 {
+            // ω underflowed: the factor ω (→ 0 faster than any power of 1 − u) wins
+            return 0.0;
+        }
         f(w) * w / (v * v)
     };
     // last piece: [bn, inf) as omega = bn / v

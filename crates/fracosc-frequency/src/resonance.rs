@@ -336,7 +336,7 @@ fn root(
     let ln = |w: &Float| Float::with_val(prec, w.ln_ref());
     let mut t_lo = lo.map(ln);
     let mut t_hi = hi.map(ln);
-    let t0 = match (&t_lo, &t_hi) {
+    let mut t0 = match (&t_lo, &t_hi) {
         (Some(a), Some(b)) => Float::with_val(prec, a + b) / 2u32,
         (Some(a), None) => Float::with_val(prec, a + 1u32),
         (None, Some(b)) => Float::with_val(prec, b - 1u32),
@@ -348,7 +348,20 @@ fn root(
     };
     // expand an open end until the sign is reached
     if t_lo.is_none() || t_hi.is_none() {
-        let s0 = sign_at(&t0)?;
+        // the start may sit on the root itself (e.g. ω = √(k/m) exactly): step off it
+        let mut s0 = sign_at(&t0);
+        for off in [0.125f64, -0.25, 0.5] {
+            if s0.is_ok() {
+                break;
+            }
+            let t = Float::with_val(prec, &t0 + off);
+            let inside = t_lo.as_ref().is_none_or(|a| &t > a) && t_hi.as_ref().is_none_or(|b| &t < b);
+            if inside {
+                t0 = t;
+                s0 = sign_at(&t0);
+            }
+        }
+        let s0 = s0?;
         let mut step = Float::with_val(prec, 1);
         if s0 == want_lo {
             // the root is above t0
@@ -395,8 +408,18 @@ fn root(
             let w = Float::with_val(prec, &a + &b) / 2u32;
             return Ok(w.exp());
         }
-        let mid = Float::with_val(prec, &a + &b) / 2u32;
-        if sign_at(&mid)? == want_lo {
+        // the midpoint, or a quarter point when the midpoint's sign is within rounding
+        let width = Float::with_val(prec, &b - &a);
+        let mut decided = None;
+        for frac in [0.5f64, 0.25, 0.75] {
+            let t = Float::with_val(prec, &a + Float::with_val(prec, &width * frac));
+            if let Ok(s) = sign_at(&t) {
+                decided = Some((t, s));
+                break;
+            }
+        }
+        let (mid, s) = decided.ok_or(Uncertain)?;
+        if s == want_lo {
             a = mid;
         } else {
             b = mid;

@@ -34,7 +34,7 @@
 //! # Crates
 //! The layers are re-exported for those who want them: [`special`] (Mittag-Leffler family),
 //! [`coiflet`] (Coiflet filters and tables), [`mod@green`] (Green's function), [`response`]
-//! (solvers).
+//! (solvers), [`frequency`] (frequency response, resonance, random vibration).
 //!
 //! # References
 //! D.-P. Hong, Y.-M. Kim, J.-Z. Wang, "A New Approach for the Analysis Solution of Dynamic
@@ -46,6 +46,7 @@ pub mod paper;
 
 pub use error::Error;
 pub use fracosc_coiflet as coiflet;
+pub use fracosc_frequency as frequency;
 pub use fracosc_green as green;
 pub use fracosc_response as response;
 pub use fracosc_special as special;

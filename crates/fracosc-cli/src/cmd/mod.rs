@@ -2,6 +2,8 @@
 
 pub mod coiflet;
 pub mod figure;
+pub mod frf;
 pub mod green;
 pub mod ml;
+pub mod random;
 pub mod response;
