@@ -3,9 +3,11 @@
 
 mod bad_input;
 mod coiflet;
+mod frf;
 mod green;
 mod messages;
 mod ml;
+mod random;
 mod reference;
 mod regressions;
 mod response;
