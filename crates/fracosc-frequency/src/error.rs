@@ -19,7 +19,9 @@ pub enum Error {
         why: String,
     },
     /// The value (or an intermediate the f64 path needs) is outside the f64 range.
-    #[error("{quantity} at omega = {omega} is outside the f64 range; the arbitrary-precision path computes it")]
+    #[error(
+        "{quantity} at omega = {omega} is outside the f64 range; the arbitrary-precision path computes it"
+    )]
     OutOfRange {
         /// What was asked for.
         quantity: &'static str,

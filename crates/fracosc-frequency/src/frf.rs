@@ -283,7 +283,7 @@ impl Frf {
             });
         }
         let big = a.abs().max(b);
-        if big < f64::MIN_POSITIVE || big > f64::MAX / 4.0 {
+        if !(f64::MIN_POSITIVE..=f64::MAX / 4.0).contains(&big) {
             return Err(self.out_of_range(omega));
         }
         let e = exponent(big);

@@ -19,18 +19,9 @@ pub struct Psd(Repr);
 
 #[derive(Debug, Clone, PartialEq)]
 enum Repr {
-    White {
-        s0: f64,
-    },
-    KanaiTajimi {
-        s0: f64,
-        omega_g: f64,
-        zeta_g: f64,
-    },
-    Table {
-        omega: Vec<f64>,
-        s: Vec<f64>,
-    },
+    White { s0: f64 },
+    KanaiTajimi { s0: f64, omega_g: f64, zeta_g: f64 },
+    Table { omega: Vec<f64>, s: Vec<f64> },
 }
 
 /// What a [`Psd`] is, for callers that need to branch on it.

@@ -202,8 +202,14 @@ mod tests {
 
     #[test]
     fn adaptive_reaches_the_tolerance() {
-        let q = adaptive("test", &|x: f64| 1.0 / (1.0 + x * x), &[(0.0, 1e3)], 1e-14, 100_000)
-            .expect("converges");
+        let q = adaptive(
+            "test",
+            &|x: f64| 1.0 / (1.0 + x * x),
+            &[(0.0, 1e3)],
+            1e-14,
+            100_000,
+        )
+        .expect("converges");
         assert!((q.value - 1e3f64.atan()).abs() < 1e-14, "{}", q.value);
     }
 }

@@ -161,14 +161,32 @@ fn moment(frf: &Frf, psd: &Psd, force_scale: f64, j: i32, bp: &[f64]) -> Result<
         total.evals += q.evals;
     };
     if starts_at_zero {
-        add(quad::adaptive("the variance integral", &g0, &[(0.0, 1.0)], REL_TOL, MAX_EVALS)?);
+        add(quad::adaptive(
+            "the variance integral",
+            &g0,
+            &[(0.0, 1.0)],
+            REL_TOL,
+            MAX_EVALS,
+        )?);
     }
     let mids: Vec<(f64, f64)> = bp.windows(2).map(|w| (w[0], w[1])).collect();
     if !mids.is_empty() {
-        add(quad::adaptive("the variance integral", &f, &mids, REL_TOL, MAX_EVALS)?);
+        add(quad::adaptive(
+            "the variance integral",
+            &f,
+            &mids,
+            REL_TOL,
+            MAX_EVALS,
+        )?);
     }
     if !bounded_above {
-        add(quad::adaptive("the variance integral", &g1, &[(0.0, 1.0)], REL_TOL, MAX_EVALS)?);
+        add(quad::adaptive(
+            "the variance integral",
+            &g1,
+            &[(0.0, 1.0)],
+            REL_TOL,
+            MAX_EVALS,
+        )?);
     }
     Ok(total)
 }
@@ -285,7 +303,7 @@ pub fn from_rest(osc: &Oscillator, s0: f64, t: &[f64]) -> Result<Vec<FromRest>, 
     if t_max > 0.0 {
         h = h.min(t_max / 8.0);
     }
-    if !(h > 0.0) {
+    if h.is_nan() || h <= 0.0 {
         h = 1.0;
     }
     let (x, w) = gauss_legendre(GL_ORDER);
@@ -336,7 +354,11 @@ pub fn from_rest(osc: &Oscillator, s0: f64, t: &[f64]) -> Result<Vec<FromRest>, 
                 let step = (target - at) / n as f64;
                 for p in 0..n {
                     let a = at + step * p as f64;
-                    let b = if p + 1 == n { target } else { at + step * (p + 1) as f64 };
+                    let b = if p + 1 == n {
+                        target
+                    } else {
+                        at + step * (p + 1) as f64
+                    };
                     let (y, d) = panel(a, b)?;
                     iy += y;
                     id += d;

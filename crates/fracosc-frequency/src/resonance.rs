@@ -135,7 +135,11 @@ pub fn resonance_mp(
     solve_verified(&Exact::from_mp(osc), response, digits)
 }
 
-fn solve_verified(e: &Exact, response: Response, digits: u32) -> Result<Option<ResonanceMp>, Error> {
+fn solve_verified(
+    e: &Exact,
+    response: Response,
+    digits: u32,
+) -> Result<Option<ResonanceMp>, Error> {
     check_digits(digits)?;
     let bits = bits_for(digits) + 12;
     let v = crate::mp::verified("resonance", digits, |prec| {
@@ -211,7 +215,11 @@ impl Poly {
             if t.a.is_zero() {
                 continue;
             }
-            if let Some(s) = p.terms.iter_mut().find(|s| p_cmp(&p.alpha, s, &t) == Ordering::Equal) {
+            if let Some(s) = p
+                .terms
+                .iter_mut()
+                .find(|s| p_cmp(&p.alpha, s, &t) == Ordering::Equal)
+            {
                 let prec = s.a.prec().max(t.a.prec());
                 s.a = Float::with_val(prec, &s.a + &t.a);
             } else {
@@ -355,7 +363,8 @@ fn root(
                 break;
             }
             let t = Float::with_val(prec, &t0 + off);
-            let inside = t_lo.as_ref().is_none_or(|a| &t > a) && t_hi.as_ref().is_none_or(|b| &t < b);
+            let inside =
+                t_lo.as_ref().is_none_or(|a| &t > a) && t_hi.as_ref().is_none_or(|b| &t < b);
             if inside {
                 t0 = t;
                 s0 = sign_at(&t0);
@@ -513,7 +522,12 @@ fn q_terms(e: &Exact, prec: u32) -> Vec<Term> {
 }
 
 /// Roots of `g` (at most two), each with the direction of the sign change (`true`: − → +).
-fn roots_of(g: &Poly, start: &Float, bits: u32, prec: u32) -> Result<Vec<(Float, bool)>, Uncertain> {
+fn roots_of(
+    g: &Poly,
+    start: &Float,
+    bits: u32,
+    prec: u32,
+) -> Result<Vec<(Float, bool)>, Uncertain> {
     let (Some(s0), Some(s_inf)) = (g.sign_at_zero(), g.sign_at_inf()) else {
         return Ok(Vec::new());
     };
@@ -552,7 +566,12 @@ fn roots_of(g: &Poly, start: &Float, bits: u32, prec: u32) -> Result<Vec<(Float,
 }
 
 /// One attempt at working precision `prec`, roots to `2^{−bits}`.
-fn solve(e: &Exact, response: Response, bits: u32, prec: u32) -> Result<Option<ResonanceMp>, Uncertain> {
+fn solve(
+    e: &Exact,
+    response: Response,
+    bits: u32,
+    prec: u32,
+) -> Result<Option<ResonanceMp>, Uncertain> {
     let p = response.power();
     let g = derivative_poly(e, p, prec);
     let start = scale(e, prec);

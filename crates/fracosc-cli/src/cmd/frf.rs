@@ -18,11 +18,20 @@ pub struct FrfArgs {
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
     /// Explicit frequencies W1,W2,... (ω ≥ 0, rad per unit time).
-    #[arg(long = "omega", value_name = "W1,W2,...", allow_hyphen_values = true, conflicts_with = "omega_range")]
+    #[arg(
+        long = "omega",
+        value_name = "W1,W2,...",
+        allow_hyphen_values = true,
+        conflicts_with = "omega_range"
+    )]
     omega: Option<String>,
     /// N ≥ 2 frequencies from W0 to W1 inclusive, written W0:W1:N (equally spaced, or
     /// log-spaced with --log).
-    #[arg(long = "omega-range", value_name = "W0:W1:N", allow_hyphen_values = true)]
+    #[arg(
+        long = "omega-range",
+        value_name = "W0:W1:N",
+        allow_hyphen_values = true
+    )]
     omega_range: Option<String>,
     /// Log spacing for --omega-range (needs W0 > 0).
     #[arg(long, requires = "omega_range")]
@@ -38,8 +47,16 @@ pub struct FrfArgs {
 pub fn map_err(e: freq::Error) -> CliError {
     use fracosc::green::Error as G;
     match &e {
-        freq::Error::Green(G::InvalidParameter { name, value, allowed })
-        | freq::Error::Green(G::OutOfRange { name, value, allowed }) => CliError::flag(
+        freq::Error::Green(G::InvalidParameter {
+            name,
+            value,
+            allowed,
+        })
+        | freq::Error::Green(G::OutOfRange {
+            name,
+            value,
+            allowed,
+        }) => CliError::flag(
             &format!("--{name}"),
             value,
             format!("{name} must be {allowed}"),
@@ -73,7 +90,11 @@ impl FreqOsc {
 
     /// The parameters at `prec` bits, read exactly from the flags.
     pub fn mp(&self, prec: u32) -> CliResult<OscillatorMp> {
-        let v: Vec<Float> = self.num.iter().map(|n| n.mp(prec)).collect::<CliResult<_>>()?;
+        let v: Vec<Float> = self
+            .num
+            .iter()
+            .map(|n| n.mp(prec))
+            .collect::<CliResult<_>>()?;
         let [m, c, k, a]: [Float; 4] = v
             .try_into()
             .map_err(|_| CliError::Compute("internal: four parameters expected".into()))?;
@@ -90,7 +111,12 @@ struct Omegas {
 
 enum Exact {
     List(Vec<String>),
-    Range { w0: String, w1: String, n: usize, log: bool },
+    Range {
+        w0: String,
+        w1: String,
+        n: usize,
+        log: bool,
+    },
 }
 
 fn read_omegas(a: &FrfArgs) -> CliResult<Omegas> {
@@ -182,7 +208,10 @@ impl Omegas {
                 let a = num_mp(self.flag, w0, prec)?;
                 let b = num_mp(self.flag, w1, prec)?;
                 let last = (*n - 1) as u32;
-                let (la, lb) = (Float::with_val(prec, a.ln_ref()), Float::with_val(prec, b.ln_ref()));
+                let (la, lb) = (
+                    Float::with_val(prec, a.ln_ref()),
+                    Float::with_val(prec, b.ln_ref()),
+                );
                 Ok((0..*n)
                     .map(|i| {
                         let i32_ = i as u32;
@@ -251,7 +280,12 @@ pub fn render_cells(
 pub fn column(rows: &[Vec<Option<String>>], j: usize) -> Value {
     Value::Array(
         rows.iter()
-            .map(|r| r.get(j).cloned().flatten().map_or(Value::Null, Value::String))
+            .map(|r| {
+                r.get(j)
+                    .cloned()
+                    .flatten()
+                    .map_or(Value::Null, Value::String)
+            })
             .collect(),
     )
 }
@@ -287,11 +321,11 @@ pub fn run(a: &FrfArgs, format: Format) -> CliResult<String> {
         return resonance(&fo, digits, format, base);
     }
     let om = read_omegas(a)?;
-    let rows = if digits <= 15 {
-        rows_f64(&fo, &om)?
-    } else {
-        rows_mp(&fo, &om, digits)?
-    };
+    if digits <= 15 {
+        let rows = rows_f64(&fo, &om)?;
+        return render_f64(format, &FRF_HEADER, &rows, base);
+    }
+    let rows = rows_mp(&fo, &om, digits)?;
     let mut js = base;
     if let Value::Object(map) = &mut js {
         map.insert("omega".into(), json!(om.f));
@@ -304,17 +338,19 @@ pub fn run(a: &FrfArgs, format: Format) -> CliResult<String> {
 
 fn unbounded_at(flag: &str, w: &str, e: freq::Error) -> CliError {
     match e {
-        freq::Error::Unbounded { why, .. } => CliError::flag(flag, w, format!("H(i omega) is unbounded there: {why}")),
+        freq::Error::Unbounded { why, .. } => {
+            CliError::flag(flag, w, format!("H(i omega) is unbounded there: {why}"))
+        }
         e => map_err(e),
     }
 }
 
-fn rows_f64(fo: &FreqOsc, om: &Omegas) -> CliResult<Vec<Vec<Option<String>>>> {
+fn rows_f64(fo: &FreqOsc, om: &Omegas) -> CliResult<Vec<[Option<f64>; 8]>> {
     let frf = Frf::new(&fo.osc);
     let mut rows = Vec::with_capacity(om.f.len());
     for (i, &w) in om.f.iter().enumerate() {
         let h = match frf.eval(w) {
-            Ok(h) => [h.re, h.im, h.abs, h.phase].map(fmt_f64),
+            Ok(h) => [h.re, h.im, h.abs, h.phase],
             Err(freq::Error::OutOfRange { .. }) => {
                 // beyond the f64 range of an intermediate: the verified rug path at 17 digits
                 let prec = common::flag_precision(17);
@@ -327,24 +363,94 @@ fn rows_f64(fo: &FreqOsc, om: &Omegas) -> CliResult<Vec<Vec<Option<String>>>> {
                         fmt_f64(w)
                     )));
                 }
-                [r.re, r.im, r.abs, r.phase].map(|x| fmt_f64(x.to_f64()))
+                [r.re, r.im, r.abs, r.phase].map(|x| x.to_f64())
             }
             Err(e) => return Err(unbounded_at(om.flag, &fmt_f64(w), e)),
         };
         let e = frf.element(w).map_err(map_err)?;
         let [re, im, abs, phase] = h;
-        rows.push(vec![
-            Some(fmt_f64(w)),
+        rows.push([
+            Some(w),
             Some(re),
             Some(im),
             Some(abs),
             Some(phase),
-            e.loss_factor.map(fmt_f64),
-            Some(fmt_f64(e.k_eq)),
-            e.c_eq.map(fmt_f64),
+            e.loss_factor,
+            Some(e.k_eq),
+            e.c_eq,
         ]);
     }
     Ok(rows)
+}
+
+/// Appends `x` as [`fmt_f64`] formats it, without an intermediate string.
+fn push_f64(out: &mut String, x: f64) {
+    use std::fmt::Write;
+    if x == 0.0 {
+        out.push_str("0e0");
+    } else {
+        let _ = write!(out, "{x:e}");
+    }
+}
+
+/// CSV of f64 rows (empty cell for `None`), or the JSON of their decimal strings; a
+/// non-finite value is exit 1 as for every command.
+fn render_f64(
+    format: Format,
+    header: &[&str],
+    rows: &[[Option<f64>; 8]],
+    base: Value,
+) -> CliResult<String> {
+    for row in rows {
+        for (j, x) in row.iter().enumerate() {
+            if let Some(x) = x {
+                if !x.is_finite() {
+                    return Err(CliError::Compute(format!(
+                        "{} is not a finite number in f64 ({x}) at omega = {}: {}",
+                        header[j],
+                        row[0].map_or(String::new(), fmt_f64),
+                        common::OVERFLOW_HINT
+                    )));
+                }
+            }
+        }
+    }
+    match format {
+        Format::Csv => {
+            let mut out = String::with_capacity(rows.len() * 8 * 24 + 64);
+            out.push_str(&header.join(","));
+            out.push('\n');
+            for row in rows {
+                for (j, x) in row.iter().enumerate() {
+                    if j > 0 {
+                        out.push(',');
+                    }
+                    if let Some(x) = x {
+                        push_f64(&mut out, *x);
+                    }
+                }
+                out.push('\n');
+            }
+            Ok(out)
+        }
+        Format::Json => {
+            let cells: Vec<Vec<Option<String>>> = rows
+                .iter()
+                .map(|r| r.iter().map(|x| x.map(fmt_f64)).collect())
+                .collect();
+            let mut js = base;
+            if let Value::Object(map) = &mut js {
+                map.insert(
+                    "omega".into(),
+                    json!(rows.iter().map(|r| r[0]).collect::<Vec<_>>()),
+                );
+                for (j, name) in header.iter().enumerate().skip(1) {
+                    map.insert((*name).into(), column(&cells, j));
+                }
+            }
+            Ok(format!("{js}\n"))
+        }
+    }
 }
 
 fn rows_mp(fo: &FreqOsc, om: &Omegas, digits: u32) -> CliResult<Vec<Vec<Option<String>>>> {
@@ -353,7 +459,8 @@ fn rows_mp(fo: &FreqOsc, om: &Omegas, digits: u32) -> CliResult<Vec<Vec<Option<S
     let ws = om.mp(prec)?;
     let mut rows = Vec::with_capacity(ws.len());
     for (w, wf) in ws.iter().zip(&om.f) {
-        let h = mp::receptance(&osc, w, digits).map_err(|e| unbounded_at(om.flag, &fmt_f64(*wf), e))?;
+        let h =
+            mp::receptance(&osc, w, digits).map_err(|e| unbounded_at(om.flag, &fmt_f64(*wf), e))?;
         let e = mp::element(&osc, w, digits).map_err(map_err)?;
         let s = |x: &Float| fmt_mp(x, digits);
         rows.push(vec![
@@ -403,7 +510,11 @@ fn resonance(fo: &FreqOsc, digits: u32, format: Format, base: Value) -> CliResul
         for (j, name) in RES_HEADER.iter().enumerate() {
             map.insert(
                 (*name).into(),
-                rows[0].get(j).cloned().flatten().map_or(Value::Null, Value::String),
+                rows[0]
+                    .get(j)
+                    .cloned()
+                    .flatten()
+                    .map_or(Value::Null, Value::String),
             );
         }
     }

@@ -29,7 +29,12 @@ pub struct RandomArgs {
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
     /// Times T1,T2,... for the variances from rest (white noise only).
-    #[arg(long = "t", value_name = "T1,T2,...", allow_hyphen_values = true, conflicts_with = "t_range")]
+    #[arg(
+        long = "t",
+        value_name = "T1,T2,...",
+        allow_hyphen_values = true,
+        conflicts_with = "t_range"
+    )]
     t: Option<String>,
     /// N ≥ 2 equally spaced times T0:T1:N for the variances from rest (white noise only).
     #[arg(long = "t-range", value_name = "T0:T1:N", allow_hyphen_values = true)]
@@ -78,7 +83,8 @@ fn read_table(path: &str) -> CliResult<Psd> {
     if meta.len() > MAX_FILE {
         return Err(fail(format!("the file is larger than {MAX_FILE} bytes")));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read {path}: {e}")))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read {path}: {e}")))?;
     let (mut w, mut s) = (Vec::new(), Vec::new());
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();
@@ -87,16 +93,23 @@ fn read_table(path: &str) -> CliResult<Psd> {
         }
         let cells: Vec<&str> = l.split(',').map(str::trim).collect();
         if cells.len() != 2 {
-            return Err(fail(format!("line {}: expected two columns omega,S", i + 1)));
+            return Err(fail(format!(
+                "line {}: expected two columns omega,S",
+                i + 1
+            )));
         }
-        let parsed = (fracosc_expr::number(cells[0]), fracosc_expr::number(cells[1]));
+        let parsed = (
+            fracosc_expr::number(cells[0]),
+            fracosc_expr::number(cells[1]),
+        );
         match parsed {
             (Ok(a), Ok(b)) => {
                 w.push(a);
                 s.push(b);
             }
             // a header line before the first row
-            _ if w.is_empty() && !cells[0].starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.') => {}
+            _ if w.is_empty()
+                && !cells[0].starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.') => {}
             (Err(e), _) | (_, Err(e)) => return Err(fail(format!("line {}: {e}", i + 1))),
         }
         if w.len() > MAX_ROWS {
@@ -156,7 +169,10 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
         freq::Error::Unbounded { .. } => CliError::BadInput(e.to_string()),
         e => map_err(e),
     })?;
-    let rows = vec![vec![Some(fmt_f64(r.sigma2_y)), Some(fmt_f64(r.sigma2_ydot))]];
+    let rows = vec![vec![
+        Some(fmt_f64(r.sigma2_y)),
+        Some(fmt_f64(r.sigma2_ydot)),
+    ]];
     if let Value::Object(map) = &mut js {
         map.insert("sigma2_y".into(), column(&rows, 0)[0].clone());
         map.insert("sigma2_ydot".into(), column(&rows, 1)[0].clone());

@@ -17,7 +17,10 @@ fn args<'a>(extra: &[&'a str]) -> Vec<&'a str> {
 fn csv_columns_follow_the_contract() {
     let out = ok(&args(&["--omega", "0,1,20"]));
     let mut lines = out.lines();
-    assert_eq!(lines.next(), Some("omega,re,im,abs,phase,loss_factor,k_eq,c_eq"));
+    assert_eq!(
+        lines.next(),
+        Some("omega,re,im,abs,phase,loss_factor,k_eq,c_eq")
+    );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 3);
     // ω = 0: H = 1/k, no loss, c_eq unbounded (α < 1): an empty cell
@@ -25,7 +28,11 @@ fn csv_columns_follow_the_contract() {
     assert_eq!(rows[0][7], "");
     for r in &rows[1..] {
         assert!(r.iter().all(|c| c.parse::<f64>().is_ok()), "{r:?}");
-        let (re, im, abs) = (r[1].parse::<f64>().expect("re"), r[2].parse::<f64>().expect("im"), r[3].parse::<f64>().expect("abs"));
+        let (re, im, abs) = (
+            r[1].parse::<f64>().expect("re"),
+            r[2].parse::<f64>().expect("im"),
+            r[3].parse::<f64>().expect("abs"),
+        );
         assert!((re.hypot(im) - abs).abs() <= 2e-16 * abs);
     }
 }
@@ -33,7 +40,20 @@ fn csv_columns_follow_the_contract() {
 #[test]
 fn json_keys_follow_the_contract() {
     let v = json(&args(&["--omega-range", "0.1:100:5", "--log"]));
-    for key in ["m", "c", "k", "alpha", "omega", "re", "im", "abs", "phase", "loss_factor", "k_eq", "c_eq"] {
+    for key in [
+        "m",
+        "c",
+        "k",
+        "alpha",
+        "omega",
+        "re",
+        "im",
+        "abs",
+        "phase",
+        "loss_factor",
+        "k_eq",
+        "c_eq",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     let w = v["omega"].as_array().expect("omega");
@@ -46,7 +66,9 @@ fn json_keys_follow_the_contract() {
 #[test]
 fn viscous_damper_closed_form() {
     // α = 1: H(iω) = 1/(k − mω² + icω), loss factor cω/k, k_eq = k, c_eq = c
-    let v = json(&["frf", "--m", "2", "--c", "0.5", "--k", "3", "--alpha", "1", "--omega", "0.5,1.5"]);
+    let v = json(&[
+        "frf", "--m", "2", "--c", "0.5", "--k", "3", "--alpha", "1", "--omega", "0.5,1.5",
+    ]);
     for (i, w) in [0.5f64, 1.5].iter().enumerate() {
         let (a, b) = (3.0 - 2.0 * w * w, 0.5 * w);
         let d = a * a + b * b;
@@ -70,7 +92,11 @@ fn thirty_digits_agree_with_f64() {
             assert!(s.len() >= 30, "{key}: {s}");
             let (x, y) = (f(&a[key][i]), f(&b[key][i]));
             // re and im are held to ulps of |H| (normwise), the rest to their own size
-            let scale = if key == "re" || key == "im" { f(&a["abs"][i]) } else { x.abs() };
+            let scale = if key == "re" || key == "im" {
+                f(&a["abs"][i])
+            } else {
+                x.abs()
+            };
             assert!((x - y).abs() <= 4e-16 * scale, "{key}[{i}]: {x} vs {y}");
         }
     }
@@ -80,29 +106,88 @@ fn thirty_digits_agree_with_f64() {
 fn resonance_row() {
     let out = ok(&args(&["--resonance"]));
     let mut lines = out.lines();
-    assert_eq!(lines.next(), Some("omega_peak,abs_peak,half_power_low,half_power_high,zeta_eq"));
-    let row: Vec<f64> = lines.next().expect("row").split(',').map(|c| c.parse().expect("number")).collect();
+    assert_eq!(
+        lines.next(),
+        Some("omega_peak,abs_peak,half_power_low,half_power_high,zeta_eq")
+    );
+    let row: Vec<f64> = lines
+        .next()
+        .expect("row")
+        .split(',')
+        .map(|c| c.parse().expect("number"))
+        .collect();
     assert!(row[2] < row[0] && row[0] < row[3]);
     // viscous: ω_peak = √(k/m − c²/(2m²)), ζ_eq = c/(2√(km))
-    let v = json(&["frf", "--m", "1", "--c", "0.2", "--k", "1", "--alpha", "1", "--resonance"]);
+    let v = json(&[
+        "frf",
+        "--m",
+        "1",
+        "--c",
+        "0.2",
+        "--k",
+        "1",
+        "--alpha",
+        "1",
+        "--resonance",
+    ]);
     assert!((f(&v["omega_peak"]) - 0.98f64.sqrt()).abs() < 2e-16);
     assert!((f(&v["zeta_eq"]) - 0.1).abs() < 2e-16);
 }
 
 #[test]
 fn no_peak_prints_an_empty_row_and_exits_0() {
-    let out = ok(&["frf", "--m", "1", "--c", "2", "--k", "1", "--alpha", "1", "--resonance"]);
-    assert_eq!(out, "omega_peak,abs_peak,half_power_low,half_power_high,zeta_eq\n,,,,\n");
-    let v = json(&["frf", "--m", "1", "--c", "2", "--k", "1", "--alpha", "1", "--resonance"]);
+    let out = ok(&[
+        "frf",
+        "--m",
+        "1",
+        "--c",
+        "2",
+        "--k",
+        "1",
+        "--alpha",
+        "1",
+        "--resonance",
+    ]);
+    assert_eq!(
+        out,
+        "omega_peak,abs_peak,half_power_low,half_power_high,zeta_eq\n,,,,\n"
+    );
+    let v = json(&[
+        "frf",
+        "--m",
+        "1",
+        "--c",
+        "2",
+        "--k",
+        "1",
+        "--alpha",
+        "1",
+        "--resonance",
+    ]);
     assert!(v["omega_peak"].is_null());
 }
 
 #[test]
 fn alpha_up_to_two_is_accepted() {
-    let v = json(&["frf", "--m", "1", "--c", "0.1", "--k", "2", "--alpha", "1.9", "--omega", "1,10"]);
+    let v = json(&[
+        "frf", "--m", "1", "--c", "0.1", "--k", "2", "--alpha", "1.9", "--omega", "1,10",
+    ]);
     // for α > 1 the damper also acts as a negative spring: k_eq < k
     assert!(f(&v["k_eq"][1]) < 2.0);
-    let r = fracosc(&["frf", "--m", "1", "--c", "0.1", "--k", "2", "--alpha", "1.9", "--resonance", "--digits", "25"]);
+    let r = fracosc(&[
+        "frf",
+        "--m",
+        "1",
+        "--c",
+        "0.1",
+        "--k",
+        "2",
+        "--alpha",
+        "1.9",
+        "--resonance",
+        "--digits",
+        "25",
+    ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
 }
 
@@ -110,14 +195,37 @@ fn alpha_up_to_two_is_accepted() {
 fn bad_input_names_the_flag() {
     bad(&args(&["--omega", "-1"]), &["--omega", "-1"]);
     bad(&args(&["--omega", "1,x"]), &["--omega"]);
-    bad(&args(&["--omega-range", "0:10:5", "--log"]), &["--omega-range", "W0 must be > 0"]);
+    bad(
+        &args(&["--omega-range", "0:10:5", "--log"]),
+        &["--omega-range", "W0 must be > 0"],
+    );
     bad(&args(&["--omega-range", "10:1:5"]), &["--omega-range"]);
     bad(&args(&["--omega-range", "0:1:1"]), &["--omega-range", "N"]);
     bad(&args(&[]), &["--omega"]);
-    bad(&["frf", "--m", "1", "--c", "1", "--k", "1", "--alpha", "2", "--omega", "1"], &["--alpha"]);
-    bad(&["frf", "--m", "0", "--c", "1", "--k", "1", "--alpha", "0.5", "--omega", "1"], &["--m"]);
-    bad(&["frf", "--m", "1", "--c", "-1", "--k", "1", "--alpha", "0.5", "--omega", "1"], &["--c"]);
+    bad(
+        &[
+            "frf", "--m", "1", "--c", "1", "--k", "1", "--alpha", "2", "--omega", "1",
+        ],
+        &["--alpha"],
+    );
+    bad(
+        &[
+            "frf", "--m", "0", "--c", "1", "--k", "1", "--alpha", "0.5", "--omega", "1",
+        ],
+        &["--m"],
+    );
+    bad(
+        &[
+            "frf", "--m", "1", "--c", "-1", "--k", "1", "--alpha", "0.5", "--omega", "1",
+        ],
+        &["--c"],
+    );
     // H(i0) with k = 0 is unbounded
-    bad(&["frf", "--m", "1", "--c", "1", "--k", "0", "--alpha", "0.5", "--omega", "0"], &["--omega", "unbounded"]);
+    bad(
+        &[
+            "frf", "--m", "1", "--c", "1", "--k", "0", "--alpha", "0.5", "--omega", "0",
+        ],
+        &["--omega", "unbounded"],
+    );
     bad(&args(&["--omega", "1", "--digits", "0"]), &["--digits"]);
 }

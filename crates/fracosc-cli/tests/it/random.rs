@@ -11,17 +11,46 @@ fn rel(a: f64, b: f64) -> f64 {
 
 #[test]
 fn white_noise_viscous_closed_forms() {
-    let out = ok(&["random", "--m", "2", "--c", "0.3", "--k", "5", "--alpha", "1", "--psd", "white,0.7"]);
+    let out = ok(&[
+        "random",
+        "--m",
+        "2",
+        "--c",
+        "0.3",
+        "--k",
+        "5",
+        "--alpha",
+        "1",
+        "--psd",
+        "white,0.7",
+    ]);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("sigma2_y,sigma2_ydot"));
-    let row: Vec<f64> = lines.next().expect("row").split(',').map(|c| c.parse().expect("number")).collect();
+    let row: Vec<f64> = lines
+        .next()
+        .expect("row")
+        .split(',')
+        .map(|c| c.parse().expect("number"))
+        .collect();
     assert!(rel(row[0], PI * 0.7 / (0.3 * 5.0)) < 1e-13);
     assert!(rel(row[1], PI * 0.7 / (0.3 * 2.0)) < 1e-13);
 }
 
 #[test]
 fn json_keys_and_kanai_tajimi() {
-    let v = json(&["random", "--m", "1", "--c", "20", "--k", "400", "--alpha", "pi/4", "--psd", "kanai-tajimi,1,15.6,0.6"]);
+    let v = json(&[
+        "random",
+        "--m",
+        "1",
+        "--c",
+        "20",
+        "--k",
+        "400",
+        "--alpha",
+        "pi/4",
+        "--psd",
+        "kanai-tajimi,1,15.6,0.6",
+    ]);
     assert!(f(&v["sigma2_y"]) > 0.0 && f(&v["sigma2_ydot"]) > 0.0);
 }
 
@@ -30,28 +59,67 @@ fn tabulated_psd_from_csv() {
     let dir = std::env::temp_dir().join(format!("fracosc-random-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let table = dir.join("psd.csv");
-    std::fs::write(&table, "omega,S\n# the table of tests/data/table.json\n0,1\n0.5,2\n1.5,0.5\n2,3\n2.5,1\n6,0\n").expect("write");
+    std::fs::write(
+        &table,
+        "omega,S\n# the table of tests/data/table.json\n0,1\n0.5,2\n1.5,0.5\n2,3\n2.5,1\n6,0\n",
+    )
+    .expect("write");
     let spec = format!("csv,{}", table.display());
-    let v = json(&["random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec]);
+    let v = json(&[
+        "random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec,
+    ]);
     // mpmath, 30 digits (crates/fracosc-frequency/tests/data/reference_table.py)
-    assert!(rel(f(&v["sigma2_y"]), 4.142966563524067809750038) < 1e-13);
-    assert!(rel(f(&v["sigma2_ydot"]), 16.95136415701542487152999) < 1e-13);
+    assert!(
+        rel(
+            f(&v["sigma2_y"]),
+            "4.142966563524067809750038"
+                .parse::<f64>()
+                .expect("decimal")
+        ) < 1e-13
+    );
+    assert!(
+        rel(
+            f(&v["sigma2_ydot"]),
+            "16.95136415701542487152999"
+                .parse::<f64>()
+                .expect("decimal")
+        ) < 1e-13
+    );
     std::fs::write(&table, "0,1\n2,-1\n").expect("write");
-    bad(&["random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec], &["--psd", "row 2"]);
+    bad(
+        &[
+            "random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec,
+        ],
+        &["--psd", "row 2"],
+    );
     std::fs::write(&table, "0,1\n2,1\n1,1\n").expect("write");
-    bad(&["random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec], &["--psd", "does not increase"]);
+    bad(
+        &[
+            "random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec,
+        ],
+        &["--psd", "does not increase"],
+    );
     std::fs::write(&table, "0,1\n2,x\n").expect("write");
-    bad(&["random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec], &["--psd", "line 2"]);
+    bad(
+        &[
+            "random", "--m", "1", "--c", "0.5", "--k", "4", "--alpha", "0.7", "--psd", &spec,
+        ],
+        &["--psd", "line 2"],
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn variances_from_rest_approach_the_stationary_value() {
-    let base = ["random", "--m", "1", "--c", "1", "--k", "4", "--alpha", "0.5", "--psd", "white,1"];
+    let base = [
+        "random", "--m", "1", "--c", "1", "--k", "4", "--alpha", "0.5", "--psd", "white,1",
+    ];
     let out = ok(&[&base[..], &["--t-range", "0:50:6"]].concat());
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("t,sigma2_y,sigma2_ydot"));
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|c| c.parse().expect("number")).collect()).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().expect("number")).collect())
+        .collect();
     assert_eq!(rows.len(), 6);
     assert_eq!(rows[0][1], 0.0);
     let s = json(&base);
@@ -65,16 +133,35 @@ fn variances_from_rest_approach_the_stationary_value() {
 
 #[test]
 fn bad_input_names_the_flag() {
-    let osc = ["random", "--m", "1", "--c", "1", "--k", "4", "--alpha", "0.5"];
+    let osc = [
+        "random", "--m", "1", "--c", "1", "--k", "4", "--alpha", "0.5",
+    ];
     let with = |extra: &[&'static str]| -> Vec<&'static str> { [&osc[..], extra].concat() };
     bad(&with(&["--psd", "white,-1"]), &["--psd", "S0"]);
     bad(&with(&["--psd", "pink,1"]), &["--psd"]);
-    bad(&with(&["--psd", "kanai-tajimi,1,0,0.5"]), &["--psd", "omega_g"]);
+    bad(
+        &with(&["--psd", "kanai-tajimi,1,0,0.5"]),
+        &["--psd", "omega_g"],
+    );
     bad(&with(&["--psd", "kanai-tajimi,1,2"]), &["--psd"]);
-    bad(&with(&["--psd", "csv,/nonexistent/psd.csv"]), &["--psd", "cannot read"]);
-    bad(&with(&["--psd", "kanai-tajimi,1,15,0.6", "--t", "1"]), &["--psd", "white noise only"]);
+    bad(
+        &with(&["--psd", "csv,/nonexistent/psd.csv"]),
+        &["--psd", "cannot read"],
+    );
+    bad(
+        &with(&["--psd", "kanai-tajimi,1,15,0.6", "--t", "1"]),
+        &["--psd", "white noise only"],
+    );
     bad(&with(&["--psd", "white,1", "--t", "-1"]), &["--t"]);
-    bad(&with(&["--psd", "white,1", "--digits", "30"]), &["--digits"]);
+    bad(
+        &with(&["--psd", "white,1", "--digits", "30"]),
+        &["--digits"],
+    );
     // undamped: infinite variance
-    bad(&["random", "--m", "1", "--c", "0", "--k", "4", "--alpha", "0.5", "--psd", "white,1"], &["sigma2_y", "unbounded"]);
+    bad(
+        &[
+            "random", "--m", "1", "--c", "0", "--k", "4", "--alpha", "0.5", "--psd", "white,1",
+        ],
+        &["sigma2_y", "unbounded"],
+    );
 }

@@ -6,7 +6,7 @@ quad of G^2 with G from the poles + branch-cut formula evaluated in mpmath.
 Run: python3 reference.py > frequency.json   (mpmath 1.3; takes a few minutes)
 Parameters are f64 values, read exactly (mpf(float)).
 """
-import json, math
+import json, math, sys
 from mpmath import mp, mpf, mpc, quad, findroot, diff, sin, cos, pi, exp, sqrt, atan2, inf, re, im, fabs
 
 mp.dps = 40
@@ -55,7 +55,7 @@ def bisect(g, a, b):
 def peak(p, power=0):
     """Interior maximum of w^power/|P|, located by sampling (to start) and findroot."""
     f = lambda w: Q(p, w) / w ** (2 * power)
-    grid = [mpf(10) ** (mpf(i) / 200) for i in range(-600, 601)]
+    grid = [mpf(10) ** (mpf(i) / 100) for i in range(-300, 301)]
     vals = [f(w) for w in grid]
     best = None
     for i in range(1, len(grid) - 1):
@@ -120,6 +120,7 @@ def green_fns(p):
 def main():
     out = dict(generator="crates/fracosc-frequency/tests/data/reference.py", mpmath_dps=mp.dps, sets=[])
     for p in SETS:
+        print('set', p, file=sys.stderr, flush=True)
         e = dict(p)
         pts = []
         for w in OMEGAS:
@@ -148,7 +149,8 @@ def main():
     # variances from rest, white noise S0 = 1, two sets with 0 < alpha < 1
     mp.dps = 20
     rest = []
-    for p in (SETS[6], SETS[0]):
+    for p in (SETS[6],):
+        print('from rest', p, file=sys.stderr, flush=True)
         G = green_fns(p)
         rows = []
         for t in (0.5, 2.0):

@@ -28,7 +28,11 @@ fn params() -> impl Strategy<Value = Oscillator> {
 
 /// A frequency around the oscillator's scales.
 fn omega_for(o: &Oscillator, r: f64) -> f64 {
-    let base = if o.k() > 0.0 { (o.k() / o.m()).sqrt() } else { 1.0 };
+    let base = if o.k() > 0.0 {
+        (o.k() / o.m()).sqrt()
+    } else {
+        1.0
+    };
     base * 10f64.powf(r)
 }
 
@@ -48,21 +52,35 @@ fn check_point(o: &Oscillator, w: f64, worst: &mut Worst) -> Result<(), TestCase
         Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
     };
     let r = mp::receptance(&exact(o), &Float::with_val(53, w), 25).expect("rug");
-    let (re, im, ab, ph) = (r.re.to_f64(), r.im.to_f64(), r.abs.to_f64(), r.phase.to_f64());
+    let (re, im, ab, ph) = (
+        r.re.to_f64(),
+        r.im.to_f64(),
+        r.abs.to_f64(),
+        r.phase.to_f64(),
+    );
     let nw = ((h.re - re).abs().max((h.im - im).abs())) / (ab * EPS);
     let ea = (h.abs - ab).abs() / (ab * EPS);
     let ep = (h.phase - ph).abs() / (ph.abs().max(1.0) * EPS);
     worst.normwise = worst.normwise.max(nw);
     worst.abs = worst.abs.max(ea);
     worst.phase = worst.phase.max(ep);
-    prop_assert!(nw <= FRF_NORMWISE_ULPS, "re/im {nw} ulps at {o:?}, omega {w}");
+    prop_assert!(
+        nw <= FRF_NORMWISE_ULPS,
+        "re/im {nw} ulps at {o:?}, omega {w}"
+    );
     prop_assert!(ea <= FRF_ABS_ULPS, "abs {ea} ulps at {o:?}, omega {w}");
     prop_assert!(ep <= FRF_PHASE_ULPS, "phase {ep} ulps at {o:?}, omega {w}");
     let e = f.element(w).expect("element");
     let em = mp::element(&exact(o), &Float::with_val(53, w), 25).expect("rug element");
     let scale = o.k() + o.c() * w.powf(o.alpha());
-    let diff = (e.k_eq - em.storage.to_f64()).abs().max((e.loss - em.loss.to_f64()).abs());
-    let ee = if scale == 0.0 { if diff == 0.0 { 0.0 } else { f64::INFINITY } } else { diff / (scale * EPS) };
+    let diff = (e.k_eq - em.storage.to_f64())
+        .abs()
+        .max((e.loss - em.loss.to_f64()).abs());
+    let ee = if scale == 0.0 {
+        if diff == 0.0 { 0.0 } else { f64::INFINITY }
+    } else {
+        diff / (scale * EPS)
+    };
     worst.element = worst.element.max(ee);
     prop_assert!(ee <= ELEMENT_ULPS, "element {ee} ulps at {o:?}, omega {w}");
     prop_assert_eq!(e.c_eq.is_some(), em.c_eq.is_some());
@@ -112,12 +130,20 @@ fn worst_case_sweep() {
     let mut worst = Worst::default();
     let mut s = 0x9e37_79b9_7f4a_7c15u64;
     let mut u = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     for _ in 0..cases(400) {
         let a = 1e-4 + (2.0 - 2e-4) * u();
-        let o = Oscillator::new(10f64.powf(6.0 * u() - 3.0), 10f64.powf(6.0 * u() - 3.0), 10f64.powf(6.0 * u() - 3.0), a).expect("valid");
+        let o = Oscillator::new(
+            10f64.powf(6.0 * u() - 3.0),
+            10f64.powf(6.0 * u() - 3.0),
+            10f64.powf(6.0 * u() - 3.0),
+            a,
+        )
+        .expect("valid");
         let w = omega_for(&o, 4.0 * u() - 2.0);
         check_point(&o, w, &mut worst).expect("within the allowance");
     }

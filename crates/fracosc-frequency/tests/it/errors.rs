@@ -1,6 +1,8 @@
 //! Every error variant a caller can provoke, matched by variant.
 
-use fracosc_frequency::{Error, Frf, Oscillator, OscillatorMp, Psd, Response, from_rest, mp, resonance_mp};
+use fracosc_frequency::{
+    Error, Frf, Oscillator, OscillatorMp, Psd, Response, from_rest, mp, resonance_mp,
+};
 use rug::Float;
 
 #[test]
@@ -18,12 +20,27 @@ fn frequencies() {
     // |P| beyond the f64 range
     assert!(matches!(f.eval(1e200), Err(Error::OutOfRange { .. })));
     let x = Float::with_val(53, 1e200);
-    let o = OscillatorMp::new(Float::with_val(53, 1), Float::with_val(53, 1), Float::with_val(53, 4), Float::with_val(53, 0.5)).expect("valid");
+    let o = OscillatorMp::new(
+        Float::with_val(53, 1),
+        Float::with_val(53, 1),
+        Float::with_val(53, 4),
+        Float::with_val(53, 0.5),
+    )
+    .expect("valid");
     let h = mp::receptance(&o, &x, 20).expect("rug has the range");
     assert!(h.abs.get_exp().is_some_and(|e| e < -1300) && h.abs > 0);
-    assert!(matches!(mp::receptance(&o, &Float::with_val(53, -1), 20), Err(Error::InvalidOmega(_))));
-    assert!(matches!(mp::receptance(&o, &x, 0), Err(Error::InvalidDigits { .. })));
-    assert!(matches!(resonance_mp(&o, Response::Displacement, 1001), Err(Error::InvalidDigits { .. })));
+    assert!(matches!(
+        mp::receptance(&o, &Float::with_val(53, -1), 20),
+        Err(Error::InvalidOmega(_))
+    ));
+    assert!(matches!(
+        mp::receptance(&o, &x, 0),
+        Err(Error::InvalidDigits { .. })
+    ));
+    assert!(matches!(
+        resonance_mp(&o, Response::Displacement, 1001),
+        Err(Error::InvalidDigits { .. })
+    ));
 }
 
 #[test]
@@ -37,16 +54,35 @@ fn parameters() {
 #[test]
 fn psds() {
     assert!(matches!(Psd::white(-1.0), Err(Error::InvalidPsd(_))));
-    assert!(matches!(Psd::kanai_tajimi(1.0, 0.0, 0.5), Err(Error::InvalidPsd(_))));
-    assert!(matches!(Psd::kanai_tajimi(1.0, 1.0, -0.5), Err(Error::InvalidPsd(_))));
-    assert!(matches!(Psd::table(vec![0.0, 1.0], vec![1.0, -1.0]), Err(Error::InvalidPsd(m)) if m.contains("row 2")));
-    assert!(matches!(Psd::table(vec![0.0, 2.0, 1.0], vec![1.0; 3]), Err(Error::InvalidPsd(m)) if m.contains("does not increase")));
-    assert!(matches!(Psd::table(vec![1.0], vec![1.0]), Err(Error::InvalidPsd(_))));
+    assert!(matches!(
+        Psd::kanai_tajimi(1.0, 0.0, 0.5),
+        Err(Error::InvalidPsd(_))
+    ));
+    assert!(matches!(
+        Psd::kanai_tajimi(1.0, 1.0, -0.5),
+        Err(Error::InvalidPsd(_))
+    ));
+    assert!(
+        matches!(Psd::table(vec![0.0, 1.0], vec![1.0, -1.0]), Err(Error::InvalidPsd(m)) if m.contains("row 2"))
+    );
+    assert!(
+        matches!(Psd::table(vec![0.0, 2.0, 1.0], vec![1.0; 3]), Err(Error::InvalidPsd(m)) if m.contains("does not increase"))
+    );
+    assert!(matches!(
+        Psd::table(vec![1.0], vec![1.0]),
+        Err(Error::InvalidPsd(_))
+    ));
 }
 
 #[test]
 fn times() {
     let o = Oscillator::new(1.0, 1.0, 4.0, 0.5).expect("valid");
-    assert!(matches!(from_rest(&o, 1.0, &[-1.0]), Err(Error::InvalidTime(_))));
-    assert!(matches!(from_rest(&o, -1.0, &[1.0]), Err(Error::InvalidPsd(_))));
+    assert!(matches!(
+        from_rest(&o, 1.0, &[-1.0]),
+        Err(Error::InvalidTime(_))
+    ));
+    assert!(matches!(
+        from_rest(&o, -1.0, &[1.0]),
+        Err(Error::InvalidPsd(_))
+    ));
 }

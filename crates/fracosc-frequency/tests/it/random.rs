@@ -33,14 +33,30 @@ fn tail(g_t: f64, t: f64, alpha: f64) -> f64 {
 #[test]
 fn parseval_white_noise() {
     // T large enough that the one-term tail estimate is good to ~1e-14 of the variance
-    for (m, c, k, a, t) in [(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4, 200.0), (1.0, 1.0, 4.0, 0.5, 4000.0), (1.0, 0.5, 2.0, 0.9, 400.0)] {
+    for (m, c, k, a, t) in [
+        (1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4, 200.0),
+        (1.0, 1.0, 4.0, 0.5, 4000.0),
+        (1.0, 0.5, 2.0, 0.9, 400.0),
+    ] {
         let o = Oscillator::new(m, c, k, a).expect("valid");
         let s = stationary(&o, &Psd::white(1.0).expect("psd")).expect("integrates");
         let r = from_rest(&o, 1.0, &[t]).expect("from rest");
-        let g = fracosc_green::Green::new(o).expect("green").eval(t, fracosc_green::Kernel::G).expect("G");
+        let g = fracosc_green::Green::new(o)
+            .expect("green")
+            .eval(t, fracosc_green::Kernel::G)
+            .expect("G");
         let total = r[0].sigma2_y + 2.0 * PI * tail(g, t, a);
-        assert!(rel(total, s.sigma2_y) < FROM_REST_REL, "{o:?}: {total} vs {}", s.sigma2_y);
-        assert!(rel(r[0].sigma2_ydot, s.sigma2_ydot) < FROM_REST_REL * 10.0, "{o:?}: {} vs {}", r[0].sigma2_ydot, s.sigma2_ydot);
+        assert!(
+            rel(total, s.sigma2_y) < FROM_REST_REL,
+            "{o:?}: {total} vs {}",
+            s.sigma2_y
+        );
+        assert!(
+            rel(r[0].sigma2_ydot, s.sigma2_ydot) < FROM_REST_REL * 10.0,
+            "{o:?}: {} vs {}",
+            r[0].sigma2_ydot,
+            s.sigma2_ydot
+        );
     }
 }
 
@@ -56,20 +72,44 @@ fn from_rest_grows_from_zero_and_does_not_depend_on_the_order_of_the_times() {
     let rev: Vec<f64> = ts.iter().rev().copied().collect();
     let b = from_rest(&o, 2.0, &rev).expect("from rest");
     for (x, y) in a.iter().zip(b.iter().rev()) {
-        assert!(rel(x.sigma2_y.max(1e-300), y.sigma2_y.max(1e-300)) < 1e-13, "{} vs {}", x.sigma2_y, y.sigma2_y);
+        assert!(
+            rel(x.sigma2_y.max(1e-300), y.sigma2_y.max(1e-300)) < 1e-13,
+            "{} vs {}",
+            x.sigma2_y,
+            y.sigma2_y
+        );
     }
 }
 
 #[test]
 fn tabulated_psd_matches_mpmath() {
-    let v: serde_json::Value = serde_json::from_str(include_str!("../data/table.json")).expect("json");
+    let v: serde_json::Value =
+        serde_json::from_str(include_str!("../data/table.json")).expect("json");
     let num = |x: &serde_json::Value| x.as_f64().expect("number");
-    let arr = |k: &str| v[k].as_array().expect("array").iter().map(num).collect::<Vec<_>>();
+    let arr = |k: &str| {
+        v[k].as_array()
+            .expect("array")
+            .iter()
+            .map(num)
+            .collect::<Vec<_>>()
+    };
     let p = &v["params"];
-    let o = Oscillator::new(num(&p["m"]), num(&p["c"]), num(&p["k"]), num(&p["alpha"])).expect("valid");
-    let r = stationary(&o, &Psd::table(arr("omega"), arr("s")).expect("table")).expect("integrates");
-    let want = |k: &str| v[k].as_str().expect("string").parse::<f64>().expect("number");
-    assert!(rel(r.sigma2_y, want("sigma2_y")) < VARIANCE_REL, "{} vs {}", r.sigma2_y, want("sigma2_y"));
+    let o =
+        Oscillator::new(num(&p["m"]), num(&p["c"]), num(&p["k"]), num(&p["alpha"])).expect("valid");
+    let r =
+        stationary(&o, &Psd::table(arr("omega"), arr("s")).expect("table")).expect("integrates");
+    let want = |k: &str| {
+        v[k].as_str()
+            .expect("string")
+            .parse::<f64>()
+            .expect("number")
+    };
+    assert!(
+        rel(r.sigma2_y, want("sigma2_y")) < VARIANCE_REL,
+        "{} vs {}",
+        r.sigma2_y,
+        want("sigma2_y")
+    );
     assert!(rel(r.sigma2_ydot, want("sigma2_ydot")) < VARIANCE_REL);
     assert!(r.lambda4.is_some());
 }
@@ -78,10 +118,19 @@ fn tabulated_psd_matches_mpmath() {
 fn unbounded_variances_are_refused() {
     let white = Psd::white(1.0).expect("psd");
     let undamped = Oscillator::new(1.0, 0.0, 1.0, 0.5).expect("valid");
-    assert!(matches!(stationary(&undamped, &white), Err(Error::Unbounded { quantity: "sigma2_y", .. })));
+    assert!(matches!(
+        stationary(&undamped, &white),
+        Err(Error::Unbounded {
+            quantity: "sigma2_y",
+            ..
+        })
+    ));
     // k = 0: |H|^2 ~ omega^{-2 alpha}/c^2 is not integrable at 0 for alpha >= 1/2
     let free = Oscillator::new(1.0, 1.0, 0.0, 0.6).expect("valid");
-    assert!(matches!(stationary(&free, &white), Err(Error::Unbounded { .. })));
+    assert!(matches!(
+        stationary(&free, &white),
+        Err(Error::Unbounded { .. })
+    ));
     // ... and is for alpha < 1/2
     let free = Oscillator::new(1.0, 1.0, 0.0, 0.3).expect("valid");
     assert!(stationary(&free, &white).expect("finite").sigma2_y > 0.0);

@@ -92,11 +92,23 @@ proptest! {
 #[test]
 fn no_peak_cases() {
     // heavy viscous damping, and k = 0 with alpha > 1 (|H| decreases monotonically)
-    for (m, c, k, a) in [(1.0, 2.0, 1.0, 1.0), (1.0, 1.0, 0.0, 1.5), (1.0, 5.0, 1.0, 0.5)] {
+    for (m, c, k, a) in [
+        (1.0, 2.0, 1.0, 1.0),
+        (1.0, 1.0, 0.0, 1.5),
+        (1.0, 5.0, 1.0, 0.5),
+    ] {
         let o = Oscillator::new(m, c, k, a).expect("valid");
-        assert_eq!(resonance(&o, Response::Displacement).expect("solves"), None, "{o:?}");
+        assert_eq!(
+            resonance(&o, Response::Displacement).expect("solves"),
+            None,
+            "{o:?}"
+        );
     }
     // the accelerance always has a peak for 0 < alpha < 1 (it tends to 1/m from above)
     let o = Oscillator::new(1.0, 5.0, 1.0, 0.5).expect("valid");
-    assert!(resonance(&o, Response::Acceleration).expect("solves").is_some());
+    assert!(
+        resonance(&o, Response::Acceleration)
+            .expect("solves")
+            .is_some()
+    );
 }
