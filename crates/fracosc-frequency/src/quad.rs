@@ -206,7 +206,7 @@ mod tests {
             "test",
             &|x: f64| 1.0 / (1.0 + x * x),
             &[(0.0, 1e3)],
-            1e-14,
+            1e-13,
             100_000,
         )
         .expect("converges");

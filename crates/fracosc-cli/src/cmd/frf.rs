@@ -57,7 +57,12 @@ pub fn map_err(e: freq::Error) -> CliError {
             value,
             allowed,
         }) => CliError::flag(
-            &format!("--{name}"),
+            // a joint condition names several parameters ("m, c, k")
+            &name
+                .split(", ")
+                .map(|n| format!("--{n}"))
+                .collect::<Vec<_>>()
+                .join(", "),
             value,
             format!("{name} must be {allowed}"),
         ),

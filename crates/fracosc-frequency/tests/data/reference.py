@@ -88,8 +88,13 @@ def peak(p, power=0):
 
 
 def variance(p, S, j, breaks):
-    """2 int_0^inf w^j S(w) / Q(w) dw, split at the breakpoints."""
+    """2 int_0^inf w^j S(w) / Q(w) dw, split at the breakpoints. With k = 0 the integrand
+    has a power singularity at 0; w = x^5 removes it."""
     f = lambda w: 2 * w**j * S(w) / Q(p, w)
+    if p["k"] == 0:
+        g = lambda x: f(x**5) * 5 * x**4
+        pts = [mpf(0)] + sorted(mpf(b) ** (mpf(1) / 5) for b in breaks) + [inf]
+        return quad(g, pts, maxdegree=10)
     pts = [mpf(0)] + sorted(mpf(b) for b in breaks) + [inf]
     return quad(f, pts, maxdegree=10)
 

@@ -5,6 +5,6 @@
 mod differential;
 mod errors;
 mod random;
-
+mod reference;
 mod resonance;
 mod tolerance;

@@ -1,13 +1,17 @@
 //! The one allowance table of this crate: what the code achieves, measured.
 
-/// `H` in f64 against rug: `|Δre|, |Δim|` in ulps of `|H|` (normwise).
-pub const FRF_NORMWISE_ULPS: f64 = 4.0;
-/// `|H|` in f64 against rug, relative, in ulps.
+/// `H` in f64 against rug: `|Δre|, |Δim|` in ulps of `|H|` (normwise). Measured: 1.48 on the
+/// CI sweep (400 points), 2.18 on the extensive one (40,000 points, α ∈ (0, 2), m, c, k over
+/// six decades, ω over four decades around √(k/m)).
+pub const FRF_NORMWISE_ULPS: f64 = 3.0;
+/// `|H|` in f64 against rug, relative, in ulps. Measured: 1.57 (CI), 3.16 (extensive).
 pub const FRF_ABS_ULPS: f64 = 4.0;
-/// Phase in f64 against rug: absolute error over `max(|phase|, 1)`, in ulps.
-pub const FRF_PHASE_ULPS: f64 = 4.0;
-/// Damper element in f64: relative to `k + c ω^α`, in ulps.
-pub const ELEMENT_ULPS: f64 = 4.0;
+/// Phase in f64 against rug: absolute error over `max(|phase|, 1)`, in ulps. Measured: 0.93
+/// (CI), 2.0 (extensive).
+pub const FRF_PHASE_ULPS: f64 = 3.0;
+/// Damper element in f64: `k_eq`, loss relative to `k + c ω^α`, `c_eq` relative to itself,
+/// in ulps. Measured: 1.05 (CI sweep), 1.80 (extensive); `c_eq` 2.54 (proptest).
+pub const ELEMENT_ULPS: f64 = 3.0;
 /// Resonance values in f64 against mpmath / rug: relative.
 pub const RESONANCE_REL: f64 = 1e-15;
 /// Stationary variances in f64 against mpmath and the α = 1 closed forms: relative.
