@@ -143,8 +143,8 @@ pub struct Element {
 /// intermediate overflows.
 ///
 /// # Accuracy
-/// Against the arbitrary-precision path: `re`, `im` within 4 ulp of `|H|` (normwise),
-/// `abs` within 4 ulp, `phase` within 4 ulp of `max(|phase|, 1)` (tests/it/tolerance.rs).
+/// Against the arbitrary-precision path: `re`, `im` within 3 ulp of `|H|` (normwise),
+/// `abs` within 4 ulp, `phase` within 3 ulp of `max(|phase|, 1)` (tests/it/tolerance.rs).
 /// Points where `c ω^α > 2 |P|` (cancellation between the spring, mass and damper terms,
 /// possible only for α < 1/3 or α > 5/3) are recomputed at 160 bits and rounded.
 ///

@@ -47,12 +47,12 @@ fn parseval_white_noise() {
             .expect("G");
         let total = r[0].sigma2_y + 2.0 * PI * tail(g, t, a);
         assert!(
-            rel(total, s.sigma2_y) < FROM_REST_REL,
+            rel(total, s.sigma2_y) < PARSEVAL_REL,
             "{o:?}: {total} vs {}",
             s.sigma2_y
         );
         assert!(
-            rel(r[0].sigma2_ydot, s.sigma2_ydot) < FROM_REST_REL * 10.0,
+            rel(r[0].sigma2_ydot, s.sigma2_ydot) < PARSEVAL_REL,
             "{o:?}: {} vs {}",
             r[0].sigma2_ydot,
             s.sigma2_ydot

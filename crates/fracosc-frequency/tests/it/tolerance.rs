@@ -15,9 +15,13 @@ pub const ELEMENT_ULPS: f64 = 3.0;
 /// Resonance values in f64 against mpmath / rug: relative.
 pub const RESONANCE_REL: f64 = 1e-15;
 /// Stationary variances in f64 against mpmath and the α = 1 closed forms: relative.
-pub const VARIANCE_REL: f64 = 1e-13;
-/// Variances from rest against mpmath and the stationary limit (Parseval): relative.
-pub const FROM_REST_REL: f64 = 1e-12;
+/// Measured: 5.8e-15 against mpmath, 1.0e-14 against `πS0/(ck)` (lightly damped, ζ ≈ 1e-3).
+pub const VARIANCE_REL: f64 = 3e-14;
+/// Variances from rest against mpmath's quadrature of its own G², relative. Measured 5.3e-16.
+pub const FROM_REST_REL: f64 = 2e-15;
+/// Parseval: σ²(T) plus the one-term tail `2πS0 G(T)² T/(1+2α)` against the stationary value;
+/// limited by that tail estimate (its next term is ~T^{−α} smaller), not by the code.
+pub const PARSEVAL_REL: f64 = 1e-12;
 
 /// f64 unit roundoff (half an ulp of 1).
 pub const EPS: f64 = f64::EPSILON;
