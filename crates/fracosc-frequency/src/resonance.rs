@@ -73,6 +73,7 @@ pub struct ResonanceMp {
 /// Computed by [`resonance_mp`] at 20 digits from the exact f64 parameters and rounded.
 ///
 /// # Errors
+/// [`Error::Unbounded`] for `c = 0`, `k > 0` (the peak is infinite);
 /// [`Error::NotConverged`] if the peak is so close to vanishing (a near-double root) that
 /// the precision cap is reached.
 ///
@@ -110,7 +111,8 @@ pub fn resonance(osc: &Oscillator, response: Response) -> Result<Option<Resonanc
 /// interior maximum.
 ///
 /// # Errors
-/// [`Error::InvalidDigits`]; [`Error::NotConverged`] at the precision cap (near-double root).
+/// [`Error::InvalidDigits`]; [`Error::Unbounded`] for `c = 0`, `k > 0`;
+/// [`Error::NotConverged`] at the precision cap (near-double root).
 ///
 /// # Accuracy
 /// Roots bracketed with certain signs to `2^{−(bits+12)}` relative, values at two precisions
@@ -141,6 +143,12 @@ fn solve_verified(
     digits: u32,
 ) -> Result<Option<ResonanceMp>, Error> {
     check_digits(digits)?;
+    if e.c.is_zero() && !e.k.is_zero() {
+        return Err(Error::Unbounded {
+            quantity: "the resonance peak",
+            why: "with c = 0, |H| is infinite at omega = sqrt(k/m)".into(),
+        });
+    }
     let bits = bits_for(digits) + 12;
     let v = crate::mp::verified("resonance", digits, |prec| {
         let mut prec = prec;

@@ -228,4 +228,20 @@ fn bad_input_names_the_flag() {
         &["--omega", "unbounded"],
     );
     bad(&args(&["--omega", "1", "--digits", "0"]), &["--digits"]);
+    // undamped: the peak is infinite
+    bad(
+        &[
+            "frf",
+            "--m",
+            "1",
+            "--c",
+            "0",
+            "--k",
+            "1",
+            "--alpha",
+            "0.5",
+            "--resonance",
+        ],
+        &["unbounded", "c = 0"],
+    );
 }

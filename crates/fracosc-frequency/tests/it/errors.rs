@@ -44,6 +44,27 @@ fn frequencies() {
 }
 
 #[test]
+fn undamped_resonance_is_unbounded() {
+    let o = Oscillator::new(1.0, 0.0, 4.0, 0.5).expect("valid");
+    for r in [
+        Response::Displacement,
+        Response::Velocity,
+        Response::Acceleration,
+    ] {
+        assert!(matches!(
+            fracosc_frequency::resonance(&o, r),
+            Err(Error::Unbounded { .. })
+        ));
+    }
+    // no spring and no damper: |H| = 1/(m ω²) has no interior maximum
+    let o = Oscillator::new(1.0, 0.0, 0.0, 0.5).expect("valid");
+    assert_eq!(
+        fracosc_frequency::resonance(&o, Response::Displacement).expect("solves"),
+        None
+    );
+}
+
+#[test]
 fn parameters() {
     assert!(matches!(
         Oscillator::new(1.0, 1.0, 1.0, 2.0),
