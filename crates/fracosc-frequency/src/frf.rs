@@ -397,7 +397,8 @@ impl Frf {
                 _ => Some(0.0),
             }
         } else {
-            let v = self.c * omega.powf(self.alpha - 1.0) * self.sin;
+            // loss/ω rather than c ω^{α−1} sin: α − 1 is not exact in f64 for α < 1/2
+            let v = loss / omega;
             if v.is_finite() { Some(v) } else { None }
         };
         Ok(Element {

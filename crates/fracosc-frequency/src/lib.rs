@@ -17,8 +17,8 @@
 //! # Accuracy
 //! `H` in f64 within 3 ulp of `|H|` (normwise; measured 2.2 over 40,000 random points against
 //! the rug path), resonance values within 1 ulp (computed at 20 digits), stationary variances
-//! ≤ 1e-13 relative (estimated; measured ≤ 6e-15 against mpmath, 1e-14 against the α = 1
-//! closed form), σ²(t) ≤ 1e-12 relative (measured 5e-16 against mpmath). The
+//! ≤ 1e-13 relative (estimated; measured ≤ 6e-15 against mpmath, ≤ 1.2e-13 against the α = 1
+//! closed form over ζ down to 1e-4), σ²(t) ≤ 1e-12 relative (measured 5e-16 against mpmath). The
 //! arbitrary-precision paths verify their digits by two working precisions.
 //!
 //! # Examples

@@ -203,8 +203,9 @@ fn moment(frf: &Frf, psd: &Psd, force_scale: f64, j: i32, bp: &[f64]) -> Result<
 /// Adaptive Gauss–Kronrod (7/15) on `[0, b₀]` mapped by `ω = b₀e^{−u/(1−u)}`, between
 /// breakpoints at the resonance, half-power points and characteristic scales, and on
 /// `[b_n, ∞)` mapped by `ω = b_n/v`; estimated relative error ≤ 1e-13. Measured against
-/// mpmath at 30 digits ≤ 1e-14 relative (tests/data/frequency.json); at α = 1 against
-/// `πS0/(ck)` and `πS0/(cm)`.
+/// mpmath at 30 digits ≤ 6e-15 relative (tests/data/frequency.json); at α = 1 against
+/// `πS0/(ck)` and `πS0/(cm)` ≤ 1e-14 typically and 1.2e-13 at ζ ≈ 1e-4 (the estimate is
+/// not a strict bound for such light damping).
 ///
 /// # Examples
 /// ```

@@ -15,8 +15,9 @@ pub const ELEMENT_ULPS: f64 = 3.0;
 /// Resonance values in f64 against mpmath / rug: relative.
 pub const RESONANCE_REL: f64 = 1e-15;
 /// Stationary variances in f64 against mpmath and the α = 1 closed forms: relative.
-/// Measured: 5.8e-15 against mpmath, 1.0e-14 against `πS0/(ck)` (lightly damped, ζ ≈ 1e-3).
-pub const VARIANCE_REL: f64 = 3e-14;
+/// Measured: 5.8e-15 against mpmath, 1.0e-14 (CI) and 1.2e-13 (extensive, 6,000 cases, worst
+/// at ζ ≈ 1e-4) against `πS0/(ck)`; the quadrature's own estimate is held to 1e-13.
+pub const VARIANCE_REL: f64 = 2e-13;
 /// Variances from rest against mpmath's quadrature of its own G², relative. Measured 5.3e-16.
 pub const FROM_REST_REL: f64 = 2e-15;
 /// Parseval: σ²(T) plus the one-term tail `2πS0 G(T)² T/(1+2α)` against the stationary value;
