@@ -46,25 +46,27 @@ pub struct FrfArgs {
 /// error comes from one.
 pub fn map_err(e: freq::Error) -> CliError {
     use fracosc::green::Error as G;
+    // a joint condition names several parameters ("m, c, k")
+    let flags = |name: &str| {
+        name.split(", ")
+            .map(|n| format!("--{n}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     match &e {
         freq::Error::Green(G::InvalidParameter {
             name,
             value,
             allowed,
-        })
-        | freq::Error::Green(G::OutOfRange {
+        }) => CliError::flag(&flags(name), value, format!("{name} must be {allowed}")),
+        freq::Error::Green(G::OutOfRange {
             name,
             value,
             allowed,
         }) => CliError::flag(
-            // a joint condition names several parameters ("m, c, k")
-            &name
-                .split(", ")
-                .map(|n| format!("--{n}"))
-                .collect::<Vec<_>>()
-                .join(", "),
+            &flags(name),
             value,
-            format!("{name} must be {allowed}"),
+            format!("outside the range of the Green's-function evaluator ({allowed})"),
         ),
         _ if e.is_bad_input() => CliError::BadInput(e.to_string()),
         _ => CliError::Compute(e.to_string()),
