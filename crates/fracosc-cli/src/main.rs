@@ -47,6 +47,10 @@ enum Command {
     Figure(cmd::figure::FigureArgs),
     /// Several degrees of freedom M y'' + C D^α y + K y = F(t) from a JSON model file.
     Mdof(Box<cmd::mdof::MdofArgs>),
+    /// Frequency response H(iω) = 1/(k − mω² + c(iω)^α), damper element, resonance.
+    Frf(Box<cmd::frf::FrfArgs>),
+    /// Random vibration: stationary variances, or variances from rest under white noise.
+    Random(Box<cmd::random::RandomArgs>),
 }
 
 fn run(cli: Cli) -> Result<String, CliError> {
@@ -57,6 +61,8 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Response(a) => cmd::response::run(&a, cli.format),
         Command::Figure(a) => cmd::figure::run(&a, cli.format),
         Command::Mdof(a) => cmd::mdof::run(&a, cli.format),
+        Command::Frf(a) => cmd::frf::run(&a, cli.format),
+        Command::Random(a) => cmd::random::run(&a, cli.format),
     }
 }
 

@@ -2,7 +2,9 @@
 
 pub mod coiflet;
 pub mod figure;
+pub mod frf;
 pub mod green;
 pub mod mdof;
 pub mod ml;
+pub mod random;
 pub mod response;

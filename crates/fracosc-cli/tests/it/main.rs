@@ -3,12 +3,14 @@
 
 mod bad_input;
 mod coiflet;
+mod frf;
 mod green;
 mod inputs;
 mod mdof;
 mod messages;
 mod ml;
 mod outputs;
+mod random;
 mod reference;
 mod regressions;
 mod response;
