@@ -209,9 +209,5 @@ fn error_messages() {
                 .expect_err("alpha"),
         ),
     );
-    line(
-        "figure 5",
-        fracosc::paper::figure(5).expect_err("no figure 5"),
-    );
     insta::assert_snapshot!(s);
 }

@@ -1,5 +1,5 @@
-//! `cargo xtask figures`: regenerates `docs/figures/` (SVG, PNG and CSV of the paper's
-//! Figures 1–4) by running `fracosc figure all`.
+//! `cargo xtask figures`: regenerates `docs/figures/` (SVG, PNG, PDF and CSV of the paper's
+//! Figures 1–4, drawn from `fracosc-paper`'s data) by running `fracosc figure all`.
 
 use std::process::Command;
 

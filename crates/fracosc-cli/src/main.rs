@@ -37,8 +37,10 @@ enum Command {
     Coiflet(cmd::coiflet::CoifletArgs),
     /// Response y(t), y'(t) to initial conditions and a force.
     Response(Box<cmd::response::ResponseArgs>),
-    /// Recompute the paper's Figures 1–4 (SVG, PNG and CSV).
+    /// Recompute the paper's Figures 1–4 (SVG, PNG, PDF and CSV).
     Figure(cmd::figure::FigureArgs),
+    /// Plot columns of a CSV file (SVG, PNG or PDF).
+    Plot(cmd::plot::PlotArgs),
 }
 
 fn run(cli: Cli) -> Result<String, CliError> {
@@ -48,6 +50,7 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Coiflet(a) => cmd::coiflet::run(&a, cli.format),
         Command::Response(a) => cmd::response::run(&a, cli.format),
         Command::Figure(a) => cmd::figure::run(&a, cli.format),
+        Command::Plot(a) => cmd::plot::run(&a, cli.format),
     }
 }
 

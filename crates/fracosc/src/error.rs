@@ -16,9 +16,6 @@ pub enum Error {
     /// From the response solvers.
     #[error(transparent)]
     Response(#[from] fracosc_response::Error),
-    /// The paper has Figures 1 to 4 only.
-    #[error("figure {0} does not exist: the paper has figures 1, 2, 3 and 4")]
-    NoSuchFigure(u32),
     /// More than 15 digits were asked for a force or method that has no arbitrary-precision
     /// path (a bad request, not a failed computation).
     #[error("{digits} digits are not available for {what}: {supported}")]

@@ -40,9 +40,7 @@
 //! D.-P. Hong, Y.-M. Kim, J.-Z. Wang, "A New Approach for the Analysis Solution of Dynamic
 //! Systems Containing Fractional Derivative", KSME Int. J. 20 (2006).
 
-pub mod errata;
 mod error;
-pub mod paper;
 
 pub use error::Error;
 pub use fracosc_coiflet as coiflet;

@@ -1,10 +1,10 @@
 //! `docs/errata.md`: the paper's errata, each with the evidence fracosc computes
-//! (rendered from `fracosc::errata`, `fracosc::coiflet` and the solvers).
+//! (rendered from `fracosc_paper::errata`, `fracosc::coiflet` and the solvers).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use fracosc::errata::{self, Gamma2};
+use fracosc_paper::errata::{self, Gamma2};
 
 use super::GeneratedFile;
 
@@ -23,6 +23,8 @@ pub fn generate() -> Result<Vec<GeneratedFile>, String> {
     for j in [4u32, 6, 8, 10] {
         wav.push((j, errata::wavelet_error(j).map_err(e)?));
     }
+    let fig4 = errata::fig4_wavelet_errors().map_err(e)?;
+    let fig4_parts = errata::fig4_j5_error_by_part().map_err(e)?;
     let lim12 = errata::f64_series_limit(1.0, 20.0, 400.0, a).map_err(e)?;
     let mut lim34 = Vec::new();
     for (name, d) in [("π/4", 4.0), ("π/6", 6.0), ("π/15", 15.0)] {
@@ -58,7 +60,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, String> {
     );
     let _ = writeln!(
         w,
-        "(`fracosc::errata`, the solvers and `fracosc-coiflet`); the reference values quoted"
+        "(`fracosc_paper::errata`, the solvers and `fracosc-coiflet`); the reference values quoted"
     );
     let _ = writeln!(
         w,
@@ -279,6 +281,50 @@ pub fn generate() -> Result<Vec<GeneratedFile>, String> {
         "- \"Coiflets with N = 18, M1 = 7\" in the text of Figs. 3–4 means the 18-tap column"
     );
     let _ = writeln!(w, "  (N = 6) of Table 1.");
+    let shown: Vec<String> = fig4
+        .iter()
+        .map(|(j, rel)| {
+            if *rel >= 1e-3 {
+                format!("{:.2} % at j = {j}", 100.0 * rel)
+            } else {
+                format!("{rel:.1e} at j = {j}")
+            }
+        })
+        .collect();
+    let _ = writeln!(
+        w,
+        "- Fig. 4 (k = 100, c = 40, α = π/4, f = 2^−t ln(t² + 7/10) sin(10πt)^9): the Coiflet"
+    );
+    let _ = writeln!(
+        w,
+        "  quadrature's largest error, relative to max|y| on 401 points of [0, 2], is {}.",
+        shown.join(", ")
+    );
+    let _ = writeln!(
+        w,
+        "  The j = 5 curve is wrong because sin(10πt)^9 is a sum of sines at 5, 15, 25, 35 and"
+    );
+    let _ = writeln!(
+        w,
+        "  45 Hz while j = 5 samples f every 2^−5 = 0.031 (Nyquist frequency 16 Hz): the 25–45 Hz"
+    );
+    let _ = writeln!(
+        w,
+        "  parts are aliased and the 15 Hz part has barely two samples per period. Solved part by"
+    );
+    let parts: Vec<String> = fig4_parts
+        .iter()
+        .map(|(name, rel)| format!("{name}: {:.1} %", 100.0 * rel))
+        .collect();
+    let _ = writeln!(
+        w,
+        "  part at j = 5, the error of each part alone (relative to max|y| of the whole response) is"
+    );
+    let _ = writeln!(
+        w,
+        "  {}. Read the paper's j = 5 curve as qualitative.",
+        parts.join(", ")
+    );
     Ok(vec![GeneratedFile {
         path: PathBuf::from("docs/errata.md"),
         contents: s,

@@ -1,23 +1,33 @@
-//! `fracosc figure 1|2|3|4|all --out DIR`: recomputes the paper's figures and writes, per
-//! figure, `figN.svg`, `figN.png` and `figN.csv` (the plotted data) into DIR.
+//! `fracosc figure 1|2|3|4|all|bagley-torvik --out DIR`: recomputes the paper's figures
+//! (`fracosc-paper`) and writes, per figure, `NAME.svg`, `NAME.png`, `NAME.pdf` and
+//! `NAME.csv` (the plotted data) into DIR. `all` is Figures 1–4.
 
 use crate::common::{Format, Table, fmt_f64};
 use crate::error::{CliError, CliResult};
 use crate::plot::{self, Series, Style};
 use clap::Args;
-use fracosc::paper::{self, CurveKind, Figure};
+use fracosc_paper::{CurveKind, Figure, Scale};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// Flags of `fracosc figure`.
 #[derive(Debug, Clone, Args)]
 pub struct FigureArgs {
-    /// Which figure: 1, 2, 3, 4 or all.
-    #[arg(value_name = "1|2|3|4|all")]
+    /// Which figure: 1, 2, 3, 4, all (Figures 1–4) or bagley-torvik (y'' + D^{3/2} y + y =
+    /// 8·(t ≤ 1), computed where the solvers accept α = 3/2).
+    #[arg(value_name = "1|2|3|4|all|bagley-torvik")]
     which: String,
-    /// Output directory (created if missing).
+    /// Output directory (created if missing); each figure is written as NAME.svg, NAME.png,
+    /// NAME.pdf and NAME.csv.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
+}
+
+/// One figure to compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Which {
+    Paper(u32),
+    BagleyTorvik,
 }
 
 fn style(kind: CurveKind) -> Style {
@@ -27,30 +37,38 @@ fn style(kind: CurveKind) -> Style {
     }
 }
 
-fn write_figure(dir: &Path, fig: &Figure) -> CliResult<Vec<PathBuf>> {
-    let stem = format!("fig{}", fig.number);
-    let panels: Vec<plot::Panel> = fig
-        .panels
-        .iter()
-        .map(|p| plot::Panel {
-            title: p.title.clone(),
-            xlabel: "t".into(),
-            ylabel: p.ylabel.clone(),
-            series: p
-                .curves
-                .iter()
-                .map(|c| Series {
-                    label: c.label.clone(),
-                    x: fig.t.clone(),
-                    y: c.values.clone(),
-                    style: style(c.kind),
-                    color: c.group,
-                })
-                .collect(),
-        })
-        .collect();
-    plot::write(dir, &stem, &panels)?;
-    let curves: Vec<&paper::Curve> = fig.panels.iter().flat_map(|p| &p.curves).collect();
+/// The figure as a picture.
+fn picture(fig: &Figure) -> plot::Plot {
+    plot::Plot {
+        title: fig.title.clone(),
+        caption: fig.caption.clone(),
+        panels: fig
+            .panels
+            .iter()
+            .map(|p| plot::Panel {
+                title: p.title.clone(),
+                xlabel: "t".into(),
+                ylabel: p.ylabel.clone(),
+                log_y: p.scale == Scale::Log10,
+                series: p
+                    .curves
+                    .iter()
+                    .map(|c| Series {
+                        label: c.label.clone(),
+                        x: fig.t.clone(),
+                        y: c.values.clone(),
+                        style: style(c.kind),
+                        color: c.group,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    }
+}
+
+/// The plotted data: `t` and one column per curve.
+fn table(fig: &Figure) -> Table {
+    let curves: Vec<&fracosc_paper::Curve> = fig.panels.iter().flat_map(|p| &p.curves).collect();
     let mut table = Table {
         header: std::iter::once("t".to_string())
             .chain(curves.iter().map(|c| c.column.clone()))
@@ -62,29 +80,37 @@ fn write_figure(dir: &Path, fig: &Figure) -> CliResult<Vec<PathBuf>> {
         row.extend(curves.iter().map(|c| fmt_f64(c.values[i])));
         table.rows.push(row);
     }
-    let csv = dir.join(format!("{stem}.csv"));
+    table
+}
+
+fn write_figure(dir: &Path, fig: &Figure) -> CliResult<Vec<PathBuf>> {
+    let table = table(fig);
+    table.check(&format!("figure {}", fig.name))?;
+    let mut written = plot::write_all(dir, &fig.name, &picture(fig))?;
+    let csv = dir.join(format!("{}.csv", fig.name));
     std::fs::write(&csv, table.to_csv()?)
         .map_err(|e| CliError::Compute(format!("cannot write {}: {e}", csv.display())))?;
-    Ok(vec![
-        dir.join(format!("{stem}.svg")),
-        dir.join(format!("{stem}.png")),
-        csv,
-    ])
+    written.push(csv);
+    Ok(written)
+}
+
+fn parse(which: &str) -> CliResult<Vec<Which>> {
+    match which {
+        "all" => Ok((1..=4).map(Which::Paper).collect()),
+        "bagley-torvik" => Ok(vec![Which::BagleyTorvik]),
+        s => match s.parse::<u32>() {
+            Ok(n @ 1..=4) => Ok(vec![Which::Paper(n)]),
+            _ => Err(CliError::BadInput(format!(
+                "invalid figure '{}': allowed values are 1, 2, 3, 4, all and bagley-torvik",
+                crate::error::shown(s)
+            ))),
+        },
+    }
 }
 
 /// Runs the command; returns the list of files written.
 pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
-    let numbers: Vec<u32> = match a.which.as_str() {
-        "all" => vec![1, 2, 3, 4],
-        s => match s.parse::<u32>() {
-            Ok(n @ 1..=4) => vec![n],
-            _ => {
-                return Err(CliError::BadInput(format!(
-                    "invalid figure '{s}': allowed values are 1, 2, 3, 4 and all"
-                )));
-            }
-        },
-    };
+    let which = parse(&a.which)?;
     std::fs::create_dir_all(&a.out).map_err(|e| {
         CliError::BadInput(format!(
             "--out {}: cannot create the directory: {e}",
@@ -92,8 +118,18 @@ pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
         ))
     })?;
     let mut written = Vec::new();
-    for n in numbers {
-        let fig = paper::figure(n).map_err(|e| CliError::Compute(e.to_string()))?;
+    for w in which {
+        let fig = match w {
+            Which::Paper(n) => fracosc_paper::figure(n),
+            Which::BagleyTorvik => fracosc_paper::bagley_torvik::figure(),
+        }
+        .map_err(|e| {
+            let name = match w {
+                Which::Paper(n) => format!("figure {n}"),
+                Which::BagleyTorvik => "figure bagley-torvik".into(),
+            };
+            CliError::Compute(format!("{name} cannot be computed: {e}"))
+        })?;
         written.extend(write_figure(&a.out, &fig)?);
     }
     let files: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();

@@ -4,4 +4,5 @@ pub mod coiflet;
 pub mod figure;
 pub mod green;
 pub mod ml;
+pub mod plot;
 pub mod response;

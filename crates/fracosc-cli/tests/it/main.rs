@@ -6,6 +6,7 @@ mod coiflet;
 mod green;
 mod messages;
 mod ml;
+mod plot;
 mod reference;
 mod regressions;
 mod response;

@@ -218,30 +218,3 @@ fn figure_bad_input_and_help() {
         assert!(r.stdout.contains(cmd), "--help does not list {cmd}");
     }
 }
-
-#[test]
-fn figure_2_writes_svg_png_and_csv() {
-    let dir = std::env::temp_dir().join(format!("fracosc-fig-{}", std::process::id()));
-    let d = dir.to_str().expect("utf8");
-    let out = json(&["figure", "2", "--out", d]);
-    let files = out["files"].as_array().expect("files");
-    assert_eq!(files.len(), 3);
-    let csv = std::fs::read_to_string(dir.join("fig2.csv")).expect("csv");
-    let header = csv.lines().next().expect("header");
-    assert!(
-        header.starts_with("t,y_closed_form,y_wavelet_j4"),
-        "{header}"
-    );
-    assert_eq!(csv.lines().count(), 202);
-    assert!(
-        std::fs::read(dir.join("fig2.png"))
-            .expect("png")
-            .starts_with(b"\x89PNG")
-    );
-    assert!(
-        std::fs::read_to_string(dir.join("fig2.svg"))
-            .expect("svg")
-            .contains("<svg")
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-}

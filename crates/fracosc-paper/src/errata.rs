@@ -2,9 +2,9 @@
 //! printed claim next to its correction so that `docs/errata.md` states measured numbers.
 
 use crate::Error;
-use fracosc_response::{
-    CoifletFamily, Derivative, Force, InitialConditions, Method, Oscillator, Parallelism,
-    WaveletOptions, solve,
+use fracosc::{
+    CoifletFamily, Derivative, Forcing as Force, InitialConditions, Method, Oscillator,
+    Parallelism, WaveletOptions, solve,
 };
 use rug::Float;
 use rug::ops::Pow;
@@ -24,18 +24,18 @@ pub enum Gamma2 {
 /// `e = 2n + (2−α)j`.
 ///
 /// # Errors
-/// [`Error::Special`] if a hypergeometric term fails; [`Error::Accuracy`] if the double series
+/// [`Error::Fracosc`] if a hypergeometric term fails; [`Error::NotConverged`] if the double series
 /// does not settle within 400 × 400 terms.
 ///
 /// # Examples
 /// ```
-/// use fracosc::errata::{eq29_y, Gamma2};
+/// use fracosc_paper::errata::{eq29_y, Gamma2};
 /// let a = std::f64::consts::FRAC_PI_4;
 /// let right = eq29_y(1.0, 20.0, 400.0, a, -6.0, 0.5, Gamma2::Corrected)?;
 /// let wrong = eq29_y(1.0, 20.0, 400.0, a, -6.0, 0.5, Gamma2::Printed)?;
 /// assert!((right - 2.0439443087960968e-4).abs() < 1e-15);
 /// assert!(wrong < 0.0);
-/// # Ok::<(), fracosc::Error>(())
+/// # Ok::<(), fracosc_paper::Error>(())
 /// ```
 ///
 /// # References
@@ -66,7 +66,7 @@ pub fn eq29_y(
                 Gamma2::Printed => Float::with_val(PREC, &e + 2u32),
                 Gamma2::Corrected => Float::with_val(PREC, &e + 3u32),
             };
-            let hyp = fracosc_special::mp::hyp_pfq(&one, &[gamma2], &z, 40)?.value;
+            let hyp = fracosc::special::mp::hyp_pfq(&one, &[gamma2], &z, 40)?.value;
             let mut term = Float::with_val(PREC, &binom * Float::with_val(PREC, (&kf).pow(n)));
             term *= Float::with_val(PREC, (&cf).pow(j));
             term /= Float::with_val(PREC, (&mf).pow(n + j + 1));
@@ -93,7 +93,7 @@ pub fn eq29_y(
         binom_row *= j + 1; // (j+1)!/(0! (j+1)!) stays 1; kept for clarity
         binom_row /= j + 1;
     }
-    Err(Error::Accuracy(
+    Err(Error::NotConverged(
         "eq. 29 double series did not settle within 400 x 400 terms".into(),
     ))
 }
@@ -107,9 +107,9 @@ pub fn eq29_y(
 ///
 /// # Examples
 /// ```
-/// let (err, ymax) = fracosc::errata::wavelet_error(6)?;
+/// let (err, ymax) = fracosc_paper::errata::wavelet_error(6)?;
 /// assert!(err < 1e-6 && ymax > 2e-3);
-/// # Ok::<(), fracosc::Error>(())
+/// # Ok::<(), fracosc_paper::Error>(())
 /// ```
 ///
 /// # References
@@ -154,9 +154,9 @@ pub fn wavelet_error(j: u32) -> Result<(f64, f64), Error> {
 ///
 /// # Examples
 /// ```
-/// let (rl, cap) = fracosc::errata::rl_vs_caputo(0.1)?;
+/// let (rl, cap) = fracosc_paper::errata::rl_vs_caputo(0.1)?;
 /// assert!((rl + 0.4511).abs() < 1e-4 && (cap + 0.0719).abs() < 1e-4);
-/// # Ok::<(), fracosc::Error>(())
+/// # Ok::<(), fracosc_paper::Error>(())
 /// ```
 ///
 /// # References
@@ -188,7 +188,7 @@ pub fn rl_vs_caputo(t: f64) -> Result<(f64, f64), Error> {
 /// ```
 /// let col = fracosc::coiflet::paper_table1_printed(4).expect("printed column");
 /// let a: Vec<f64> = col.iter().map(|s| s.parse().expect("number")).collect();
-/// assert!((fracosc::errata::m1_of(&a) - 7.0).abs() < 1e-9);
+/// assert!((fracosc_paper::errata::m1_of(&a) - 7.0).abs() < 1e-9);
 /// ```
 pub fn m1_of(a: &[f64]) -> f64 {
     0.5 * a.iter().enumerate().map(|(k, v)| k as f64 * v).sum::<f64>()
@@ -204,20 +204,113 @@ pub fn m1_of(a: &[f64]) -> f64 {
 ///
 /// # Examples
 /// ```
-/// let t = fracosc::errata::f64_series_limit(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+/// let t = fracosc_paper::errata::f64_series_limit(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
 /// assert!(t > 1.0 && t < 2.0);
-/// # Ok::<(), fracosc::Error>(())
+/// # Ok::<(), fracosc_paper::Error>(())
 /// ```
 pub fn f64_series_limit(m: f64, c: f64, k: f64, alpha: f64) -> Result<f64, Error> {
-    let g = fracosc_green::Green::new(fracosc_green::Params::new(m, c, k, alpha)?)?;
+    let g = fracosc::green::Green::new(fracosc::green::Params::new(m, c, k, alpha)?)?;
     let s_plus = g.s_plus();
     let mut scale = 0.0f64;
     for i in 1..100_000 {
         let t = f64::from(i) * 0.01;
-        scale = scale.max(g.eval(t, fracosc_green::Kernel::G)?.abs());
+        scale = scale.max(g.eval(t, fracosc::green::Kernel::G)?.abs());
         if std::f64::consts::LOG10_E * s_plus * t - scale.log10() >= 16.0 {
             return Ok(t);
         }
     }
     Ok(f64::INFINITY)
+}
+
+/// The largest error of the paper's Coiflet quadrature on Fig. 4's curves (401 points of
+/// [0, 2]), relative to max|y| of the accurate solution, for each scale of
+/// [`FIG4_SCALES`](crate::figures::FIG4_SCALES): `(j, error)`.
+///
+/// # Errors
+/// Solver errors.
+///
+/// # Examples
+/// ```
+/// let e = fracosc_paper::errata::fig4_wavelet_errors()?;
+/// assert_eq!(e[0].0, 5);
+/// assert!(e[0].1 > 0.2 && e[0].1 < 0.3); // j = 5: 25 % of max|y|
+/// assert!(e[2].1 < 1e-4); // j = 8
+/// # Ok::<(), fracosc_paper::Error>(())
+/// ```
+///
+/// # References
+/// Hong, Kim & Wang (2006), Fig. 4.
+pub fn fig4_wavelet_errors() -> Result<Vec<(u32, f64)>, Error> {
+    let fig = crate::figures::figure4()?;
+    let curves = &fig.panels[1].curves;
+    let accurate = &curves[0].values;
+    Ok(crate::figures::FIG4_SCALES
+        .into_iter()
+        .zip(&curves[1..])
+        .map(|(j, c)| (j, crate::figures::max_rel_error(&c.values, accurate)))
+        .collect())
+}
+
+/// The parts of Fig. 4's force by frequency: `sin^9 x = (126 sin x − 84 sin 3x + 36 sin 5x
+/// − 9 sin 7x + sin 9x)/256` with `x = 10πt`, times the envelope `2^−t ln(t² + 7/10)`:
+/// `(name, formula)` for the 5 Hz part, the 15 Hz part and the 25–45 Hz parts together.
+pub const FIG4_FORCE_PARTS: [(&str, &str); 3] = [
+    ("5 Hz", "2^(-t)*ln(t^2+7/10)*(126/256)*sin(10*pi*t)"),
+    ("15 Hz", "2^(-t)*ln(t^2+7/10)*(-84/256)*sin(30*pi*t)"),
+    (
+        "25-45 Hz",
+        "2^(-t)*ln(t^2+7/10)*(36*sin(50*pi*t)-9*sin(70*pi*t)+sin(90*pi*t))/256",
+    ),
+];
+
+/// Why Fig. 4's j = 5 curve is wrong: the error of the Coiflet quadrature at j = 5 for each
+/// part of the force in [`FIG4_FORCE_PARTS`] solved alone, relative to max|y| of the whole
+/// response (401 points of [0, 2]): `(name, error)`. The parts above the sampling's Nyquist
+/// frequency (2^5/2 = 16 Hz) are aliased.
+///
+/// # Errors
+/// Solver errors.
+///
+/// # Examples
+/// ```
+/// let parts = fracosc_paper::errata::fig4_j5_error_by_part()?;
+/// assert_eq!(parts[0].0, "5 Hz");
+/// assert!(parts[0].1 < 0.02); // resolved: about 1 %
+/// assert!(parts[2].1 > 0.2); // aliased: about 33 %
+/// # Ok::<(), fracosc_paper::Error>(())
+/// ```
+pub fn fig4_j5_error_by_part() -> Result<Vec<(&'static str, f64)>, Error> {
+    let fig = crate::figures::figure4()?;
+    let whole = &fig.panels[1].curves[0].values;
+    let scale = whole.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let osc = Oscillator::new(1.0, 40.0, 100.0, std::f64::consts::FRAC_PI_4)?;
+    let rest = InitialConditions::rest();
+    let mut out = Vec::new();
+    for (name, text) in FIG4_FORCE_PARTS {
+        let force = Force::formula(text)?;
+        let accurate = solve(
+            &osc,
+            &rest,
+            &force,
+            &Method::Quadrature(fracosc::QuadratureOptions::new(1e-13)?),
+            &fig.t,
+            Parallelism::Rayon,
+        )?;
+        let w = solve(
+            &osc,
+            &rest,
+            &force,
+            &Method::Wavelet(WaveletOptions::new(6, CoifletFamily::Paper, 5)?),
+            &fig.t,
+            Parallelism::Rayon,
+        )?;
+        let err = accurate
+            .y
+            .iter()
+            .zip(&w.y)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        out.push((name, err / scale));
+    }
+    Ok(out)
 }

@@ -2,11 +2,13 @@
 //! method where it has one (closed form, Coiflet quadrature at the paper's scales) beside
 //! fracosc's accurate solution.
 //!
-//! m = 1 throughout and t ∈ [0, 2] (the paper states neither; see `docs/errata.md`).
+//! m = 1 throughout and t ∈ [0, 2] (the paper states neither; see `docs/errata.md`). Each
+//! figure carries its parameters in its title and what its curves are, with their measured
+//! errors, in its caption.
 
 use crate::Error;
-use fracosc_response::{
-    CoifletFamily, Force, ForceKind, InitialConditions, Method, Oscillator, Parallelism,
+use fracosc::{
+    CoifletFamily, ForceKind, Forcing as Force, InitialConditions, Method, Oscillator, Parallelism,
     QuadratureOptions, WaveletOptions, solve,
 };
 
@@ -37,6 +39,16 @@ pub struct Curve {
     pub group: usize,
 }
 
+/// How a panel's y axis is scaled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scale {
+    /// Linear.
+    Linear,
+    /// Logarithmic (base 10): only positive values are drawn; an exact zero (an error that
+    /// vanishes at t = 0, say) leaves a gap instead of a spike.
+    Log10,
+}
+
 /// One set of axes of a figure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Panel {
@@ -44,6 +56,8 @@ pub struct Panel {
     pub title: String,
     /// y-axis label.
     pub ylabel: String,
+    /// The y axis scale.
+    pub scale: Scale,
     /// The curves.
     pub curves: Vec<Curve>,
 }
@@ -51,15 +65,20 @@ pub struct Panel {
 /// A recomputed figure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Figure {
-    /// 1 to 4.
-    pub number: u32,
-    /// What the figure shows.
+    /// The file stem: `fig1` to `fig4` for the paper's figures.
+    pub name: String,
+    /// What the figure shows, with its parameters.
     pub title: String,
+    /// Lines printed under the title: the methods, the measured errors, notes.
+    pub caption: Vec<String>,
     /// The common time grid.
     pub t: Vec<f64>,
     /// Panels, left to right.
     pub panels: Vec<Panel>,
 }
+
+/// The scales j of the Coiflet curves of Fig. 4.
+pub const FIG4_SCALES: [u32; 3] = [5, 6, 8];
 
 /// Points of the time grid on [0, 2] for each figure.
 pub const GRID_POINTS: usize = 201;
@@ -102,6 +121,34 @@ fn fmt_num(v: f64) -> String {
     if s.len() > 8 { format!("{v:.4}") } else { s }
 }
 
+/// The largest |a − b| over the grid, relative to max|b|.
+pub(crate) fn max_rel_error(a: &[f64], b: &[f64]) -> f64 {
+    let err = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    let scale = b.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    if scale > 0.0 { err / scale } else { err }
+}
+
+/// A relative error for a caption: a percentage with two significant digits down to 0.1 %
+/// (`25 %`, `1.2 %`, `0.12 %`), below that the fraction itself (`1.5e-5`).
+fn percent(rel: f64) -> String {
+    let p = 100.0 * rel;
+    if p >= 10.0 {
+        format!("{p:.0} %")
+    } else if p >= 0.1 {
+        let digits = (1 - p.log10().floor() as i32).clamp(0, 3) as usize;
+        format!("{p:.digits$} %")
+    } else {
+        format!("{rel:.1e}")
+    }
+}
+
+/// The paper's Coiflet quadrature as used in Figs. 2–4.
+const WAVELET_NOTE: &str = "wavelet: the paper's Coiflet quadrature (Table 1, N = 6, with the errata of docs/errata.md corrected)";
+
 /// Fig. 1: y and ẏ for f = e^{vt}, v ∈ {−6, −3, −2, −1, 0, 0.5, 1}; k = 400, c = 20,
 /// α = π/4 (closed form, Eq. 29–30 corrected).
 ///
@@ -135,18 +182,25 @@ pub fn figure1() -> Result<Figure, Error> {
         });
     }
     Ok(Figure {
-        number: 1,
-        title: "Fig. 1: response to f = exp(v t); k = 400, c = 20, alpha = pi/4".into(),
+        name: "fig1".into(),
+        title: "Fig. 1: y'' + 20 D^α y + 400 y = exp(v t), α = π/4, m = 1, at rest at t = 0".into(),
+        caption: vec![
+            "closed form (Eq. 29–30 with the corrected γ2), Riemann–Liouville derivative, \
+             201 points on [0, 2]"
+                .into(),
+        ],
         t,
         panels: vec![
             Panel {
                 title: "(a) Displacement".into(),
                 ylabel: "y(t)".into(),
+                scale: Scale::Linear,
                 curves: y,
             },
             Panel {
                 title: "(b) Velocity".into(),
                 ylabel: "y'(t)".into(),
+                scale: Scale::Linear,
                 curves: yd,
             },
         ],
@@ -154,7 +208,8 @@ pub fn figure1() -> Result<Figure, Error> {
 }
 
 /// Fig. 2: closed form vs the Coiflet quadrature (Table 1, N = 6) at j = 4, 6 for
-/// f = e^{−6t}; k = 400, c = 20, α = π/4.
+/// f = e^{−6t}; k = 400, c = 20, α = π/4. The second panel holds the absolute errors of the
+/// wavelet solutions on a log scale (exactly 0 at t = 0, where both solutions vanish).
 ///
 /// # Errors
 /// Propagates solver errors.
@@ -171,16 +226,21 @@ pub fn figure2() -> Result<Figure, Error> {
         group: 0,
     }];
     let mut errors = Vec::new();
+    let mut measured = Vec::new();
     for (group, j) in [(1, 4), (2, 6)] {
         let w = wavelet(&osc, &force, &t, j)?;
-        let err = w
+        let err: Vec<f64> = w
             .iter()
             .zip(&curves[0].values)
-            .map(|(a, b)| (a - b).abs().max(1e-20).log10())
+            .map(|(a, b)| (a - b).abs())
             .collect();
+        measured.push(format!(
+            "j = {j}: {}",
+            percent(max_rel_error(&w, &curves[0].values))
+        ));
         errors.push(Curve {
             label: format!("wavelet, j = {j}"),
-            column: format!("log10_abs_error_wavelet_j{j}"),
+            column: format!("abs_error_wavelet_j{j}"),
             values: err,
             kind: CurveKind::Wavelet,
             group,
@@ -194,18 +254,28 @@ pub fn figure2() -> Result<Figure, Error> {
         });
     }
     Ok(Figure {
-        number: 2,
-        title: "Fig. 2: analytical vs wavelet solution, f = exp(-6t)".into(),
+        name: "fig2".into(),
+        title: "Fig. 2: y'' + 20 D^α y + 400 y = exp(−6 t), α = π/4, m = 1, at rest at t = 0"
+            .into(),
+        caption: vec![
+            format!("analytical: closed form (Eq. 29, corrected γ2); {WAVELET_NOTE}"),
+            format!(
+                "max error relative to max|y| on 201 points of [0, 2]: {}",
+                measured.join(", ")
+            ),
+        ],
         t,
         panels: vec![
             Panel {
                 title: "(a) Displacement".into(),
                 ylabel: "y(t)".into(),
+                scale: Scale::Linear,
                 curves,
             },
             Panel {
                 title: "(b) Error of the wavelet solutions".into(),
-                ylabel: "log10 |y_wavelet - y|".into(),
+                ylabel: "|y_wavelet − y|".into(),
+                scale: Scale::Log10,
                 curves: errors,
             },
         ],
@@ -220,6 +290,7 @@ fn force_panel(t: &[f64], force: &Force, text: &str) -> Result<Panel, Error> {
     Ok(Panel {
         title: format!("(a) Force f(t) = {text}"),
         ylabel: "f(t)".into(),
+        scale: Scale::Linear,
         curves: vec![Curve {
             label: "f(t)".into(),
             column: "f".into(),
@@ -240,35 +311,49 @@ pub fn figure3() -> Result<Figure, Error> {
     let force = Force::formula(text)?;
     let t = grid(GRID_POINTS);
     let mut curves = Vec::new();
-    for (group, (name, d)) in [("pi/4", 4.0), ("pi/6", 6.0), ("pi/15", 15.0)]
+    let mut measured = Vec::new();
+    for (group, (name, d)) in [("π/4", 4.0), ("π/6", 6.0), ("π/15", 15.0)]
         .into_iter()
         .enumerate()
     {
         let osc = Oscillator::new(1.0, 40.0, 100.0, std::f64::consts::PI / d)?;
         let (y, _) = accurate(&osc, &force, &t)?;
+        let w = wavelet(&osc, &force, &t, 10)?;
+        measured.push(format!("α = {name}: {}", percent(max_rel_error(&w, &y))));
         curves.push(Curve {
-            label: format!("alpha = {name}, accurate"),
+            label: format!("α = {name}, accurate"),
             column: format!("y_alpha_pi_{d}_accurate"),
             values: y,
             kind: CurveKind::Accurate,
             group,
         });
         curves.push(Curve {
-            label: format!("alpha = {name}, wavelet j = 10"),
+            label: format!("α = {name}, wavelet j = 10"),
             column: format!("y_alpha_pi_{d}_wavelet_j10"),
-            values: wavelet(&osc, &force, &t, 10)?,
+            values: w,
             kind: CurveKind::Wavelet,
             group,
         });
     }
     Ok(Figure {
-        number: 3,
-        title: "Fig. 3: k = 100, c = 40, three orders alpha".into(),
+        name: "fig3".into(),
+        title: "Fig. 3: y'' + 40 D^α y + 100 y = f(t), α = π/4, π/6, π/15, m = 1, at rest at t = 0"
+            .into(),
+        caption: vec![
+            format!(
+                "accurate: graded Gauss quadrature of the Duhamel integral (tolerance 1e-13); {WAVELET_NOTE}, j = 10"
+            ),
+            format!(
+                "max error of the wavelet curves relative to max|y| on 201 points of [0, 2]: {}",
+                measured.join(", ")
+            ),
+        ],
         panels: vec![
-            force_panel(&t, &force, "10^-t ln(t^2+3) sin(4 pi t)^6")?,
+            force_panel(&t, &force, "10^-t ln(t²+3) sin(4πt)^6")?,
             Panel {
                 title: "(b) Displacement".into(),
                 ylabel: "y(t)".into(),
+                scale: Scale::Linear,
                 curves,
             },
         ],
@@ -277,7 +362,12 @@ pub fn figure3() -> Result<Figure, Error> {
 }
 
 /// Fig. 4: f = 2^{−t} ln(t²+7/10) sin(10πt)^9; k = 100, c = 40, α = π/4; Coiflet quadrature
-/// at j = 5, 6, 8 beside the accurate solution.
+/// at j = 5, 6, 8 beside the accurate solution. The caption states how wrong the j = 5
+/// curve is (about 25 % of max|y|) and why: at that scale the force is sampled every
+/// 2^−5 = 0.031 (Nyquist frequency 16 Hz), while sin(10πt)^9 is a sum of sines at 5, 15, 25,
+/// 35 and 45 Hz: the 25–45 Hz parts are aliased and the 15 Hz part is barely resolved
+/// ([`errata::fig4_j5_error_by_part`](crate::errata::fig4_j5_error_by_part) solves each part
+/// alone).
 ///
 /// # Errors
 /// Propagates solver errors.
@@ -294,23 +384,45 @@ pub fn figure4() -> Result<Figure, Error> {
         kind: CurveKind::Accurate,
         group: 0,
     }];
-    for (group, j) in [(1, 5), (2, 6), (3, 8)] {
+    let mut measured = Vec::new();
+    for (group, j) in (1..).zip(FIG4_SCALES) {
+        let w = wavelet(&osc, &force, &t, j)?;
+        measured.push(format!(
+            "j = {j}: {}",
+            percent(max_rel_error(&w, &curves[0].values))
+        ));
         curves.push(Curve {
             label: format!("wavelet, j = {j}"),
             column: format!("y_wavelet_j{j}"),
-            values: wavelet(&osc, &force, &t, j)?,
+            values: w,
             kind: CurveKind::Wavelet,
             group,
         });
     }
     Ok(Figure {
-        number: 4,
-        title: "Fig. 4: k = 100, c = 40, alpha = pi/4".into(),
+        name: "fig4".into(),
+        title: "Fig. 4: y'' + 40 D^α y + 100 y = f(t), α = π/4, m = 1, at rest at t = 0".into(),
+        caption: vec![
+            format!(
+                "accurate: graded Gauss quadrature of the Duhamel integral (tolerance 1e-13); {WAVELET_NOTE}"
+            ),
+            format!(
+                "max error of the wavelet curves relative to max|y| on 401 points of [0, 2]: {}",
+                measured.join(", ")
+            ),
+            format!(
+                "the j = 5 curve is {} wrong: sin(10πt)^9 is a sum of sines at 5, 15, 25, 35 and 45 Hz; j = 5 samples f \
+                 every 2^-5 = 0.031 (Nyquist frequency 16 Hz), so its 25–45 Hz parts are aliased and the 15 Hz part \
+                 has barely two samples per period",
+                percent(max_rel_error(&curves[1].values, &curves[0].values))
+            ),
+        ],
         panels: vec![
-            force_panel(&t, &force, "2^-t ln(t^2+7/10) sin(10 pi t)^9")?,
+            force_panel(&t, &force, "2^-t ln(t²+7/10) sin(10πt)^9")?,
             Panel {
                 title: "(b) Displacement".into(),
                 ylabel: "y(t)".into(),
+                scale: Scale::Linear,
                 curves,
             },
         ],
@@ -325,13 +437,13 @@ pub fn figure4() -> Result<Figure, Error> {
 ///
 /// # Examples
 /// ```
-/// let fig = fracosc::paper::figure(2)?;
+/// let fig = fracosc_paper::figure(2)?;
 /// assert_eq!(fig.panels.len(), 2);
 /// let exact = &fig.panels[0].curves[0].values;
 /// let peak = exact.iter().cloned().fold(0.0, f64::max);
 /// assert!((peak - 2.28e-3).abs() < 1e-5); // max y of Fig. 2 on the 201-point grid
-/// assert!(fracosc::paper::figure(5).is_err());
-/// # Ok::<(), fracosc::Error>(())
+/// assert!(matches!(fracosc_paper::figure(5), Err(fracosc_paper::Error::NoSuchFigure(5))));
+/// # Ok::<(), fracosc_paper::Error>(())
 /// ```
 pub fn figure(n: u32) -> Result<Figure, Error> {
     match n {

@@ -1,0 +1,126 @@
+//! The Bagley–Torvik equation `y'' + D^{3/2} y + y = f(t)` (a rigid plate immersed in a
+//! Newtonian fluid, α = 3/2), the standard test problem for fractional oscillators, under a
+//! rectangular load `f = 8` for `t ≤ 1`, `0` after, on `[0, 30]`: y and its error estimate.
+//!
+//! The load is given as samples on a uniform grid with the jump at a sample (`t = 1`), and
+//! solved by product integration against their piecewise-linear interpolant (the sampled /
+//! convolution method), through the `fracosc` facade. Whether the solvers accept α = 3/2
+//! decides whether the figure can be computed: where they refuse it, [`bagley_torvik`]
+//! returns their typed error.
+
+use crate::Error;
+use crate::figures::{Curve, CurveKind, Figure, Panel, Scale};
+use fracosc::{
+    ConvolutionOptions, Forcing, InitialConditions, Method, Oscillator, Parallelism, Samples, solve,
+};
+
+/// The order of the Bagley–Torvik derivative.
+pub const ALPHA: f64 = 1.5;
+/// End of the time range.
+pub const T_END: f64 = 30.0;
+/// Samples of the load per unit time (the jump at t = 1 falls on a sample).
+pub const SAMPLES_PER_UNIT: u32 = 100;
+/// Points of the output grid on [0, 30].
+pub const GRID_POINTS: usize = 601;
+
+/// The load `8·(t ≤ 1)` sampled every `1/SAMPLES_PER_UNIT` on `[0, 30]`.
+///
+/// # Errors
+/// From [`Samples::new`] (not expected: the grid is valid by construction).
+///
+/// # Examples
+/// ```
+/// let s = fracosc_paper::bagley_torvik::load()?;
+/// assert_eq!(s.len(), 3001);
+/// assert_eq!((s.values()[100], s.values()[101]), (8.0, 0.0)); // t = 1 and t = 1.01
+/// # Ok::<(), fracosc_paper::Error>(())
+/// ```
+pub fn load() -> Result<Samples, Error> {
+    let per = SAMPLES_PER_UNIT;
+    let n = per * T_END as u32;
+    let t: Vec<f64> = (0..=n).map(|i| f64::from(i) / f64::from(per)).collect();
+    let f: Vec<f64> = (0..=n).map(|i| if i <= per { 8.0 } else { 0.0 }).collect();
+    Ok(Samples::new(t, f)?)
+}
+
+/// The Bagley–Torvik figure: `y'' + D^{3/2} y + y = 8·(t ≤ 1)` (m = c = k = 1, at rest) on
+/// [0, 30]: (a) the load, (b) y, (c) the solver's error estimate of y on a log scale.
+///
+/// # Errors
+/// The solver's typed error, [`Error::Fracosc`]: today the solvers refuse α ≥ 1, so this
+/// returns the refusal of α = 3/2 from [`Oscillator::new`].
+///
+/// # Examples
+/// ```
+/// match fracosc_paper::bagley_torvik::figure() {
+///     Ok(fig) => assert_eq!(fig.panels.len(), 3),
+///     // the solvers do not accept α = 3/2 yet
+///     Err(e) => assert!(matches!(e, fracosc_paper::Error::Fracosc(_)), "{e}"),
+/// }
+/// ```
+pub fn figure() -> Result<Figure, Error> {
+    let osc = Oscillator::new(1.0, 1.0, 1.0, ALPHA)?;
+    let samples = load()?;
+    let force = Forcing::sampled(samples);
+    let t: Vec<f64> = (0..GRID_POINTS)
+        .map(|i| T_END * i as f64 / (GRID_POINTS - 1) as f64)
+        .collect();
+    // sampled forces use their own grid: the step count is not used
+    let method = Method::Convolution(ConvolutionOptions::new(
+        fracosc::response::MIN_CONVOLUTION_STEPS,
+    )?);
+    let r = solve(
+        &osc,
+        &InitialConditions::rest(),
+        &force,
+        &method,
+        &t,
+        Parallelism::Rayon,
+    )?;
+    let f = t
+        .iter()
+        .map(|&x| force.eval(x))
+        .collect::<Result<Vec<_>, _>>()?;
+    let curve = |label: &str, column: &str, values: Vec<f64>, kind| Curve {
+        label: label.into(),
+        column: column.into(),
+        values,
+        kind,
+        group: 0,
+    };
+    Ok(Figure {
+        name: "bagley-torvik".into(),
+        title: "Bagley–Torvik: y'' + D^{3/2} y + y = 8·(t ≤ 1), m = c = k = 1, at rest at t = 0"
+            .into(),
+        caption: vec![format!(
+            "convolution (product integration) against the load sampled every 1/{SAMPLES_PER_UNIT} with the jump at the sample t = 1; \
+             Riemann–Liouville derivative; {GRID_POINTS} points on [0, 30]"
+        )],
+        t,
+        panels: vec![
+            Panel {
+                title: "(a) Load".into(),
+                ylabel: "f(t)".into(),
+                scale: Scale::Linear,
+                curves: vec![curve("f(t)", "f", f, CurveKind::Force)],
+            },
+            Panel {
+                title: "(b) Displacement".into(),
+                ylabel: "y(t)".into(),
+                scale: Scale::Linear,
+                curves: vec![curve("y(t)", "y", r.y, CurveKind::Accurate)],
+            },
+            Panel {
+                title: "(c) Error estimate of y".into(),
+                ylabel: "estimated |error of y|".into(),
+                scale: Scale::Log10,
+                curves: vec![curve(
+                    "error estimate",
+                    "y_error",
+                    r.y_error,
+                    CurveKind::Accurate,
+                )],
+            },
+        ],
+    })
+}

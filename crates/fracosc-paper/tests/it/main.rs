@@ -1,0 +1,7 @@
+//! fracosc-paper's figures and errata evidence against independent references
+//! (`tests/reference/`, mpmath) and against the solvers' own accurate paths.
+
+mod allowance;
+mod bagley_torvik;
+mod errata;
+mod figures;
