@@ -297,7 +297,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, String> {
     );
     let _ = writeln!(
         w,
-        "  quadrature's largest error, relative to max|y| on 401 points of [0, 2], is {}.",
+        "  quadrature's largest error, relative to max|y| on 401 points of [0, 2], is\n  {}.",
         shown.join(", ")
     );
     let _ = writeln!(
