@@ -4,14 +4,17 @@
 //!
 //! The load is given as samples on a uniform grid with the jump at a sample (`t = 1`), and
 //! solved by product integration against their piecewise-linear interpolant (the sampled /
-//! convolution method), through the `fracosc` facade. Whether the solvers accept α = 3/2
-//! decides whether the figure can be computed: where they refuse it, [`bagley_torvik`]
-//! returns their typed error.
+//! convolution method), through the `fracosc` facade. Beside it, the response to the exact
+//! rectangular load, `y = 8 (I(t) − I(t − 1)·[t > 1])` with `I = ∫_0^t G`, shows how far the
+//! sampled load (a ramp from 8 to 0 over one sample step) moves the result. Whether the
+//! solvers accept α = 3/2 decides whether the figure can be computed: where they refuse it,
+//! [`figure`] returns their typed error.
 
 use crate::Error;
 use crate::figures::{Curve, CurveKind, Figure, Panel, Scale};
 use fracosc::{
-    ConvolutionOptions, Forcing, InitialConditions, Method, Oscillator, Parallelism, Samples, solve,
+    ConvolutionOptions, Forcing, InitialConditions, Kernel, Method, Oscillator, Parallelism,
+    Samples, solve,
 };
 
 /// The order of the Bagley–Torvik derivative.
@@ -44,7 +47,9 @@ pub fn load() -> Result<Samples, Error> {
 }
 
 /// The Bagley–Torvik figure: `y'' + D^{3/2} y + y = 8·(t ≤ 1)` (m = c = k = 1, at rest) on
-/// [0, 30]: (a) the load, (b) y, (c) the solver's error estimate of y on a log scale.
+/// [0, 30]: (a) the load, (b) y from the sampled load and y for the exact rectangular load
+/// (from `∫G`), (c) on a log scale the solver's error estimate of y and the difference of the
+/// two curves.
 ///
 /// # Errors
 /// The solver's typed error, [`Error::Fracosc`]: today the solvers refuse α ≥ 1, so this
@@ -81,12 +86,18 @@ pub fn figure() -> Result<Figure, Error> {
         .iter()
         .map(|&x| force.eval(x))
         .collect::<Result<Vec<_>, _>>()?;
-    let curve = |label: &str, column: &str, values: Vec<f64>, kind| Curve {
+    // the exact rectangular load: 8 (I(t) − I(t − 1)) with I = ∫_0^t G, I = 0 for t ≤ 0
+    let shifted: Vec<f64> = t.iter().map(|&x| (x - 1.0).max(0.0)).collect();
+    let i_t = fracosc::green(&osc, Kernel::IntegralG, &t, Parallelism::Rayon)?;
+    let i_s = fracosc::green(&osc, Kernel::IntegralG, &shifted, Parallelism::Rayon)?;
+    let exact: Vec<f64> = i_t.iter().zip(&i_s).map(|(a, b)| 8.0 * (a - b)).collect();
+    let diff: Vec<f64> = r.y.iter().zip(&exact).map(|(a, b)| (a - b).abs()).collect();
+    let curve = |label: &str, column: &str, values: Vec<f64>, kind, group| Curve {
         label: label.into(),
         column: column.into(),
         values,
         kind,
-        group: 0,
+        group,
     };
     Ok(Figure {
         name: "bagley-torvik".into(),
@@ -94,7 +105,8 @@ pub fn figure() -> Result<Figure, Error> {
             .into(),
         caption: vec![format!(
             "convolution (product integration) against the load sampled every 1/{SAMPLES_PER_UNIT} with the jump at the sample t = 1; \
-             Riemann–Liouville derivative; {GRID_POINTS} points on [0, 30]"
+             exact rectangular load: 8 (I(t) − I(t − 1)) with I = ∫G; at rest, so Riemann–Liouville and Caputo agree; \
+             {GRID_POINTS} points on [0, 30]"
         )],
         t,
         panels: vec![
@@ -102,24 +114,49 @@ pub fn figure() -> Result<Figure, Error> {
                 title: "(a) Load".into(),
                 ylabel: "f(t)".into(),
                 scale: Scale::Linear,
-                curves: vec![curve("f(t)", "f", f, CurveKind::Force)],
+                curves: vec![curve("f(t)", "f", f, CurveKind::Force, 0)],
             },
             Panel {
                 title: "(b) Displacement".into(),
                 ylabel: "y(t)".into(),
                 scale: Scale::Linear,
-                curves: vec![curve("y(t)", "y", r.y, CurveKind::Accurate)],
+                curves: vec![
+                    curve(
+                        "sampled load, convolution",
+                        "y",
+                        r.y,
+                        CurveKind::Accurate,
+                        0,
+                    ),
+                    curve(
+                        "exact rectangular load, from ∫G",
+                        "y_rectangular",
+                        exact,
+                        CurveKind::Wavelet,
+                        1,
+                    ),
+                ],
             },
             Panel {
-                title: "(c) Error estimate of y".into(),
-                ylabel: "estimated |error of y|".into(),
+                title: "(c) Error estimate and difference".into(),
+                ylabel: "|error| of y".into(),
                 scale: Scale::Log10,
-                curves: vec![curve(
-                    "error estimate",
-                    "y_error",
-                    r.y_error,
-                    CurveKind::Accurate,
-                )],
+                curves: vec![
+                    curve(
+                        "error estimate (convolution)",
+                        "y_error",
+                        r.y_error,
+                        CurveKind::Accurate,
+                        0,
+                    ),
+                    curve(
+                        "|sampled − rectangular|",
+                        "abs_difference",
+                        diff,
+                        CurveKind::Wavelet,
+                        1,
+                    ),
+                ],
             },
         ],
     })

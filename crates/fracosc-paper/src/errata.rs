@@ -280,32 +280,28 @@ pub const FIG4_FORCE_PARTS: [(&str, &str); 3] = [
 /// # Ok::<(), fracosc_paper::Error>(())
 /// ```
 pub fn fig4_j5_error_by_part() -> Result<Vec<(&'static str, f64)>, Error> {
-    let fig = crate::figures::figure4()?;
-    let whole = &fig.panels[1].curves[0].values;
-    let scale = whole.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let t: Vec<f64> = (0..401).map(|i| f64::from(i) / 200.0).collect();
     let osc = Oscillator::new(1.0, 40.0, 100.0, std::f64::consts::FRAC_PI_4)?;
     let rest = InitialConditions::rest();
+    let quadrature = Method::Quadrature(fracosc::QuadratureOptions::new(1e-13)?);
+    let accurate = |force: &Force| -> Result<Vec<f64>, Error> {
+        Ok(solve(&osc, &rest, force, &quadrature, &t, Parallelism::Rayon)?.y)
+    };
+    let whole = accurate(&Force::formula("2^(-t)*ln(t^2+7/10)*sin(10*pi*t)^9")?)?;
+    let scale = whole.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let mut out = Vec::new();
     for (name, text) in FIG4_FORCE_PARTS {
         let force = Force::formula(text)?;
-        let accurate = solve(
-            &osc,
-            &rest,
-            &force,
-            &Method::Quadrature(fracosc::QuadratureOptions::new(1e-13)?),
-            &fig.t,
-            Parallelism::Rayon,
-        )?;
+        let accurate = accurate(&force)?;
         let w = solve(
             &osc,
             &rest,
             &force,
             &Method::Wavelet(WaveletOptions::new(6, CoifletFamily::Paper, 5)?),
-            &fig.t,
+            &t,
             Parallelism::Rayon,
         )?;
         let err = accurate
-            .y
             .iter()
             .zip(&w.y)
             .map(|(a, b)| (a - b).abs())

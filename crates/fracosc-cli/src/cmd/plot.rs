@@ -20,6 +20,8 @@ pub const MAX_BYTES: u64 = 64 << 20;
 pub const MAX_ROWS: usize = 1_000_000;
 /// Most curves in one plot.
 pub const MAX_CURVES: usize = 32;
+/// Most points drawn in one plot (rows × curves), which bounds the size of the image files.
+pub const MAX_POINTS: usize = 4_000_000;
 
 /// Flags of `fracosc plot`.
 #[derive(Debug, Clone, Args)]
@@ -171,6 +173,14 @@ pub fn run(a: &PlotArgs, format: Format) -> CliResult<String> {
         return Err(CliError::BadInput(format!(
             "--y: {} columns given; at most {MAX_CURVES} curves fit in one plot",
             ys.len()
+        )));
+    }
+    let points = ys.len().saturating_mul(data.columns[xi].len());
+    if points > MAX_POINTS {
+        return Err(CliError::BadInput(format!(
+            "--y: {} curves of {} rows are {points} points; at most {MAX_POINTS} are drawn in one plot",
+            ys.len(),
+            data.columns[xi].len()
         )));
     }
     let series = ys

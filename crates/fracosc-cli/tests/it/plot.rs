@@ -277,6 +277,15 @@ fn plot_bad_inputs_name_their_flag() {
     );
     std::fs::write(&data, "t,y\n0,1\n1,2,3\n").expect("write");
     bad(&["plot", s(&data), "--out", s(&out)], &["FILE", "line 3"]);
+    let header: Vec<String> = std::iter::once("t".to_string())
+        .chain((1..=33).map(|i| format!("c{i}")))
+        .collect();
+    let row = vec!["1"; 34].join(",");
+    std::fs::write(&data, format!("{}\n{row}\n", header.join(","))).expect("write");
+    bad(
+        &["plot", s(&data), "--out", s(&out)],
+        &["--y", "33 columns", "32"],
+    );
     bad(&["plot", "--out", s(&out)], &["FILE"]);
     bad(&["plot", s(&data)], &["--out"]);
     assert!(!out.exists(), "nothing is written on bad input");

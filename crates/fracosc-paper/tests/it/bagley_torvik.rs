@@ -1,6 +1,7 @@
 //! The Bagley–Torvik figure: the load as specified, and the solver's answer for α = 3/2
 //! (its typed refusal where the solvers stop at α < 1, the figure where they accept it).
 
+use crate::allowance::BAGLEY_TORVIK_RAMP;
 use fracosc_paper::{Error, Scale, bagley_torvik};
 
 #[test]
@@ -21,11 +22,20 @@ fn the_figure_is_computed_or_the_order_is_refused_by_a_typed_error() {
             assert_eq!(fig.t.len(), bagley_torvik::GRID_POINTS);
             assert_eq!(fig.panels[2].scale, Scale::Log10);
             let y = &fig.panels[1].curves[0].values;
+            let exact = &fig.panels[1].curves[1].values;
             let err = &fig.panels[2].curves[0].values;
             assert!(y.iter().all(|v| v.is_finite()));
-            let ymax = y.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let ymax = exact.iter().map(|v| v.abs()).fold(0.0, f64::max);
             assert!(ymax > 1.0 && ymax < 20.0, "max|y| = {ymax}");
             assert!(err.iter().all(|e| e.is_finite() && *e >= 0.0));
+            // the sampled load differs from the rectangle by a ramp of area 8·h/2 = 0.04
+            // (against the pulse's 8): the responses differ by well under 2 % of max|y|
+            let dev = y
+                .iter()
+                .zip(exact)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(dev < BAGLEY_TORVIK_RAMP * ymax, "{dev} vs max|y| = {ymax}");
         }
         Err(e) => {
             // the solvers' validation of the order, naming α and the range allowed

@@ -72,9 +72,8 @@ fn fig4_force_parts_add_up_and_only_the_aliased_ones_are_wrong_at_j5() {
         assert!((sum - f).abs() <= FIG4_PARTS_SUM, "t = {t}: {sum} vs {f}");
     }
     let by_part = errata::fig4_j5_error_by_part().expect("parts");
-    let whole_errors = errata::fig4_wavelet_errors().expect("errors");
-    assert_eq!(whole_errors[0].0, 5);
-    // resolved 5 Hz part: small; aliased 25–45 Hz parts: larger than the 5 Hz one by > 10
-    assert!(by_part[0].1 < 0.05 * whole_errors[0].1, "{by_part:?}");
+    // resolved 5 Hz part: about 1 % of max|y|; aliased 25–45 Hz parts: over 10 times more
+    assert!(by_part[0].1 < 0.02, "{by_part:?}");
     assert!(by_part[2].1 > 10.0 * by_part[0].1, "{by_part:?}");
+    assert!(by_part[1].1 > by_part[0].1, "{by_part:?}");
 }
