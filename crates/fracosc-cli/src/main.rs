@@ -43,7 +43,7 @@ enum Command {
     Coiflet(cmd::coiflet::CoifletArgs),
     /// Response y(t), y'(t) to initial conditions and a force.
     Response(Box<cmd::response::ResponseArgs>),
-    /// Recompute the paper's Figures 1–4 (SVG, PNG and CSV).
+    /// Recompute the paper's Figures 1–4 (SVG, PNG, PDF and CSV).
     Figure(cmd::figure::FigureArgs),
     /// Several degrees of freedom M y'' + C D^α y + K y = F(t) from a JSON model file.
     Mdof(Box<cmd::mdof::MdofArgs>),
@@ -51,6 +51,8 @@ enum Command {
     Frf(Box<cmd::frf::FrfArgs>),
     /// Random vibration: stationary variances, or variances from rest under white noise.
     Random(Box<cmd::random::RandomArgs>),
+    /// Plot columns of a CSV file (SVG, PNG or PDF).
+    Plot(cmd::plot::PlotArgs),
 }
 
 fn run(cli: Cli) -> Result<String, CliError> {
@@ -63,6 +65,7 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Mdof(a) => cmd::mdof::run(&a, cli.format),
         Command::Frf(a) => cmd::frf::run(&a, cli.format),
         Command::Random(a) => cmd::random::run(&a, cli.format),
+        Command::Plot(a) => cmd::plot::run(&a, cli.format),
     }
 }
 

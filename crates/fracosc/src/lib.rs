@@ -41,9 +41,7 @@
 //! Systems Containing Fractional Derivative", KSME Int. J. 20 (2006).
 
 pub mod digits;
-pub mod errata;
 mod error;
-pub mod paper;
 
 pub use error::Error;
 pub use fracosc_coiflet as coiflet;

@@ -7,4 +7,5 @@ pub mod green;
 pub mod mdof;
 pub mod ml;
 pub mod random;
+pub mod plot;
 pub mod response;

@@ -11,6 +11,7 @@ mod messages;
 mod ml;
 mod outputs;
 mod random;
+mod plot;
 mod reference;
 mod regressions;
 mod response;
