@@ -1,0 +1,415 @@
+"""fracosc: the fractional oscillator ``m y'' + c D^alpha y + k y = f(t)`` from numpy.
+
+Every function takes numpy arrays (any shape) and returns arrays of the same shape,
+computed in Rust with the interpreter lock released and threads inside; the values are the
+Rust values bit for bit. With ``digits > 15`` values are verified to that many significant
+digits and come back as ``mpmath.mpf`` / ``mpmath.mpc`` (created at ``mpmath.workdps(digits)``;
+raise ``mpmath.mp.dps`` before computing with them) when mpmath is installed, else as decimal
+strings (a pair ``(re, im)`` of strings for a complex value). The f64 arguments are taken as
+the exact binary numbers they are (``alpha=math.pi/4`` is the double nearest pi/4).
+
+Bad input raises ``ValueError`` with the message of the Rust error; a valid request that
+cannot reach its accuracy target raises :class:`ComputationError`.
+"""
+
+from typing import Any, Literal, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+MAX_DIGITS: int
+"""Largest ``digits`` accepted (1000)."""
+MAX_DERIV: int
+"""Largest derivative order of :func:`ml` (50)."""
+
+_Real = Union[float, npt.ArrayLike]
+_Complex = Union[complex, npt.ArrayLike]
+_Derivative = Literal["rl", "caputo"]
+_Method = Literal["auto", "closed-form", "quadrature", "convolution", "wavelet"]
+
+class ComputationError(RuntimeError):
+    """A valid request whose value could not be computed to its accuracy target.
+
+    Raised when a series or quadrature does not converge, digits cannot be verified, or a
+    value is outside the f64 range (ask for ``digits > 15`` then). Bad input raises
+    ``ValueError`` instead.
+    """
+
+class Oscillator:
+    """The oscillator ``m y'' + c D^alpha y + k y``, its parameters validated once.
+
+    Parameters
+    ----------
+    m : float
+        Mass, ``m > 0``.
+    c : float
+        Damping coefficient, ``c >= 0``.
+    k : float
+        Stiffness, ``k >= 0``.
+    alpha : float
+        Order of the fractional derivative.
+
+    Raises
+    ------
+    ValueError
+        A parameter outside its range; the message names it and says what is allowed.
+
+    Examples
+    --------
+    >>> import math, fracosc
+    >>> fracosc.Oscillator(1.0, 20.0, 400.0, math.pi / 4)
+    Oscillator(m=1.0, c=20.0, k=400.0, alpha=0.7853981633974483)
+    """
+
+    def __init__(self, m: float, c: float, k: float, alpha: float) -> None: ...
+    @property
+    def m(self) -> float: ...
+    @property
+    def c(self) -> float: ...
+    @property
+    def k(self) -> float: ...
+    @property
+    def alpha(self) -> float: ...
+
+class Force:
+    """A force ``f(t)``; build one with the static methods. Picklable.
+
+    Examples
+    --------
+    >>> import math, fracosc
+    >>> fracosc.Force.exp(math.e, -6.0, 0.0).kind
+    'exp'
+    """
+
+    @staticmethod
+    def none() -> "Force":
+        """No force (free vibration)."""
+    @staticmethod
+    def exp(h: float, v: float, theta: float) -> "Force":
+        """``f = h^(v t + theta)`` (``h = e``: ``e^(v t + theta)``), solved in closed form.
+
+        Raises
+        ------
+        ValueError
+            Unless ``h > 0`` and ``h^theta`` is finite and non-zero.
+        """
+    @staticmethod
+    def harmonic(kind: Literal["sin", "cos"], omega: float, amplitude: float = 1.0) -> "Force":
+        """``f = amplitude * sin(omega t)`` or ``cos``, solved in closed form."""
+    @staticmethod
+    def formula(text: str) -> "Force":
+        """A formula in ``t``: ``+ - * / ^``, ``pi``, ``e``, exp ln log10 sqrt abs sin cos tan
+        sinh cosh tanh; solved by adaptive Gauss quadrature of the Duhamel integral.
+
+        Raises
+        ------
+        ValueError
+            The formula does not parse; the message says where.
+        """
+    @staticmethod
+    def samples(values: npt.ArrayLike, dt: Optional[float] = None,
+                t: Optional[npt.ArrayLike] = None, t0: float = 0.0) -> "Force":
+        """Sampled force values at ``t0 + i*dt`` or at the times ``t`` (exactly one of the two),
+        solved by product integration, exact per exponential mode of G.
+
+        Raises
+        ------
+        ValueError
+            Fewer than 2 samples, a non-finite value, times that do not increase strictly.
+        """
+    @property
+    def kind(self) -> Literal["none", "exp", "harmonic", "formula", "samples"]: ...
+
+class Solution:
+    """The result of :func:`solve`, arrays in the shape of ``t``.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The times.
+    y, ydot : numpy.ndarray
+        ``y(t)`` and ``y'(t)``: float64, or (``digits > 15``) object arrays of ``mpmath.mpf``
+        (or decimal strings).
+    y_error, ydot_error : numpy.ndarray
+        Error bounds (estimates for quadrature) of the float64 values ``float(y)``.
+    method : str
+        The method used: ``closed-form``, ``quadrature``, ``convolution`` or ``wavelet``.
+    work : int
+        Terms, nodes or steps spent.
+    digits : int
+        The digits asked for (15 for f64).
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    ydot: np.ndarray
+    y_error: np.ndarray
+    ydot_error: np.ndarray
+    method: str
+    work: int
+    digits: int
+
+class SweepResult:
+    """The result of :func:`sweep`: float64 arrays of shape ``params_shape + t.shape``.
+
+    Attributes
+    ----------
+    y, ydot, y_error, ydot_error : numpy.ndarray
+        As in :class:`Solution`, one row per parameter set.
+    method : numpy.ndarray
+        The method used per parameter set (object array of str, ``params_shape``).
+    """
+
+    y: np.ndarray
+    ydot: np.ndarray
+    y_error: np.ndarray
+    ydot_error: np.ndarray
+    method: np.ndarray
+
+def ml(alpha: float, beta: float, z: _Complex, *, gamma: Optional[float] = None,
+       deriv: int = 0, digits: Optional[int] = None) -> Any:
+    """Mittag-Leffler function ``E_{alpha,beta}(z) = sum_k z^k / Gamma(alpha k + beta)``.
+
+    With ``gamma`` the Prabhakar function ``E^gamma_{alpha,beta}(z) = sum_k (gamma)_k z^k /
+    (k! Gamma(alpha k + beta))``; with ``deriv = j`` the j-th derivative in z.
+
+    Parameters
+    ----------
+    alpha : float
+        ``alpha > 0``.
+    beta : float
+        Real ``beta``.
+    z : complex or array_like
+        Points, any shape; real input is cast to complex128.
+    gamma : float, optional
+        ``gamma > 0`` for the three-parameter function.
+    deriv : int, optional
+        Derivative order, ``0 <= deriv <= 50``.
+    digits : int, optional
+        Verified significant digits, ``1 <= digits <= 1000``; ``None`` or ``<= 15`` computes
+        in f64 (``|E - Et| <= 100 kappa eps |Et|`` with ``kappa = max(1, |z E'/E|)``).
+
+    Returns
+    -------
+    numpy.ndarray or complex
+        complex128 in the shape of ``z`` (a scalar for scalar ``z``); for ``digits > 15`` an
+        object array of ``mpmath.mpc`` or of ``(re, im)`` decimal-string pairs.
+
+    Raises
+    ------
+    ValueError
+        Parameters outside the domain (alpha <= 0, gamma <= 0, non-finite z, bad digits or
+        deriv).
+    ComputationError
+        A value outside the f64 range (ask for ``digits > 15``) or digits that cannot be
+        verified within the precision cap.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> abs(complex(fracosc.ml(1.0, 1.0, 1.0)) - 2.718281828459045) < 1e-15   # E_{1,1} = exp
+    True
+    """
+
+def green(m: float, c: float, k: float, alpha: float, t: _Real, *, deriv: int = 0,
+          digits: Optional[int] = None) -> Any:
+    """Green's function ``G = L^-1[1/(m s^2 + c s^alpha + k)]`` or its derivatives.
+
+    Parameters
+    ----------
+    m, c, k, alpha : float
+        The oscillator (as :class:`Oscillator`).
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+    deriv : {0, 1, 2}
+        ``G``, ``G'`` or ``G''``.
+    digits : int, optional
+        Verified significant digits (``> 15``: arbitrary precision, the paper's double series
+        or poles + branch cut at planned precision).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        float64 in the shape of ``t``; for ``digits > 15`` an object array of ``mpmath.mpf``
+        or decimal strings.
+
+    Raises
+    ------
+    ValueError
+        Invalid parameters, a negative or non-finite time, bad ``deriv`` or ``digits``, a
+        request over the work budget.
+    ComputationError
+        A value that could not be verified.
+
+    Examples
+    --------
+    >>> import math, fracosc
+    >>> float(fracosc.green(1.0, 20.0, 400.0, math.pi / 4, 0.0, deriv=1))   # G'(0) = 1/m
+    1.0
+    """
+
+def solve(oscillator: Union[Oscillator, Tuple[float, float, float, float]], t: _Real, *,
+          force: Union[None, Force, str] = None, y0: float = 0.0, y1: float = 0.0,
+          derivative: _Derivative = "rl", method: _Method = "auto",
+          digits: Optional[int] = None, rtol: float = 1e-15, steps: int = 100_000,
+          coiflet_n: int = 6, coiflet_family: Literal["paper", "standard"] = "paper",
+          scale: int = 8) -> Solution:
+    """The response ``y(t)``, ``y'(t)`` with error estimates.
+
+    ``y = m y0 G' + m y1 G + (G * f)(t)`` (Riemann-Liouville initial conditions, the paper's
+    Eq. 21) or, with ``derivative="caputo"``, ``y = y0 (1 - k int_0^t G) + m y1 G + G * f``.
+
+    Parameters
+    ----------
+    oscillator : Oscillator or tuple
+        The oscillator, or ``(m, c, k, alpha)``.
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+    force : Force or str, optional
+        The force; a string is a formula in ``t``. ``None``: free vibration.
+    y0, y1 : float
+        ``y(0)`` and ``y'(0)``.
+    derivative : {"rl", "caputo"}
+        Meaning of ``D^alpha`` for the initial conditions.
+    method : {"auto", "closed-form", "quadrature", "convolution", "wavelet"}
+        ``auto`` picks the most accurate method that applies: closed forms for none/exp/
+        harmonic forces, quadrature for formulas, convolution for samples.
+    digits : int, optional
+        ``> 15``: verified digits in arbitrary precision (closed-form forces only).
+    rtol : float
+        Relative tolerance of ``method="quadrature"``.
+    steps : int
+        Uniform steps of ``method="convolution"`` for a non-sampled force.
+    coiflet_n, coiflet_family, scale : int, str, int
+        The paper's Coiflet quadrature (``method="wavelet"``): order N, family, step
+        ``2^-scale``.
+
+    Returns
+    -------
+    Solution
+
+    Raises
+    ------
+    ValueError
+        Invalid parameters, times, force or options; a method that does not apply to the
+        force; ``digits > 15`` for a formula or sampled force.
+    ComputationError
+        A quadrature that cannot meet its tolerance, an overflow, unverifiable digits.
+
+    Examples
+    --------
+    >>> import math, fracosc
+    >>> osc = fracosc.Oscillator(1.0, 20.0, 400.0, math.pi / 4)
+    >>> r = fracosc.solve(osc, [0.5], force=fracosc.Force.exp(math.e, -6.0, 0.0))
+    >>> r.method, abs(r.y[0] - 2.0439443087960968e-4) < 1e-17
+    ('closed-form', True)
+    """
+
+def sweep(m: _Real, c: _Real, k: _Real, alpha: _Real, t: _Real, *,
+          force: Union[None, Force, str] = None, y0: float = 0.0, y1: float = 0.0,
+          derivative: _Derivative = "rl", method: _Method = "auto", rtol: float = 1e-15,
+          steps: int = 100_000, coiflet_n: int = 6,
+          coiflet_family: Literal["paper", "standard"] = "paper",
+          scale: int = 8) -> SweepResult:
+    """:func:`solve` for many parameter sets in one call, in parallel in Rust.
+
+    ``m, c, k, alpha`` are broadcast together (numpy rules) to ``params_shape``; each set is
+    solved at all of ``t``. Every set is computed on its own and sequentially, so the same
+    sets in chunks (e.g. through Dask) give identical bits.
+
+    Parameters
+    ----------
+    m, c, k, alpha : float or array_like
+        Parameter sets.
+    t : float or array_like
+        Times ``t >= 0``.
+    force, y0, y1, derivative, method, rtol, steps, coiflet_n, coiflet_family, scale
+        As in :func:`solve` (f64 only).
+
+    Returns
+    -------
+    SweepResult
+        Arrays of shape ``params_shape + t.shape``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`solve`, the message naming the first bad parameter set (flat index).
+    ComputationError
+        As :func:`solve`.
+
+    Examples
+    --------
+    >>> import numpy as np, fracosc
+    >>> s = fracosc.sweep(1.0, [10.0, 20.0], 400.0, np.pi / 4, np.linspace(0, 1, 11),
+    ...                   force=fracosc.Force.exp(np.e, -6.0, 0.0))
+    >>> s.y.shape
+    (2, 11)
+    """
+
+def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",
+                   digits: Optional[int] = None) -> np.ndarray:
+    """Coiflet filter ``a_k``, ``k = 0..3N-1``, ``phi(x) = sum a_k phi(2x - k)``, ``sum a_k = 2``.
+
+    Parameters
+    ----------
+    n : int
+        Even order N (vanishing wavelet moments); standard family N = 2..32, paper N = 2, 4, 6.
+    family : {"standard", "paper"}
+        Daubechies' Coiflets (PyWavelets ``coif{N/2}`` times sqrt 2) or the roots of the
+        paper's Table 1, corrected.
+    digits : int, optional
+        ``> 15``: mpmath values (or decimal strings) with that many digits.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, or an object array for ``digits > 15``.
+
+    Raises
+    ------
+    ValueError
+        An odd or unavailable order, bad digits.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> float(fracosc.coiflet_filter(2).sum())
+    2.0
+    """
+
+def coiflet_table(n: int, level: int, *, family: Literal["standard", "paper"] = "standard",
+                  integral: bool = False,
+                  digits: Optional[int] = None) -> Tuple[np.ndarray, np.ndarray]:
+    """``phi(x)`` (or ``int_0^x phi`` with ``integral=True``) at ``x = i / 2^level`` on the support.
+
+    Parameters
+    ----------
+    n : int
+        Even order N, as in :func:`coiflet_filter`.
+    level : int
+        Dyadic level J: step ``2^-J``.
+    family : {"standard", "paper"}
+    integral : bool
+        Tabulate ``int_0^x phi`` instead of ``phi``.
+    digits : int, optional
+        ``> 15``: the table in arbitrary precision.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        ``x`` (float64) and the values (float64, or object for ``digits > 15``).
+
+    Raises
+    ------
+    ValueError
+        A level beyond the table limits, a bad order or family.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> x, phi = fracosc.coiflet_table(2, 2)
+    >>> len(x) == 5 * 4 + 1
+    True
+    """
