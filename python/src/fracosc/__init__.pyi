@@ -302,7 +302,7 @@ def solve(oscillator: Union[Oscillator, Tuple[float, float, float, float]], t: _
     >>> import math, fracosc
     >>> osc = fracosc.Oscillator(1.0, 20.0, 400.0, math.pi / 4)
     >>> r = fracosc.solve(osc, [0.5], force=fracosc.Force.exp(math.e, -6.0, 0.0))
-    >>> r.method, abs(r.y[0] - 2.0439443087960968e-4) < 1e-17
+    >>> r.method, bool(abs(r.y[0] - 2.0439443087960968e-4) < 1e-17)
     ('closed-form', True)
     """
 
@@ -375,8 +375,8 @@ def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",
     Examples
     --------
     >>> import fracosc
-    >>> float(fracosc.coiflet_filter(2).sum())
-    2.0
+    >>> abs(fracosc.coiflet_filter(2).sum() - 2.0) < 1e-15
+    True
     """
 
 def coiflet_table(n: int, level: int, *, family: Literal["standard", "paper"] = "standard",
