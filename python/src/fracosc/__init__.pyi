@@ -375,7 +375,7 @@ def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",
     Examples
     --------
     >>> import fracosc
-    >>> abs(fracosc.coiflet_filter(2).sum() - 2.0) < 1e-15
+    >>> bool(abs(fracosc.coiflet_filter(2).sum() - 2.0) < 1e-15)
     True
     """
 
