@@ -2,7 +2,10 @@
 //! outputs in the input's shape.
 
 use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{AllowTypeChange, Element, IntoPyArray, PyArrayLikeDyn, PyUntypedArrayMethods};
+use numpy::{
+    AllowTypeChange, Element, IntoPyArray, PyArrayLikeDyn, PyReadonlyArrayDyn,
+    PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::borrow::Cow;
@@ -15,10 +18,21 @@ pub struct Input<'a, T: Clone> {
     pub data: Cow<'a, [T]>,
 }
 
-/// Reads an array-like argument in C order.
-pub fn input<'a, T: Element + Copy>(a: &'a PyArrayLikeDyn<'_, T, AllowTypeChange>) -> Input<'a, T> {
+/// Reads an array-like argument in C order. An array that is not aligned (numpy allows it,
+/// e.g. after unpickling out-of-band buffers) is first copied by numpy: Rust must not read
+/// it in place.
+pub fn input<'a, T: Element + Copy>(
+    a: &'a PyArrayLikeDyn<'_, T, AllowTypeChange>,
+) -> PyResult<Input<'a, T>> {
     let shape = a.shape().to_vec();
-    let data = if a.is_c_contiguous() {
+    let data = if !a.is_aligned() {
+        let copy = a.as_any().call_method1("copy", ("C",))?;
+        let copy: PyReadonlyArrayDyn<'_, T> = copy.extract()?;
+        match copy.as_slice() {
+            Ok(s) => Cow::Owned(s.to_vec()),
+            Err(e) => return Err(PyValueError::new_err(format!("cannot read the array: {e}"))),
+        }
+    } else if a.is_c_contiguous() {
         match a.as_slice() {
             Ok(s) => Cow::Borrowed(s),
             Err(_) => Cow::Owned(a.as_array().iter().copied().collect()),
@@ -26,7 +40,7 @@ pub fn input<'a, T: Element + Copy>(a: &'a PyArrayLikeDyn<'_, T, AllowTypeChange
     } else {
         Cow::Owned(a.as_array().iter().copied().collect())
     };
-    Input { shape, data }
+    Ok(Input { shape, data })
 }
 
 /// A numpy array of the given shape holding `v` (no copy).

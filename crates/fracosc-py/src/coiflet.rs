@@ -17,8 +17,8 @@ fn filter(n: i64, family: &str, digits: Option<u32>) -> PyResult<CoifletFilter> 
         other => return Err(bad("family", format!("'{other}'"), "'standard' or 'paper'")),
     };
     // computed with margin beyond the digits returned, as the command line does
-    let prec = Precision::from_digits(digits.unwrap_or(15).max(20) + 10)
-        .map_err(|e| to_py(e.into()))?;
+    let prec =
+        Precision::from_digits(digits.unwrap_or(15).max(20) + 10).map_err(|e| to_py(e.into()))?;
     CoifletFilter::new(n, family, prec).map_err(|e| to_py(e.into()))
 }
 
@@ -38,9 +38,15 @@ pub fn py_coiflet_filter<'py>(
             let v = f.coefficients_f64();
             crate::arrays::output(py, &[v.len()], v)
         }
-        Some(d) => Ok(f.coefficient_strings(d as usize).into_pyobject(py)?.into_any()),
+        Some(d) => Ok(f
+            .coefficient_strings(d as usize)
+            .into_pyobject(py)?
+            .into_any()),
     }
 }
+
+/// Table values: f64, or decimal strings (digits > 15).
+type Values = Result<Vec<f64>, Vec<String>>;
 
 /// φ (or ∫_0^x φ with `integral`) at `x = i/2^level` over the support: `(x, values)`, values
 /// a float64 array or (digits > 15) decimal strings.
@@ -56,7 +62,7 @@ pub fn py_coiflet_table<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let digits = crate::digits(digits)?;
     let level = u32::try_from(level).map_err(|_| bad("level", level, "a dyadic level >= 0"))?;
-    let out = py.detach(|| -> PyResult<(Vec<f64>, Result<Vec<f64>, Vec<String>>)> {
+    let out = py.detach(|| -> PyResult<(Vec<f64>, Values)> {
         let f = filter(n, family, digits)?;
         match digits {
             None => {

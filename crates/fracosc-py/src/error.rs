@@ -65,8 +65,8 @@ fn coiflet_bad(e: &coiflet::Error) -> bool {
 
 fn response_bad(e: &response::Error) -> bool {
     use response::Error as E;
-    match e {
-        E::NotConverged { .. } | E::Root { .. } | E::Overflow { .. } | E::Coiflet(_) => false,
-        _ => true,
-    }
+    !matches!(
+        e,
+        E::NotConverged { .. } | E::Root { .. } | E::Overflow { .. } | E::Coiflet(_)
+    )
 }

@@ -89,7 +89,7 @@ fn py_ml<'py>(
         gamma,
         deriv,
     };
-    let z = input(&z);
+    let z = input(&z)?;
     let zs: &[Complex64] = &z.data;
     match digits {
         None => {
@@ -138,7 +138,7 @@ fn py_green<'py>(
         .and_then(Kernel::from_deriv)
         .ok_or_else(|| bad("deriv", deriv, "allowed values are 0 (G), 1 (G'), 2 (G'')"))?;
     let osc = Oscillator::new(m, c, k, alpha).map_err(|e| to_py(e.into()))?;
-    let t = input(&t);
+    let t = input(&t)?;
     let ts: &[f64] = &t.data;
     match digits {
         None => {
@@ -159,11 +159,45 @@ fn py_green<'py>(
     }
 }
 
+/// Seconds of one facade batch call `fracosc::green` on the times `t` (copied to a Rust
+/// vector before the clock starts): the baseline of `python/bench.py`, measured in the same
+/// process as the Python call it is compared with.
+#[pyfunction(name = "_rust_green_seconds")]
+#[pyo3(signature = (m, c, k, alpha, t, *, deriv=0))]
+#[allow(clippy::too_many_arguments)]
+fn rust_green_seconds(
+    py: Python<'_>,
+    m: f64,
+    c: f64,
+    k: f64,
+    alpha: f64,
+    t: PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+    deriv: i64,
+) -> PyResult<f64> {
+    let kernel = u32::try_from(deriv)
+        .ok()
+        .and_then(Kernel::from_deriv)
+        .ok_or_else(|| bad("deriv", deriv, "allowed values are 0 (G), 1 (G'), 2 (G'')"))?;
+    let osc = Oscillator::new(m, c, k, alpha).map_err(|e| to_py(e.into()))?;
+    let ts: Vec<f64> = input(&t)?.data.into_owned();
+    py.detach(|| {
+        let start = std::time::Instant::now();
+        let v = fracosc::green(&osc, kernel, &ts, fracosc::Parallelism::Rayon);
+        let s = start.elapsed().as_secs_f64();
+        v.map(|v| {
+            std::hint::black_box(v);
+            s
+        })
+    })
+    .map_err(to_py)
+}
+
 /// The native module.
 #[pymodule]
 fn _fracosc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(py_ml, m)?)?;
     m.add_function(wrap_pyfunction!(py_green, m)?)?;
+    m.add_function(wrap_pyfunction!(rust_green_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(solve::py_solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::py_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_filter, m)?)?;

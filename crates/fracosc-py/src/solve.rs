@@ -5,8 +5,7 @@ use crate::arrays::{first_err, input, output};
 use crate::error::{ComputationError, bad, is_bad_input, to_py};
 use fracosc::{
     Accuracy, CoifletFamily, ConvolutionOptions, Derivative, ForceKind, Forcing, HarmonicKind,
-    InitialConditions, Method, Oscillator, Parallelism, QuadratureOptions, Samples,
-    WaveletOptions,
+    InitialConditions, Method, Oscillator, Parallelism, QuadratureOptions, Samples, WaveletOptions,
 };
 use numpy::{AllowTypeChange, PyArrayLikeDyn};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -112,7 +111,7 @@ impl PyForce {
         t: Option<PyArrayLikeDyn<'_, f64, AllowTypeChange>>,
         t0: f64,
     ) -> PyResult<Self> {
-        let v = input(&values);
+        let v = input(&values)?;
         if v.shape.len() != 1 {
             return Err(bad(
                 "values",
@@ -132,7 +131,7 @@ impl PyForce {
                 (0..f.len()).map(|i| t0 + dt * i as f64).collect()
             }
             (None, Some(t)) => {
-                let t = input(&t);
+                let t = input(&t)?;
                 if t.shape.len() != 1 {
                     return Err(bad(
                         "t",
@@ -332,7 +331,7 @@ pub fn py_solve<'py>(
         coiflet_family,
         scale,
     )?;
-    let t = input(&t);
+    let t = input(&t)?;
     let ts: &[f64] = &t.data;
     let acc = digits.map_or(Accuracy::F64, Accuracy::Digits);
     let sol = py
@@ -402,7 +401,13 @@ pub fn py_sweep<'py>(
         coiflet_family,
         scale,
     )?;
-    let (m, c, k, a, t) = (input(&m), input(&c), input(&k), input(&alpha), input(&t));
+    let (m, c, k, a, t) = (
+        input(&m)?,
+        input(&c)?,
+        input(&k)?,
+        input(&alpha)?,
+        input(&t)?,
+    );
     let p = m.data.len();
     if [&c, &k, &a].iter().any(|x| x.data.len() != p) {
         return Err(PyValueError::new_err(format!(
@@ -413,8 +418,8 @@ pub fn py_sweep<'py>(
             a.data.len()
         )));
     }
-    let (ms, cs, ks, als, ts): (&[f64], &[f64], &[f64], &[f64], &[f64]) =
-        (&m.data, &c.data, &k.data, &a.data, &t.data);
+    let (ms, cs, ks, als): (&[f64], &[f64], &[f64], &[f64]) = (&m.data, &c.data, &k.data, &a.data);
+    let ts: &[f64] = &t.data;
     let n = ts.len();
     let rows = py.detach(|| {
         first_err(
@@ -422,10 +427,17 @@ pub fn py_sweep<'py>(
                 .into_par_iter()
                 .map(|i| {
                     let set = |e: fracosc::Error| (i, e);
-                    let osc = Oscillator::new(ms[i], cs[i], ks[i], als[i])
-                        .map_err(|e| set(e.into()))?;
-                    fracosc::solve(&osc, &s.ic, &s.force, &s.method, ts, Parallelism::Sequential)
-                        .map_err(set)
+                    let osc =
+                        Oscillator::new(ms[i], cs[i], ks[i], als[i]).map_err(|e| set(e.into()))?;
+                    fracosc::solve(
+                        &osc,
+                        &s.ic,
+                        &s.force,
+                        &s.method,
+                        ts,
+                        Parallelism::Sequential,
+                    )
+                    .map_err(set)
                 })
                 .collect(),
         )
@@ -453,7 +465,10 @@ pub fn py_sweep<'py>(
     d.set_item("y", output(py, &shape, gather(&|r| &r.y))?)?;
     d.set_item("ydot", output(py, &shape, gather(&|r| &r.ydot))?)?;
     d.set_item("y_error", output(py, &shape, gather(&|r| &r.y_error))?)?;
-    d.set_item("ydot_error", output(py, &shape, gather(&|r| &r.ydot_error))?)?;
+    d.set_item(
+        "ydot_error",
+        output(py, &shape, gather(&|r| &r.ydot_error))?,
+    )?;
     let methods: Vec<&str> = rows.iter().map(|r| r.method.name()).collect();
     d.set_item("method", methods)?;
     Ok(d)

@@ -1,0 +1,93 @@
+"""Speed and accuracy of the Python module against its baselines, in one run.
+
+    python python/bench.py          (after `pip install ./python`; pymittagleffler optional)
+
+1. `fracosc.green` on 10^6 times against the Rust batch call `fracosc::green` on the same
+   times, timed inside Rust in the same process (target: at most 1.2x).
+2. `fracosc.ml` on 10^5 complex z (|z| <= 1000) for alpha in {0.5, 0.9, 1.5}, beta = 1,
+   against `pymittagleffler` (Garrappa's method, in Rust) on the same numpy array
+   (target: at least 2x faster), and both against the 25-digit mpmath references of
+   tests/reference/mittag_leffler.json (beta = 1): relative error |E - Et| / |Et|.
+Times are the best of several repetitions.
+"""
+
+import json
+import math
+import os
+import pathlib
+import time
+
+import numpy as np
+
+import fracosc
+from fracosc import _fracosc
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+REPEAT = int(os.environ.get("BENCH_REPEAT", "5"))
+
+
+def best(f):
+    times = []
+    for _ in range(REPEAT):
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def green():
+    t = np.linspace(0.0, 10.0, 1_000_000)
+    osc = (1.0, 20.0, 400.0, math.pi / 4)
+    fracosc.green(*osc, t[:1000])  # warm-up: pool threads, pages
+    py = []
+    rust = []
+    for _ in range(REPEAT):  # interleaved, so that load on the machine hits both alike
+        t0 = time.perf_counter()
+        fracosc.green(*osc, t)
+        py.append(time.perf_counter() - t0)
+        rust.append(_fracosc._rust_green_seconds(*osc, t))
+    p, r = min(py), min(rust)
+    print(f"green, 1e6 t in [0, 10]: python {p:.3f} s, rust batch {r:.3f} s, ratio {p / r:.3f}")
+
+
+def ml():
+    try:
+        import pymittagleffler
+    except ImportError:
+        pymittagleffler = None
+        print("pymittagleffler is not installed: fracosc.ml alone")
+    rng = np.random.default_rng(1)
+    r = 1000.0 * np.sqrt(rng.uniform(0.0, 1.0, 100_000))
+    z = r * np.exp(1j * rng.uniform(-math.pi, math.pi, 100_000))
+    ref = json.load(open(ROOT / "tests" / "reference" / "mittag_leffler.json"))["points"]
+    for alpha in (0.5, 0.9, 1.5):
+        tf = best(lambda: fracosc.ml(alpha, 1.0, z))
+        line = f"ml alpha={alpha}, 1e5 z, |z|<=1000: fracosc {tf:.3f} s"
+        pts = [p for p in ref if p["alpha"] == alpha and p["beta"] == 1.0]
+        zr = np.array([complex(float(p["z"]["re"]), float(p["z"]["im"])) for p in pts])
+        want = np.array([complex(float(p["value"]["re"]), float(p["value"]["im"])) for p in pts])
+        keep = np.isfinite(want) & (np.abs(want) > 1e-300) & (np.abs(want) < 1e300)
+        zr, want = zr[keep], want[keep]
+
+        def errs(v):
+            e = np.abs(v - want) / np.abs(want)
+            e = e[np.isfinite(e)]
+            return np.max(e), np.median(e), np.sum(~np.isfinite(v))
+
+        ef = errs(fracosc.ml(alpha, 1.0, zr))
+        if pymittagleffler is not None:
+            tp = best(lambda: pymittagleffler.mittag_leffler(z, alpha, 1.0))
+            ep = errs(np.asarray(pymittagleffler.mittag_leffler(zr, alpha, 1.0)))
+            line += f", pymittagleffler {tp:.3f} s, speed-up {tp / tf:.2f}x"
+            line += (f"\n   errors on {len(zr)} reference points: fracosc max {ef[0]:.1e} median"
+                     f" {ef[1]:.1e}; pymittagleffler max {ep[0]:.1e} median {ep[1]:.1e}"
+                     f" (non-finite: {ep[2]})")
+        else:
+            line += f"\n   errors on {len(zr)} reference points: max {ef[0]:.1e} median {ef[1]:.1e}"
+        print(line)
+
+
+if __name__ == "__main__":
+    print(f"fracosc {fracosc.__version__}, {os.cpu_count()} cores, best of {REPEAT}")
+    green()
+    ml()
