@@ -4,7 +4,8 @@
 
 1. `fracosc.green` on 10^6 times against the Rust batch call `fracosc::green` on the same
    times, timed inside Rust in the same process (target: at most 1.2x).
-2. `fracosc.ml` on 10^5 complex z (|z| <= 1000) for alpha in {0.5, 0.9, 1.5}, beta = 1,
+2. `fracosc.ml` on 10^5 complex z (|z| <= 1000, uniform in the disk, without the points where
+   E overflows f64) for alpha in {0.5, 0.9, 1.5}, beta = 1,
    against `pymittagleffler` (Garrappa's method, in Rust) on the same numpy array
    (target: at least 2x faster), and both against the 25-digit mpmath references of
    tests/reference/mittag_leffler.json (beta = 1): relative error |E - Et| / |Et|.
@@ -61,7 +62,11 @@ def ml():
     z = r * np.exp(1j * rng.uniform(-math.pi, math.pi, 100_000))
     ref = json.load(open(ROOT / "tests" / "reference" / "mittag_leffler.json"))["points"]
     for alpha in (0.5, 0.9, 1.5):
-        tf = best(lambda: fracosc.ml(alpha, 1.0, z))
+        # E_alpha(z) ~ exp(z^(1/alpha)) / alpha overflows f64 where Re z^(1/alpha) > 709:
+        # fracosc refuses such points (ComputationError), so both get the disk without them
+        zz = z[np.real(z.astype(np.complex128) ** (1.0 / alpha)) < 650.0]
+        zz = np.resize(zz, 100_000)
+        tf = best(lambda: fracosc.ml(alpha, 1.0, zz))
         line = f"ml alpha={alpha}, 1e5 z, |z|<=1000: fracosc {tf:.3f} s"
         pts = [p for p in ref if p["alpha"] == alpha and p["beta"] == 1.0]
         zr = np.array([complex(float(p["z"]["re"]), float(p["z"]["im"])) for p in pts])
@@ -70,20 +75,21 @@ def ml():
         zr, want = zr[keep], want[keep]
 
         def errs(v):
-            e = np.abs(v - want) / np.abs(want)
-            e = e[np.isfinite(e)]
-            return np.max(e), np.median(e), np.sum(~np.isfinite(v))
+            d = np.abs(v - want)
+            e = d / np.abs(want)
+            return np.max(e), np.median(e), np.max(d / (1 + np.abs(want))), np.sum(~np.isfinite(v))
 
         ef = errs(fracosc.ml(alpha, 1.0, zr))
         if pymittagleffler is not None:
-            tp = best(lambda: pymittagleffler.mittag_leffler(z, alpha, 1.0))
+            tp = best(lambda: pymittagleffler.mittag_leffler(zz, alpha, 1.0))
             ep = errs(np.asarray(pymittagleffler.mittag_leffler(zr, alpha, 1.0)))
             line += f", pymittagleffler {tp:.3f} s, speed-up {tp / tf:.2f}x"
-            line += (f"\n   errors on {len(zr)} reference points: fracosc max {ef[0]:.1e} median"
-                     f" {ef[1]:.1e}; pymittagleffler max {ep[0]:.1e} median {ep[1]:.1e}"
-                     f" (non-finite: {ep[2]})")
+            line += (f"\n   relative errors on {len(zr)} reference points: fracosc max {ef[0]:.1e}"
+                     f" median {ef[1]:.1e}; pymittagleffler max {ep[0]:.1e} median {ep[1]:.1e}"
+                     f"\n   max |E - Et|/(1 + |Et|): fracosc {ef[2]:.1e}, pymittagleffler {ep[2]:.1e}"
+                     f" (non-finite values: fracosc {ef[3]}, pymittagleffler {ep[3]})")
         else:
-            line += f"\n   errors on {len(zr)} reference points: max {ef[0]:.1e} median {ef[1]:.1e}"
+            line += f"\n   relative errors on {len(zr)} reference points: max {ef[0]:.1e} median {ef[1]:.1e}"
         print(line)
 
 

@@ -37,5 +37,5 @@ cargo build --quiet -p fracosc-cli || fail "cargo build -p fracosc-cli failed"
 cd python/tests
 # run against the installed wheel, not the source folder
 "$work/venv/bin/python" -c 'import fracosc, sys; print("fracosc", fracosc.__version__, "from", fracosc.__file__)'
-FRACOSC_CLI="$root/target/debug/fracosc" "$work/venv/bin/python" -m pytest -q -p no:cacheprovider . ||
+FRACOSC_CLI="${CARGO_TARGET_DIR:-$root/target}/debug/fracosc" "$work/venv/bin/python" -m pytest -q -p no:cacheprovider . ||
     fail "pytest failed"
