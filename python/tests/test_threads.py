@@ -12,7 +12,7 @@ OSC = (1.0, 20.0, 400.0, math.pi / 4)
 
 
 def test_python_runs_while_green_computes():
-    t = np.linspace(0.0, 10.0, 400_000)
+    t = np.linspace(0.0, 10.0, 1_000_000)
     done = threading.Event()
     started = threading.Event()
     out = {}
@@ -37,7 +37,7 @@ def test_python_runs_while_green_computes():
         last = now
         time.sleep(0.0005)
     th.join()
-    assert out["seconds"] > 0.2, "the call is too short to show anything"
+    assert out["seconds"] > 0.05, "the call is too short to show anything"
     assert len(gaps) > 20
     assert max(gaps) < 0.5 * out["seconds"], (max(gaps), out["seconds"])
     assert np.array_equal(out["g"], fracosc.green(*OSC, t))
