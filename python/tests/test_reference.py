@@ -192,3 +192,17 @@ def test_coiflet_tables():
                 want = np.array([float(s) for s in entry[field]])
                 assert np.max(np.abs(v - want)) <= COIFLET_TABLE_ABS, (key, n, field)
                 assert x[1] == 1 / 64
+
+
+def test_digits_without_mpmath_are_decimal_strings(monkeypatch):
+    monkeypatch.setattr(fracosc, "_mpmath", lambda: None)
+    g = fracosc.green(1.0, 20.0, 400.0, math.pi / 4, [0.5, 1.0], digits=25)
+    assert g.dtype == object and all(isinstance(v, str) for v in g)
+    e = fracosc.ml(0.5, 1.0, -4.0, digits=20)
+    assert isinstance(e, tuple) and all(isinstance(s, str) for s in e)
+    monkeypatch.undo()
+    m = fracosc.green(1.0, 20.0, 400.0, math.pi / 4, [0.5, 1.0], digits=25)
+    with mpmath.workdps(25):
+        assert [mpmath.mpf(s) for s in g] == list(m)
+    with mpmath.workdps(20):
+        assert mpmath.mpc(*e) == fracosc.ml(0.5, 1.0, -4.0, digits=20)
