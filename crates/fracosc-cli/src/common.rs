@@ -129,11 +129,11 @@ impl OscArgs {
                 "the stiffness must be non-negative (k >= 0)",
             ));
         }
-        if !(alpha.f > 0.0 && alpha.f < 1.0) {
+        if !(alpha.f > 0.0 && alpha.f < 2.0) {
             return Err(CliError::flag(
                 "--alpha",
                 &self.alpha,
-                "the order must satisfy 0 < alpha < 1",
+                "the order must satisfy 0 < alpha < 2",
             ));
         }
         Ok(Osc { m, c, k, alpha })

@@ -173,7 +173,12 @@ impl Shape {
 /// k > 0: `1/Q = Σ_{j,n} (−1)^{j+n} C(j+n, j) c^j m^n k^{−j−n−1} r^{αj+2n} e^{iαπj}`, so
 /// `b = −(−1)^{j+n} C(j+n,j) c^j m^n k^{−j−n−1} sin(π(d+αj))/π`, `a = d + αj + 2n`.
 /// k = 0: `b = (−m/c)^n sin(π(α(n+1) − d))/(π c)`, `a = d − α + n(2−α)`.
-pub(crate) fn expansion_terms(s: &Shape, d: f64, limit: f64) -> Vec<(f64, f64)> {
+///
+/// Each term is `(b, a, b̂)` with `b = b̂ sin(πa)`: the closed forms use
+/// `b Γ(a + l + 1) = (−1)^{l+1} π b̂ / Γ(−a − l)` (entire in `a`), so a term with an integer
+/// exponent, `b = 0` but `Γ` at a pole, gives its residue (a pole of `s^d/P` at `s = 0`, e.g.
+/// `−m/c² · s^{−1}` for `k = 0`, `α = 3/2`).
+pub(crate) fn expansion_terms(s: &Shape, d: f64, limit: f64) -> Vec<(f64, f64, f64)> {
     let mut out = Vec::new();
     if s.k > 0.0 {
         for j in 0..400u32 {
@@ -181,8 +186,8 @@ pub(crate) fn expansion_terms(s: &Shape, d: f64, limit: f64) -> Vec<(f64, f64)> 
             if a0 + 1.0 >= limit {
                 break;
             }
-            let sn = (PI * (d + s.alpha * f64::from(j))).sin();
-            // integer d with j = 0 (and c = 0 with j > 0) has no cut
+            let sn = sin_cos_pi(d + s.alpha * f64::from(j)).0;
+            // integer d with j = 0 (a polynomial: no cut, no pole at 0) and c = 0 with j > 0
             if (d.fract() == 0.0 && j == 0) || (s.c == 0.0 && j > 0) {
                 continue;
             }
@@ -190,11 +195,10 @@ pub(crate) fn expansion_terms(s: &Shape, d: f64, limit: f64) -> Vec<(f64, f64)> 
             while a0 + 2.0 * f64::from(n) + 1.0 < limit {
                 let binom = binomial(j + n, j);
                 let sign = if (j + n) % 2 == 0 { 1.0 } else { -1.0 };
-                let b = -sign * binom * s.c.powi(j as i32) * s.m.powi(n as i32)
+                let bhat = -sign * binom * s.c.powi(j as i32) * s.m.powi(n as i32)
                     / s.k.powi((j + n + 1) as i32)
-                    * sn
                     / PI;
-                out.push((b, a0 + 2.0 * f64::from(n)));
+                out.push((bhat * sn, a0 + 2.0 * f64::from(n), bhat));
                 n += 1;
             }
         }
@@ -208,12 +212,23 @@ pub(crate) fn expansion_terms(s: &Shape, d: f64, limit: f64) -> Vec<(f64, f64)> 
             if n == 0 && d.fract() != 0.0 {
                 continue;
             }
-            let b = (-s.m / s.c).powi(n as i32) * (PI * (s.alpha * f64::from(n + 1) - d)).sin()
+            // sin(π(α(n+1) − d)) = sin(π(2n − a)) = −sin(πa)
+            let bhat = -(-s.m / s.c).powi(n as i32) / (PI * s.c);
+            let b = (-s.m / s.c).powi(n as i32) * sin_cos_pi(s.alpha * f64::from(n + 1) - d).0
                 / (PI * s.c);
-            out.push((b, a));
+            out.push((b, a, bhat));
         }
     }
     out
+}
+
+/// `1/Γ(x)`, 0 at the poles `x = 0, −1, −2, …`.
+fn rgamma(x: f64, gamma: &dyn Fn(f64) -> f64) -> f64 {
+    if x <= 0.0 && x.fract() == 0.0 {
+        0.0
+    } else {
+        1.0 / gamma(x)
+    }
 }
 
 fn binomial(n: u32, k: u32) -> f64 {
@@ -306,16 +321,17 @@ impl CutRule {
         for &kern in kernels {
             let d = kern.exponent(s.alpha);
             let terms = expansion_terms(s, d, SUBTRACT_BELOW);
-            if let Some(&(_, a0)) = terms.first() {
+            if let Some(&(_, a0, _)) = terms.first() {
                 q_min = q_min.min(a0 + f64::from(SUB_ORDER) + 2.0);
             }
             // k = 0, d = −1: W ~ r^{−1−α}, and W − S̃ would cancel catastrophically at small r;
             // there the remainder is summed from the (fast converging) expansion instead
-            let series_below = if s.k == 0.0 && terms.first().is_some_and(|&(_, a)| a + 1.0 < 0.0) {
-                1e-2 / sigma
-            } else {
-                0.0
-            };
+            let series_below =
+                if s.k == 0.0 && terms.first().is_some_and(|&(_, a, _)| a + 1.0 < 0.0) {
+                    1e-2 / sigma
+                } else {
+                    0.0
+                };
             let full = if series_below > 0.0 {
                 let a0 = terms.first().map_or(0.0, |t| t.1);
                 expansion_terms(s, d, a0 + 1.0 + 12.0 * (2.0 - s.alpha))
@@ -330,7 +346,7 @@ impl CutRule {
                         let x = sigma * ri;
                         full.iter()
                             .enumerate()
-                            .map(|(i, &(b, a))| {
+                            .map(|(i, &(b, a, _))| {
                                 let f = if i < terms.len() {
                                     one_minus_damp(x)
                                 } else {
@@ -340,7 +356,7 @@ impl CutRule {
                             })
                             .sum::<f64>()
                     } else {
-                        let sub: f64 = terms.iter().map(|&(b, a)| b * ri.powf(a)).sum::<f64>()
+                        let sub: f64 = terms.iter().map(|&(b, a, _)| b * ri.powf(a)).sum::<f64>()
                             * damp(sigma * ri);
                         wa[kern.index()] - sub
                     };
@@ -360,14 +376,15 @@ impl CutRule {
             }
             // ∫ e^{−rt} b r^a e^{−σr} (σr)^l/l! dr = b σ^l/l! Γ(a+l+1) (t+σ)^{−a−l−1}
             let mut closed = Vec::new();
-            for &(b, a) in &terms {
-                let mut coef = b;
+            for &(_, a, bhat) in &terms {
+                // b Γ(a1) = (−1)^{l+1} π b̂ / Γ(1 − a1), a1 = a + l + 1
+                let mut coef = -PI * bhat;
                 for l in 0..=SUB_ORDER {
                     if l > 0 {
-                        coef *= sigma / f64::from(l);
+                        coef *= -sigma / f64::from(l);
                     }
                     let a1 = a + f64::from(l) + 1.0;
-                    closed.push((coef * gamma(a1), a1));
+                    closed.push((coef * rgamma(1.0 - a1, gamma), a1));
                 }
             }
             kc[kern.index()] = Some(KernelCut {
@@ -515,6 +532,59 @@ mod tests {
                     "{r} {k:?}"
                 );
             }
+        }
+    }
+}
+
+/// The branch-cut density of `G`, `K(r) = c r^α sin(απ) / |m r² + c r^α e^{iαπ} + k|²`, so that
+/// the cut contributes `(1/π) ∫_0^∞ e^{−rt} K(r) dr` to `G(t)` (negative for `1 < α < 2`, zero
+/// at `α = 1`). `sin(απ)`, `cos(απ)` are correctly rounded once; for `k = 0` the factor
+/// `r^{2α}` is divided out of `|Q|²` (no underflow at tiny `r`).
+///
+/// # Examples
+/// ```
+/// use fracosc_green::{CutDensity, Oscillator};
+/// let p = Oscillator::new(1.0, 1.0, 1.0, 1.5)?;
+/// let k = CutDensity::new(&p);
+/// assert!(k.at(1.0) < 0.0);
+/// assert_eq!(CutDensity::new(&Oscillator::new(1.0, 1.0, 1.0, 1.0)?).at(2.0), 0.0);
+/// # Ok::<(), fracosc_green::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct CutDensity {
+    shape: Shape,
+}
+
+impl CutDensity {
+    /// Precomputes `sin(απ)` and `cos(απ)`.
+    pub fn new(p: &crate::Oscillator) -> CutDensity {
+        CutDensity {
+            shape: Shape::new(p.m(), p.c(), p.k(), p.alpha()),
+        }
+    }
+
+    /// `sin(απ)`, correctly rounded.
+    pub fn sin_alpha_pi(&self) -> f64 {
+        self.shape.sin_ap
+    }
+
+    /// `K(r)` for `r > 0`.
+    ///
+    /// # Accuracy
+    /// A few ulps where `Re Q(r)` does not cancel (the rules built on it recompute the nodes
+    /// where it does).
+    pub fn at(&self, r: f64) -> f64 {
+        let s = &self.shape;
+        let ra = r.powf(s.alpha);
+        if s.k > 0.0 {
+            let re = s.m * r * r + s.c * ra * s.cos_ap + s.k;
+            let im = s.c * ra * s.sin_ap;
+            s.c * ra * s.sin_ap / (re * re + im * im)
+        } else {
+            let x = s.m * r.powf(2.0 - s.alpha);
+            let re = x + s.c * s.cos_ap;
+            let im = s.c * s.sin_ap;
+            s.c * s.sin_ap / (ra * (re * re + im * im))
         }
     }
 }

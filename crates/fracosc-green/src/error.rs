@@ -14,16 +14,6 @@ pub enum Error {
         /// What is allowed.
         allowed: &'static str,
     },
-    /// A valid parameter that this evaluator does not cover; the message says which path does.
-    #[error("{name} = {value} is outside the range of this evaluator: {allowed}")]
-    OutOfRange {
-        /// Parameter name.
-        name: &'static str,
-        /// The value given, as text.
-        value: String,
-        /// What this evaluator covers.
-        allowed: &'static str,
-    },
     /// A time is negative or not finite.
     #[error("time t = {0} is not allowed: t must be finite and >= 0")]
     InvalidTime(String),
@@ -101,7 +91,6 @@ impl Error {
         matches!(
             self,
             Error::InvalidParameter { .. }
-                | Error::OutOfRange { .. }
                 | Error::InvalidTime(_)
                 | Error::InvalidDigits { .. }
                 | Error::TooExpensive { .. }

@@ -2,6 +2,7 @@
 //! integral, the double series for small `t`, and closed forms for `c = 0`.
 
 use crate::cut::{CutRule, Shape};
+use crate::damped::Damped;
 use crate::pole::Pole;
 use crate::roots::{self, Zeros};
 use crate::series::SeriesF64;
@@ -67,6 +68,8 @@ pub struct Green {
     /// Contribution of a pole at `s = 0` per kernel.
     zero_pole: [f64; 5],
     cut: Option<CutRule>,
+    /// `α = 1`: the classical damped oscillator in closed form (no cut).
+    damped: Option<Damped>,
     /// Largest |value| of each kernel on the poles + cut range, computed on first use.
     peak: std::sync::OnceLock<[f64; 5]>,
     /// Series rows, built on first use (their Γ values cost more than the rest of `new`).
@@ -82,8 +85,7 @@ impl Green {
     ///
     /// # Errors
     /// [`Error::RootFinding`] if the zeros of `P` cannot be located (the count is checked by
-    /// the argument principle); [`Error::OutOfRange`] for `α ≥ 1`, which this evaluator does
-    /// not cover.
+    /// the argument principle).
     ///
     /// # Accuracy
     /// See [`Green`].
@@ -100,9 +102,6 @@ impl Green {
     /// Hong, Kim & Wang (2006), Eq. (10).
     pub fn new(p: Oscillator) -> Result<Green, Error> {
         let (m, c, k, alpha) = (p.m(), p.c(), p.k(), p.alpha());
-        if alpha >= 1.0 {
-            return Err(crate::mp::alpha_out_of_range(alpha));
-        }
         let shape = Shape::new(m, c, k, alpha);
         let series = std::sync::OnceLock::new();
         let mut zero_pole = [0.0; 5];
@@ -130,6 +129,27 @@ impl Green {
                 residues: vec![Vec::new(); 5],
                 zero_pole,
                 cut: None,
+                damped: None,
+                peak: std::sync::OnceLock::new(),
+                series,
+                t_switch,
+                s_plus,
+                strip: PI / 2.0,
+            });
+        }
+        if alpha == 1.0 && c > 0.0 {
+            // the classical damped oscillator: closed form, no cut
+            let d = Damped::new(m, c, k);
+            let zeros = d.zeros();
+            return Ok(Green {
+                params: p,
+                shape,
+                zeros,
+                poles: Vec::new(),
+                residues: vec![Vec::new(); 5],
+                zero_pole,
+                cut: None,
+                damped: Some(d),
                 peak: std::sync::OnceLock::new(),
                 series,
                 t_switch,
@@ -145,9 +165,12 @@ impl Green {
         } else {
             roots::find_zeros(&p)?
         };
-        if z.principal.len() != 1 {
+        // one zero in the upper half of the principal sheet, none for k = 0 with α > 1 (its
+        // zero (ln(c/m) + iπ)/(2 − α) has left the sheet)
+        let expected = usize::from(k > 0.0 || alpha < 1.0);
+        if z.principal.len() != expected {
             return Err(Error::RootFinding(format!(
-                "expected one zero in the upper half of the principal sheet, found {}",
+                "expected {expected} zero(s) in the upper half of the principal sheet, found {}",
                 z.principal.len()
             )));
         }
@@ -176,7 +199,12 @@ impl Green {
         } else {
             Kernel::ALL.to_vec()
         };
-        let scale = zeros.iter().map(|s| s.norm()).fold(0.0, f64::max);
+        let scale = if zeros.is_empty() {
+            // k = 0, α > 1: the modulus of the zero off the sheet, (c/m)^{1/(2−α)}
+            (c / m).powf(1.0 / (2.0 - alpha))
+        } else {
+            zeros.iter().map(|s| s.norm()).fold(0.0, f64::max)
+        };
         if CutRule::node_count(&shape, t_switch, scale, strip) > MAX_NODES {
             return Err(Error::NotConverged {
                 what: "branch-cut quadrature",
@@ -194,6 +222,7 @@ impl Green {
             residues,
             zero_pole,
             cut: Some(cut),
+            damped: None,
             peak: std::sync::OnceLock::new(),
             series,
             t_switch,
@@ -324,34 +353,65 @@ impl Green {
             return Ok(t.powf(2.0 - alpha) / (m * gamma_f64(3.0 - alpha)));
         }
         if t < self.t_switch {
-            return self.series.get_or_init(|| SeriesF64::all(&self.params))[kernel.index()]
-                .eval(t);
+            let v =
+                self.series.get_or_init(|| SeriesF64::all(&self.params))[kernel.index()].eval(t);
+            return match v {
+                // rows that decay slowly (α near 2): the verified path decides
+                Err(Error::NotConverged { .. }) => self.raised(t, kernel),
+                other => other,
+            };
+        }
+        if let Some(d) = &self.damped
+            && d.phase(t) > MAX_PHASE
+        {
+            return Err(Error::TimeTooLarge {
+                t,
+                max: MAX_PHASE / d.phase(1.0),
+            });
+        }
+        if let Some(cut) = &self.cut
+            && t > cut.t_max
+        {
+            return Err(Error::TimeTooLarge { t, max: cut.t_max });
+        }
+        let (v, abs) = self.parts(t, kernel)?;
+        let peak = self.peak.get_or_init(|| self.peaks());
+        if self.strip < STRIP_F64
+            || (k == 0.0 && alpha > 1.0 && matches!(kernel, Kernel::G | Kernel::IntegralG))
+            || abs.is_nan()
+            || abs > CANCEL_LIMIT * v.abs().max(peak[kernel.index()] / 100.0)
+        {
+            // a zero close to the cut (the f64 rule is then off by up to 1e-13 relative), the
+            // residues and the cut cancel (∫G with a small k), or the cut density's leading
+            // power r^{d−α} is not integrable (k = 0, α > 1: the subtraction cancels, 1e-13
+            // measured): f64 cannot hold the contract; redo at raised precision
+            return self.raised(t, kernel);
+        }
+        Ok(v)
+    }
+
+    /// The value through the verified arbitrary-precision path at 17 digits.
+    fn raised(&self, t: f64, kernel: Kernel) -> Result<f64, Error> {
+        let pm = crate::mp::OscillatorMp::from_f64(&self.params);
+        let tt = Float::with_val(53, t);
+        Ok(
+            crate::mp::eval(&pm, &tt, kernel, 17, crate::mp::Method::PolesCut)?
+                .value
+                .to_f64(),
+        )
+    }
+
+    /// Poles + cut (or the closed form at α = 1) at `t ≥ t_switch` and the sum of the absolute
+    /// values of the parts.
+    fn parts(&self, t: f64, kernel: Kernel) -> Result<(f64, f64), Error> {
+        if let Some(d) = &self.damped {
+            return Ok(d.eval(t, kernel));
         }
         let cut = self
             .cut
             .as_ref()
             .ok_or_else(|| Error::RootFinding("no cut rule".into()))?;
-        if t > cut.t_max {
-            return Err(Error::TimeTooLarge { t, max: cut.t_max });
-        }
-        let (v, abs) = self.poles_cut(t, kernel, cut);
-        let peak = self.peak.get_or_init(|| self.peaks());
-        if self.strip < STRIP_F64
-            || abs.is_nan()
-            || abs > CANCEL_LIMIT * v.abs().max(peak[kernel.index()] / 100.0)
-        {
-            // a zero close to the cut (the f64 rule is then off by up to 1e-13 relative), or
-            // the residues and the cut cancel (∫G with a small k): f64 cannot hold the
-            // contract; redo at raised precision
-            let pm = crate::mp::OscillatorMp::from_f64(&self.params);
-            let tt = Float::with_val(53, t);
-            return Ok(
-                crate::mp::eval(&pm, &tt, kernel, 17, crate::mp::Method::PolesCut)?
-                    .value
-                    .to_f64(),
-            );
-        }
-        Ok(v)
+        Ok(self.poles_cut(t, kernel, cut))
     }
 
     /// Residues + pole at zero + cut at `t ≥ t_switch`, and the sum of the absolute values of
@@ -373,18 +433,22 @@ impl Green {
     /// without the cancellation check), the scale the cancellation check compares with.
     fn peaks(&self) -> [f64; 5] {
         let mut out = [0.0; 5];
-        let Some(cut) = &self.cut else {
-            return out;
+        let t_max = match (&self.cut, &self.damped) {
+            (Some(cut), _) => cut.t_max,
+            (None, Some(_)) => f64::INFINITY,
+            _ => return out,
         };
-        let t0 = self.t_switch.min(cut.t_max);
+        let t0 = self.t_switch.min(t_max);
         for kern in Kernel::ALL {
             let mut best = 0.0f64;
             for i in 0..=64 {
                 let t = t0 * 10f64.powf(f64::from(i) / 16.0);
-                if t > cut.t_max {
+                if t > t_max {
                     break;
                 }
-                let (v, _) = self.poles_cut(t, kern, cut);
+                let Ok((v, _)) = self.parts(t, kern) else {
+                    break;
+                };
                 if v.is_finite() {
                     best = best.max(v.abs());
                 }

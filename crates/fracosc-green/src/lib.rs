@@ -13,6 +13,11 @@
 //!   `2 Re[s₁^d e^{s₁t}/P'(s₁)] + ∫_0^∞ e^{−rt} W_d(r) dr` (+ `1/k` for `∫G`, `1/c` for `H` when
 //!   `k = 0`), with `W_0 = c r^α sin(απ) / (π |m r² + c r^α e^{iαπ} + k|²)`.
 //!
+//! The family is `0 < α < 2` ([`Oscillator`]): for `1 < α < 2` the pair of zeros lies in the
+//! left half-plane and the cut density is negative (for `k = 0` the zero leaves the sheet and
+//! only the cut remains); `α = 1` is the classical damped oscillator in closed form (no cut);
+//! `c = 0` the undamped oscillator and `c = k = 0` the free mass `G = t/m`.
+//!
 //! [`Green`] is the f64 evaluator (series for `t < 1/s₊`, poles + cut beyond, closed forms for
 //! `c = 0`, the arbitrary-precision path where f64 cannot meet its contract); [`mp::eval`] gives any number of digits with either representation and an error
 //! estimate. docs/green.md has the derivations and the measured accuracy and speed.
@@ -37,6 +42,7 @@
 //! Hong, Kim & Wang (2006), Eqs. (10), (16)–(20); the errata in the project's docs.
 
 mod cut;
+mod damped;
 mod error;
 mod green;
 pub mod mp;
@@ -45,7 +51,8 @@ mod pole;
 mod roots;
 mod series;
 
+pub use cut::CutDensity;
 pub use error::Error;
 pub use green::Green;
 pub use params::{Kernel, Oscillator, Parallelism};
-pub use roots::{principal_zero_count, principal_zeros};
+pub use roots::{principal_zero_count, principal_zeros, s_plus};

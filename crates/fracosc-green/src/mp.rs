@@ -144,19 +144,11 @@ impl OscillatorMp {
     }
 }
 
-/// The refusal of `α ≥ 1` by the evaluators that cover `0 < α < 1` only.
-pub(crate) fn alpha_out_of_range(alpha: f64) -> Error {
-    Error::OutOfRange {
-        name: "alpha",
-        value: format!("{alpha}"),
-        allowed: "this evaluator covers 0 < alpha < 1",
-    }
-}
-
 /// Which representation to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// Series where it cancels little (`s₊ t ≤ 4.6`), poles + cut elsewhere.
+    /// Series where it cancels little (`s₊ t ≤ 4.6`, `α ≤ 3/2`), poles + cut (the closed form
+    /// at `α = 1`) elsewhere.
     Auto,
     /// The double series (Eqs. 17–19).
     Series,
@@ -212,9 +204,15 @@ impl MpValue {
     }
 }
 
-/// Bits for `digits` decimal digits plus 16 guard bits (saturating: a huge or infinite digit
-/// count gives `u32::MAX`, which every caller refuses as above [`MAX_BITS`]).
-fn bits_for(digits: f64) -> u32 {
+/// Bits that carry `digits` decimal digits plus 16 guard bits: `⌈digits·log2 10⌉ + 16` (the
+/// one digits-to-bits rule of the arbitrary-precision paths; saturating: a huge or infinite
+/// digit count gives `u32::MAX`, which every caller refuses as above [`MAX_BITS`]).
+///
+/// # Examples
+/// ```
+/// assert_eq!(fracosc_green::mp::bits_for(30.0), 116);
+/// ```
+pub fn bits_for(digits: f64) -> u32 {
     let b = (digits * LOG2_10).ceil() + 16.0;
     if b.is_nan() || b >= f64::from(u32::MAX) {
         u32::MAX
@@ -277,9 +275,6 @@ pub fn eval(
             max: MAX_DIGITS,
         });
     }
-    if p.alpha >= 1 {
-        return Err(alpha_out_of_range(p.alpha.to_f64()));
-    }
     let out_bits = bits_for(f64::from(digits) + 2.0);
     let ap = p.approx()?;
     let exact = |value: Float| MpValue {
@@ -308,7 +303,8 @@ pub fn eval(
     let tf = t.to_f64();
     let chosen = match method {
         Method::Auto => {
-            if sp * tf <= 4.6 {
+            // the series' rows decay like Γ((2−α)j)⁻¹: slowly for α near 2
+            if sp * tf <= 4.6 && ap.alpha() <= 1.5 {
                 Method::Series
             } else {
                 Method::PolesCut
@@ -318,6 +314,22 @@ pub fn eval(
     };
     let mut v = match chosen {
         Method::Series => series_mp(p, &ap, t, kernel, digits)?,
+        _ if p.alpha == 1 => {
+            // the classical damped oscillator: closed form, verified at two precisions
+            let (value, err, bits) =
+                crate::damped::eval_verified(&p.m, &p.c, &p.k, t, kernel, digits, MAX_BITS)?;
+            MpValue {
+                value,
+                method_used: Method::PolesCut,
+                diagnostics: Diagnostics {
+                    terms: 0,
+                    working_bits: bits,
+                    error_estimate: err,
+                    digits_lost: 0.0,
+                    attempts: 1,
+                },
+            }
+        }
         _ => poles_cut_mp(p, &ap, t, kernel, digits)?,
     };
     v.method_used = chosen;
@@ -699,16 +711,16 @@ fn poles_cut_mp(
     let shape = Shape::new(ap.m(), ap.c(), ap.k(), ap.alpha());
     let tf = t.to_f64();
     let tol = 10f64.powf(-f64::from(digits) - 1.0);
-    let mut extra_digits = 2.0
-        + (1.0
-            / (tf
-                * zeros
-                    .principal
-                    .iter()
-                    .map(|z| z.re.exp())
-                    .fold(0.0, f64::max)))
-        .log10()
-        .max(0.0);
+    let largest = zeros
+        .principal
+        .iter()
+        .map(|z| z.re.exp())
+        .fold(0.0, f64::max);
+    let mut extra_digits = if largest > 0.0 {
+        2.0 + (1.0 / (tf * largest)).log10().max(0.0)
+    } else {
+        2.0
+    };
     let mut h_div = 1.0;
     let mut previous: Option<Float> = None;
     let mut spent = 0.0;
@@ -974,7 +986,7 @@ fn cut_mp(
     // a leading term r^a with a + 1 < 0 (k = 0, d = −1) is subtracted from a larger W at
     // small r: carry the bits that this cancellation costs
     let cancel_bits = match all_terms.first() {
-        Some(&(_, a0)) if a0 + 1.0 < 0.0 => {
+        Some(&(_, a0, _)) if a0 + 1.0 < 0.0 => {
             // log2 of 1/(r_lo · min(max(t, 1/σ), 1/r_lo)), at least 0
             let x = u_lo + tf.max(1.0 / sigma).ln().min(-u_lo);
             (-(a0 + 1.0) * (-x).max(0.0) / LN_2)
@@ -1011,11 +1023,11 @@ fn cut_mp(
     let terms_mp = expansion_terms_mp(p, &dmp, gp, sub_count, shape);
     let mut pw: Vec<Float> = terms_mp
         .iter()
-        .map(|(_, a)| fl(gp, fl(gp, &ul * a).exp_ref()))
+        .map(|(_, a, _)| fl(gp, fl(gp, &ul * a).exp_ref()))
         .collect();
     let qw: Vec<Float> = terms_mp
         .iter()
-        .map(|(_, a)| fl(gp, fl(gp, &hh * a).exp_ref()))
+        .map(|(_, a, _)| fl(gp, fl(gp, &hh * a).exp_ref()))
         .collect();
     let sig = fl(gp, sigma);
     let mut even = fl(gp, 0u32);
@@ -1062,7 +1074,7 @@ fn cut_mp(
         w /= &pi;
         if !terms_mp.is_empty() {
             let mut s = fl(gp, 0u32);
-            for ((b, _), pwi) in terms_mp.iter().zip(&pw) {
+            for ((b, _, _), pwi) in terms_mp.iter().zip(&pw) {
                 tmp.assign(b * pwi);
                 s += &tmp;
             }
@@ -1103,17 +1115,25 @@ fn cut_mp(
     // add back the subtracted terms: Σ b Γ(a+1) (t+σ)^{−a−1}
     let mut closed = fl(gp, 0u32);
     let ts = fl(gp, &tt + &sig);
-    for (b, a) in &terms_mp {
-        let mut coef = b.clone();
+    for (_, a, bhat) in &terms_mp {
+        // b Γ(a1) = (−1)^{l+1} π b̂ / Γ(1 − a1), a1 = a + l + 1 (entire in a: a term with an
+        // integer exponent gives the residue of a pole at s = 0)
+        let mut coef = -fl(gp, bhat * &pi);
         for l in 0..=cut::SUB_ORDER as u32 {
             if l > 0 {
                 coef *= &sig;
                 coef /= l;
+                coef = -coef;
             }
             let a1 = fl(gp, a + (l + 1));
-            let g = fl(gp, a1.gamma_ref());
+            let one_minus = fl(gp, 1u32 - &a1);
+            let rg = if one_minus <= 0 && one_minus.is_integer() {
+                fl(gp, 0u32)
+            } else {
+                fl(gp, 1u32) / fl(gp, one_minus.gamma_ref())
+            };
             let pwr = fl(gp, (&ts).pow(&fl(gp, -&a1)));
-            closed += fl(gp, &coef * &g) * pwr;
+            closed += fl(gp, &coef * &rg) * pwr;
         }
     }
     let diff = fl(gp, &t_h - &t_2h).to_f64().abs();
@@ -1161,7 +1181,7 @@ const MAX_CUT_NODES: f64 = 2e7;
 
 /// The grid of one arbitrary-precision cut rule, planned in f64.
 struct CutPlan {
-    all_terms: Vec<(f64, f64)>,
+    all_terms: Vec<(f64, f64, f64)>,
     sub_count: usize,
     h: f64,
     /// `ln r_lo`, the lowest node.
@@ -1176,18 +1196,20 @@ fn cut_plan(shape: &Shape, kernel: Kernel, tf: f64, dd: f64, strip: f64, h_div: 
     let all_terms = cut::expansion_terms(shape, d_f, SUBTRACT_BELOW + 2.5);
     let sub_count = all_terms
         .iter()
-        .filter(|(_, a)| a + 1.0 < SUBTRACT_BELOW)
+        .filter(|(_, a, _)| a + 1.0 < SUBTRACT_BELOW)
         .count();
     let q = {
         let first_unsub = all_terms
             .iter()
-            .filter(|(_, a)| a + 1.0 >= SUBTRACT_BELOW)
-            .map(|(_, a)| a + 1.0)
+            .filter(|(_, a, _)| a + 1.0 >= SUBTRACT_BELOW)
+            .map(|(_, a, _)| a + 1.0)
             .fold(SUBTRACT_BELOW + 2.5, f64::min);
         let first_sub = all_terms
             .first()
-            .filter(|(_, a)| a + 1.0 < SUBTRACT_BELOW)
-            .map_or(f64::INFINITY, |(_, a)| a + f64::from(cut::SUB_ORDER) + 2.0);
+            .filter(|(_, a, _)| a + 1.0 < SUBTRACT_BELOW)
+            .map_or(f64::INFINITY, |(_, a, _)| {
+                a + f64::from(cut::SUB_ORDER) + 2.0
+            });
         first_unsub.min(first_sub).max(0.5)
     };
     let sigma = cut::subtraction_sigma(shape);
@@ -1209,14 +1231,14 @@ fn cut_plan(shape: &Shape, kernel: Kernel, tf: f64, dd: f64, strip: f64, h_div: 
 }
 
 /// The first `count` terms `(b, a)` of the small-`r` expansion of `W_d`, in the order of
-/// [`cut::expansion_terms`], at precision `prec`.
+/// [`cut::expansion_terms`], at precision `prec`: `(b, a, b̂)` with `b = b̂ sin(πa)`.
 fn expansion_terms_mp(
     p: &OscillatorMp,
     d: &Float,
     prec: u32,
     count: usize,
     shape: &Shape,
-) -> Vec<(Float, Float)> {
+) -> Vec<(Float, Float, Float)> {
     let mut out = Vec::new();
     if count == 0 {
         return out;
@@ -1245,15 +1267,15 @@ fn expansion_terms_mp(
                     binom *= j + n - i;
                     binom /= i + 1;
                 }
-                let mut b = binom * fl(prec, (&c).pow(j)) * fl(prec, (&m).pow(n))
+                let mut bhat = binom * fl(prec, (&c).pow(j)) * fl(prec, (&m).pow(n))
                     / fl(prec, (&k).pow(j + n + 1))
-                    * &sn
                     / &pi;
                 if (j + n) % 2 == 0 {
-                    b = -b;
+                    bhat = -bhat;
                 }
+                let b = fl(prec, &bhat * &sn);
                 let a = fl(prec, &arg + 2 * n);
-                out.push((b, a));
+                out.push((b, a, bhat));
                 if out.len() == count {
                     break 'outer;
                 }
@@ -1272,11 +1294,13 @@ fn expansion_terms_mp(
                 continue;
             }
             let ratio = fl(prec, &m / &c);
-            let mut b = fl(prec, (&ratio).pow(n)) * sn / (fl(prec, &pi * &c));
+            let mut bhat = fl(prec, (&ratio).pow(n)) / (fl(prec, &pi * &c));
             if n % 2 == 1 {
-                b = -b;
+                bhat = -bhat;
             }
-            out.push((b, a));
+            let b = fl(prec, &bhat * &sn);
+            // sin(π(α(n+1) − d)) = −sin(πa)
+            out.push((b, a, -bhat));
             if out.len() == count {
                 break;
             }

@@ -19,8 +19,21 @@ pub(crate) fn fz(p: &Oscillator, z: Complex64) -> (Complex64, Complex64) {
     (f, df)
 }
 
-/// Positive root `s₊` of `m s² = c s^α + k` (the growth rate of the series' absolute sum).
-pub(crate) fn s_plus(p: &Oscillator) -> f64 {
+/// The positive root `s₊` of `m s² = c s^α + k`: the growth rate `e^{s₊t}` of the double
+/// series' absolute sum (about `0.4343 s₊ t` digits cancel), the one used by every precision
+/// plan.
+///
+/// # Accuracy
+/// Bisection in `ln s` to `1e-15` relative.
+///
+/// # Examples
+/// ```
+/// use fracosc_green::{Oscillator, s_plus};
+/// let p = Oscillator::new(1.0, 0.0, 4.0, 0.5)?;
+/// assert!((s_plus(&p) - 2.0).abs() < 1e-14);
+/// # Ok::<(), fracosc_green::Error>(())
+/// ```
+pub fn s_plus(p: &Oscillator) -> f64 {
     // g(x) = m e^{2x} − c e^{αx} − k is increasing where it crosses zero; bisection in x = ln s.
     let g = |x: f64| p.m() * (2.0 * x).exp() - p.c() * (p.alpha() * x).exp() - p.k();
     bisect_log(g)
@@ -218,14 +231,18 @@ pub(crate) fn find_zeros(p: &Oscillator) -> Result<Zeros, Error> {
     let (m, c, alpha) = (p.m(), p.c(), p.alpha());
     if p.k() == 0.0 {
         // f(z) = e^{αz}(m e^{(2−α)z} + c): closed form, z = (ln(c/m) + iπ(2n+1))/(2−α).
+        // for α ≥ 1 the first of them, Im z = π/(2−α) ≥ π, is off the principal sheet
         let x = (c / m).ln() / (2.0 - alpha);
-        let principal = vec![Complex64::new(x, PI / (2.0 - alpha))];
-        let y1 = 3.0 * PI / (2.0 - alpha);
-        let next_sheet = if y1 < 1.5 * PI {
-            vec![Complex64::new(x, y1)]
-        } else {
-            Vec::new()
-        };
+        let mut principal = Vec::new();
+        let mut next_sheet = Vec::new();
+        for n in 0..4 {
+            let y = f64::from(2 * n + 1) * PI / (2.0 - alpha);
+            if y < PI {
+                principal.push(Complex64::new(x, y));
+            } else if y < 1.5 * PI {
+                next_sheet.push(Complex64::new(x, y));
+            }
+        }
         return Ok(Zeros {
             principal,
             next_sheet,
@@ -260,9 +277,12 @@ pub(crate) fn find_zeros(p: &Oscillator) -> Result<Zeros, Error> {
 /// Number of zeros of `P(s) = m s² + c s^α + k` in the upper half of the principal sheet
 /// (`0 < arg s < π`), counted by the argument principle.
 ///
-/// For `c > 0` this is always 1: the zeros cannot cross the cut (there
+/// For `c > 0`, `k > 0` and `α ≠ 1` this is always 1: the zeros cannot cross the cut (there
 /// `Im P = c r^α sin(απ) ≠ 0`) nor leave the annulus `ρ_min ≤ |s| ≤ s₊`, and at `c → 0` there is
-/// exactly one (`i√(k/m)`). The count is nevertheless checked, not assumed.
+/// exactly one (`i√(k/m)`); for `1 < α < 2` it lies in the left half-plane. For `k = 0` it is 1
+/// when `α < 1` and 0 when `α > 1` (the zero `(c/m)^{1/(2−α)} e^{iπ/(2−α)}` is then off the
+/// sheet). At `α = 1` (no cut) it is 1 when underdamped and 0 otherwise (both zeros real and
+/// negative). The count is checked by the argument principle, not assumed.
 ///
 /// # Errors
 /// [`Error::RootFinding`] if the winding number cannot be computed reliably.
@@ -283,6 +303,9 @@ pub(crate) fn find_zeros(p: &Oscillator) -> Result<Zeros, Error> {
 pub fn principal_zero_count(p: &Oscillator) -> Result<usize, Error> {
     if p.c() == 0.0 {
         return Ok(usize::from(p.k() > 0.0));
+    }
+    if p.alpha() == 1.0 {
+        return Ok(usize::from(p.c() * p.c() < 4.0 * p.m() * p.k()));
     }
     let x1 = if p.k() == 0.0 {
         (p.c() / p.m()).ln() / (2.0 - p.alpha()) - 2.0
@@ -333,5 +356,22 @@ pub fn principal_zeros(p: &Oscillator) -> Result<Vec<Complex64>, Error> {
             Vec::new()
         });
     }
-    Ok(find_zeros(p)?.principal.iter().map(|z| z.exp()).collect())
+    if p.alpha() == 1.0 {
+        return Ok(crate::damped::Damped::new(p.m(), p.c(), p.k()).zeros());
+    }
+    let principal = if p.k() == 0.0 {
+        find_zeros(p)?.principal
+    } else {
+        // the principal strip only (the next sheet's zeros matter to the cut rule, not here)
+        zeros_in_rect(
+            p,
+            Rect {
+                x1: rho_min(p).ln() - 0.37,
+                x2: s_plus(p).ln() + 0.41,
+                y1: 0.0,
+                y2: PI,
+            },
+        )?
+    };
+    Ok(principal.iter().map(|z| z.exp()).collect())
 }

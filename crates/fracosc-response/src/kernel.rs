@@ -16,23 +16,29 @@ pub(crate) trait OscillatorExt {
     fn p(&self, s: Complex64) -> Complex64;
     /// `P'(s) = 2 m s + c α s^{α−1}`.
     fn dp(&self, s: Complex64) -> Complex64;
-    /// The branch-cut density.
-    fn cut_density(&self, r: f64) -> f64;
     /// The zero `s₁` of `P` in the upper half plane.
     fn pole(&self) -> Result<Complex64, Error>;
 }
 
-/// The oscillators the response paths cover: `0 < α < 1`, `c` and `k` not both zero.
+/// The oscillators the response paths cover: `0 < α < 2` with one zero pair of `P` on the
+/// principal sheet (not `k = 0` with `α > 1`, not an over- or critically damped `α = 1`), `c`
+/// and `k` not both zero.
 ///
 /// # Errors
-/// [`Error::Parameter`] naming `alpha` or `k`.
+/// [`Error::Parameter`] naming `k` or `c`.
 pub(crate) fn supported(m: f64, c: f64, k: f64, alpha: f64) -> Result<(), Error> {
-    let _ = m;
-    if alpha >= 1.0 {
+    if k == 0.0 && alpha > 1.0 && c > 0.0 {
         return Err(Error::Parameter {
-            name: "alpha",
-            value: alpha,
-            allowed: "the response paths cover 0 < alpha < 1",
+            name: "k",
+            value: k,
+            allowed: "k > 0 when alpha > 1 (for k = 0 the response paths, built on the zero pair of m s^2 + c s^alpha + k, do not apply; fracosc-green evaluates G)",
+        });
+    }
+    if alpha == 1.0 && c > 0.0 && c * c >= 4.0 * m * k {
+        return Err(Error::Parameter {
+            name: "c",
+            value: c,
+            allowed: "c^2 < 4 m k when alpha = 1 (the over- and critically damped classical oscillator has no complex zero pair; fracosc-green evaluates G)",
         });
     }
     if c == 0.0 && k == 0.0 {
@@ -56,109 +62,16 @@ impl OscillatorExt for Oscillator {
         2.0 * self.m() * s + self.c() * self.alpha() * s.powf(self.alpha() - 1.0)
     }
 
-    /// The branch-cut density `K(r) = c r^α sin(απ) / |m r² + c r^α e^{iαπ} + k|²`.
-    fn cut_density(&self, r: f64) -> f64 {
-        let ra = r.powf(self.alpha());
-        let (sn, cs) = (self.alpha() * PI).sin_cos();
-        if self.k() > 0.0 {
-            let re = self.m() * r * r + self.c() * ra * cs + self.k();
-            let im = self.c() * ra * sn;
-            self.c() * ra * sn / (re * re + im * im)
-        } else {
-            // k = 0: divide r^{2α} out of |m r² + c r^α e^{iαπ}|² (it underflows for tiny r)
-            let x = self.m() * r.powf(2.0 - self.alpha());
-            let re = x + self.c() * cs;
-            let im = self.c() * sn;
-            self.c() * sn / (ra * (re * re + im * im))
-        }
-    }
-
-    /// The zero `s₁` of `P` in the upper half plane (principal sheet).
-    ///
-    /// Found by continuation in the damping ratio `ε = c ω₀^α / k`, `ω₀ = √(k/m)`, from the
-    /// undamped zero `i ω₀`, then polished by Newton's method on `P`.
+    /// The zero `s₁` of `P` in the upper half plane (principal sheet): fracosc-green's zero
+    /// (argument principle and Newton), polished here on `P` itself.
     fn pole(&self) -> Result<Complex64, Error> {
         let alpha = self.alpha();
-        let s1 = if self.c() == 0.0 {
-            Complex64::new(0.0, (self.k() / self.m()).sqrt())
-        } else if self.k() == 0.0 {
-            Complex64::from_polar(
-                (self.c() / self.m()).powf(1.0 / (2.0 - alpha)),
-                PI / (2.0 - alpha),
-            )
-        } else {
-            let w0 = (self.k() / self.m()).sqrt();
-            let eps = self.c() * w0.powf(alpha) / self.k();
-            // σ² + ε σ^α + 1 = 0 in w = ln σ (0 < Im w < π on the principal sheet),
-            // continued in ε from 1e-3 (σ ≈ i) with adaptive steps
-            let solve_at = |e: f64, start: Complex64| -> Option<Complex64> {
-                let mut w = start;
-                for _ in 0..60 {
-                    let s2 = (2.0 * w).exp();
-                    let sa = (alpha * w).exp();
-                    let g = s2 + e * sa + 1.0;
-                    let dg = 2.0 * s2 + e * alpha * sa;
-                    let full = g / dg;
-                    if !full.is_finite() {
-                        return None;
-                    }
-                    if full.norm() <= 1e-15 * w.norm().max(1.0) {
-                        return Some(w - full);
-                    }
-                    // keep the iterate on the principal sheet's upper half
-                    let mut step = full;
-                    let mut tries = 0;
-                    while !(w.im - step.im > 0.0 && w.im - step.im < PI) {
-                        step *= 0.5;
-                        tries += 1;
-                        if tries > 60 {
-                            return None;
-                        }
-                    }
-                    w -= step;
-                }
-                None
-            };
-            let mut w = Complex64::new(0.0, PI / 2.0);
-            let mut e = eps.min(1e-3);
-            let mut factor = 1.5f64;
-            let mut steps = 0usize;
-            loop {
-                match solve_at(e, w) {
-                    Some(next) => {
-                        w = next;
-                        if e >= eps {
-                            break;
-                        }
-                        e = (e * factor).min(eps);
-                        factor = (factor * 1.2).min(2.0);
-                    }
-                    None => {
-                        // retreat and take a smaller step
-                        e /= factor;
-                        factor = 1.0 + (factor - 1.0) / 4.0;
-                        e *= factor;
-                        if factor < 1.0 + 1e-9 {
-                            break;
-                        }
-                    }
-                }
-                steps += 1;
-                if steps > 10_000 {
-                    break;
-                }
-            }
-            if e < eps || solve_at(eps, w).is_none() {
-                // the zero runs close to the cut (α near 1, heavy damping): plain Newton in w
-                // from a grid of starts; the principal sheet holds exactly one zero (Im P ≠ 0 on
-                // the cut), so any converged zero with 0 < Im w < π is it
-                w = grid_zero(eps, alpha).ok_or_else(|| Error::Root {
-                    reason: format!("no zero found at damping ratio {eps:e}, alpha {alpha}"),
-                })?;
-            }
-            let sigma = w.exp();
-            sigma * w0
-        };
+        let zeros = fracosc_green::principal_zeros(self)?;
+        let s1 = *zeros.first().ok_or_else(|| Error::Root {
+            reason: format!(
+                "no zero of m s^2 + c s^alpha + k in the upper half of the principal sheet (alpha = {alpha})"
+            ),
+        })?;
         // polish on P itself
         let mut s = s1;
         for _ in 0..4 {
@@ -184,38 +97,6 @@ impl OscillatorExt for Oscillator {
         }
         Ok(s)
     }
-}
-
-/// Zero of `e^{2w} + ε e^{αw} + 1` with `0 < Im w < π`, by Newton from a grid of starts.
-fn grid_zero(eps: f64, alpha: f64) -> Option<Complex64> {
-    // |σ| lies between the roots of σ² + ε σ^α = 1 and σ² = ε σ^α + 1
-    let hi = (1.0 + eps).max(eps.powf(1.0 / (2.0 - alpha))).ln() + 1.0;
-    let lo = -(1.0 + eps).ln() / alpha.max(1e-3) - 1.0;
-    for ix in 0..=60 {
-        let x = lo + (hi - lo) * f64::from(ix) / 60.0;
-        for iy in 1..=24 {
-            let y = PI * (0.5 + 0.5 * f64::from(iy) / 25.0);
-            let mut w = Complex64::new(x, y);
-            for _ in 0..80 {
-                let s2 = (2.0 * w).exp();
-                let sa = (alpha * w).exp();
-                let g = s2 + eps * sa + 1.0;
-                let dg = 2.0 * s2 + eps * alpha * sa;
-                let step = g / dg;
-                if !step.is_finite() {
-                    break;
-                }
-                w -= step;
-                if step.norm() <= 1e-15 * w.norm().max(1.0) {
-                    if w.im > 0.0 && w.im < PI {
-                        return Some(w);
-                    }
-                    break;
-                }
-            }
-        }
-    }
-    None
 }
 
 /// Which function of the Green's function to evaluate.
@@ -259,6 +140,8 @@ pub(crate) struct ExpSum {
     /// `ln r` of the last node
     u_last: f64,
     osc: Oscillator,
+    /// fracosc-green's cut density `K(r)`
+    density: fracosc_green::CutDensity,
 }
 
 /// Terms below this fraction of the largest are dropped.
@@ -275,6 +158,7 @@ impl ExpSum {
         }
         let horizon = horizon.max(1e-300);
         let s1 = osc.pole()?;
+        let density = fracosc_green::CutDensity::new(osc);
         let res = 1.0 / osc.dp(s1);
         let mut r = Vec::new();
         let mut w = Vec::new();
@@ -285,7 +169,7 @@ impl ExpSum {
         let res_h = s1.powf(osc.alpha() - 1.0) * res;
         let mut h = 1.0;
         let mut u_last = 0.0;
-        if osc.c() > 0.0 {
+        if osc.c() > 0.0 && density.sin_alpha_pi() != 0.0 {
             // half-width of the strip of analyticity in u: e^{-r τ} bounded for |Im u| ≤ π/2,
             // K has poles at Im u = ±(π − arg s₁)
             let strip = (PI / 2.0).min(PI - s1.arg());
@@ -294,7 +178,7 @@ impl ExpSum {
             let u0 = s1.norm().ln();
             let term = |u: f64| {
                 let rr = u.exp();
-                h * rr * osc.cut_density(rr) / PI
+                h * rr * density.at(rr) / PI
             };
             // scale: the largest term near |s1|, sampled on a coarse neighbourhood
             // the Caputo kernel's density J(r) = K(r) (m r² + k)/(c r)
@@ -306,8 +190,8 @@ impl ExpSum {
             let mut tmax_h: f64 = 0.0;
             let mut q = -200i64;
             while q <= 200 {
-                tmax = tmax.max(term(u0 + q as f64 * 0.05));
-                tmax_h = tmax_h.max(term_h(u0 + q as f64 * 0.05));
+                tmax = tmax.max(term(u0 + q as f64 * 0.05).abs());
+                tmax_h = tmax_h.max(term_h(u0 + q as f64 * 0.05).abs());
                 q += 1;
             }
             // upward: until terms times r (for G') are negligible
@@ -316,7 +200,7 @@ impl ExpSum {
                 let u = u0 + hi as f64 * h;
                 let rr = u.exp();
                 let t = term(u);
-                if u > u0 + 2.0 && t * rr.max(1.0) < NEGLIGIBLE * tmax * s1.norm().max(1.0) {
+                if u > u0 + 2.0 && t.abs() * rr.max(1.0) < NEGLIGIBLE * tmax * s1.norm().max(1.0) {
                     break;
                 }
                 hi += 1;
@@ -336,12 +220,15 @@ impl ExpSum {
             loop {
                 let u = u0 + (lo - 1) as f64 * h;
                 let t = term(u);
-                if u < u0 - 2.0 && t < NEGLIGIBLE * tmax && term_h(u) < NEGLIGIBLE * tmax_h {
+                if u < u0 - 2.0
+                    && t.abs() < NEGLIGIBLE * tmax
+                    && term_h(u).abs() < NEGLIGIBLE * tmax_h
+                {
                     break;
                 }
                 if u < -700.0 {
                     // below f64 range: the leading powers K ≈ A r^p, J ≈ B r^q carry the rest
-                    let sn = (osc.alpha() * PI).sin();
+                    let sn = density.sin_alpha_pi();
                     let (a, p, b, qq) = if osc.k() > 0.0 {
                         (
                             osc.c() * sn / (osc.k() * osc.k()),
@@ -370,7 +257,8 @@ impl ExpSum {
                         let u_lo = u + h;
                         let x0 = osc.c() * u_lo.exp().powf(osc.alpha()) / osc.k();
                         let (st, ct) = theta.sin_cos();
-                        let mass = ((x0 + ct) / st).atan() - (PI / 2.0 - theta);
+                        // atan(cot θ) = π/2 − θ for θ < π, 3π/2 − θ for π < θ < 2π
+                        let mass = ((x0 + ct) / st).atan() - (ct / st).atan();
                         let t_lo = term_h(u_lo);
                         lump_h += mass / (osc.alpha() * osc.c()) / PI - t_lo / 2.0
                             + osc.alpha() * h * t_lo / 12.0;
@@ -423,6 +311,7 @@ impl ExpSum {
             h,
             u_last,
             osc: *osc,
+            density,
         })
     }
 
@@ -473,13 +362,12 @@ impl ExpSum {
                 let mut n = 0;
                 while n < 200_000 {
                     let rr = u.exp();
-                    let term =
-                        self.h * rr * self.osc.cut_density(rr) / PI * rr * rr * (-rr * t).exp();
+                    let term = self.h * rr * self.density.at(rr) / PI * rr * rr * (-rr * t).exp();
                     cut += term;
-                    if term < 1e-19 * cut.abs().max(1e-300) && term < last {
+                    if term.abs() < 1e-19 * cut.abs().max(1e-300) && term.abs() < last {
                         break;
                     }
-                    last = term;
+                    last = term.abs();
                     u += self.h;
                     n += 1;
                 }
@@ -549,6 +437,34 @@ impl ExpSum {
             v += w * (-r * t).exp();
         }
         v
+    }
+
+    /// `∫_0^t H = L⁻¹[s^{α−2}/P](t)` and a bound of its error: each mode integrated exactly,
+    /// `2 Re[R_H (e^{s₁t} − 1)/s₁] + lump_H t + Σ w_H (1 − e^{−rt})/r` (the Caputo `y1` term
+    /// for `α > 1`).
+    pub(crate) fn eval_ih(&self, t: f64) -> (f64, f64) {
+        let eps = f64::EPSILON;
+        if t == 0.0 {
+            return (0.0, 0.0);
+        }
+        let z = Complex64::new(self.s1.re * t, self.s1.im * t);
+        let pole = self.res_h * exprel(z) * t;
+        let mut v = 2.0 * pole.re + self.lump_h * t;
+        let s = self.s1.norm();
+        let pole_abs = 2.0 * self.res_h.norm() * (self.s1.re * t).exp().max(1.0) * t;
+        let sens = self.res_sensitivity + 1.0 / s;
+        let mut err = pole_abs * (eps * (8.0 + s * t) + self.s1_error * (t + sens))
+            + 16.0 * eps * (self.lump_h * t).abs()
+            + self.lump_h_error * t;
+        let mut abs = pole_abs + (self.lump_h * t).abs();
+        for (&r, &w) in self.r.iter().zip(&self.wh) {
+            let x = w * exprel_real(-r * t) * t;
+            v += x;
+            abs += x.abs();
+            err += x.abs() * eps * (8.0 + r.ln().abs() + r * t);
+        }
+        let n = (self.r.len() + 3) as f64;
+        (v, err + eps * n * abs)
     }
 
     /// A bound of the rounding and representation error of [`ExpSum::eval`] at `t`: the

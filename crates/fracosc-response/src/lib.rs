@@ -1,12 +1,14 @@
 //! Responses `y(t)`, `ẏ(t)` of the fractional oscillator to initial conditions and forcing:
 //! closed forms, Duhamel quadrature, the paper's Coiflet method and fast convolution.
 //!
-//! For `m y'' + c D^α y + k y = f(t)`, `y(0) = y0`, `ẏ(0) = y1`, `0 < α < 1`:
+//! For `m y'' + c D^α y + k y = f(t)`, `y(0) = y0`, `ẏ(0) = y1`, `0 < α < 2` (with one zero
+//! pair of `P` on the principal sheet: `k > 0` when `α > 1`, underdamped when `α = 1`):
 //!
 //! - Riemann–Liouville (the paper's Eq. 5, default): `y = m y0 G' + m y1 G + G∗f`,
 //!   `ẏ = m y0 G'' + m y1 G' + G'∗f`;
 //! - Caputo (adds `c y0 s^{α−1}` to the transformed right side):
-//!   `y = y0 (1 − k ∫_0^t G) + m y1 G + G∗f`, `ẏ = −k y0 G + m y1 G' + G'∗f`;
+//!   `y = y0 (1 − k ∫_0^t G) + m y1 G + G∗f`, `ẏ = −k y0 G + m y1 G' + G'∗f`; for `1 < α < 2`
+//!   also `c y1 s^{α−2}`: `m y1 G` becomes `y1 (t − k ∫∫G) = m y1 G + c y1 ∫H`;
 //!
 //! with `G = L⁻¹[1/(m s² + c s^α + k)]`. `G` is represented as its complex pole pair plus the
 //! branch-cut integral discretised by the trapezoidal rule in `ln r`: a sum of about 150–300

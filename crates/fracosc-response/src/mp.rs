@@ -172,19 +172,10 @@ pub struct ResponseMp {
     pub working_bits: Vec<u32>,
 }
 
-/// Positive root of `m s² = c s^α + k` (growth rate of the sum of absolute terms).
+/// `s₊` of the f64 parameters (fracosc-green's, the one precision-planning rate).
 fn s_plus(m: f64, c: f64, k: f64, alpha: f64) -> f64 {
-    let mut s = (k / m).sqrt() + (c / m).powf(1.0 / (2.0 - alpha)) + 1.0;
-    for _ in 0..200 {
-        let f = m * s * s - c * s.powf(alpha) - k;
-        let d = 2.0 * m * s - c * alpha * s.powf(alpha - 1.0);
-        let ds = f / d;
-        s -= ds;
-        if ds.abs() < 1e-14 * s {
-            break;
-        }
-    }
-    s
+    fracosc_green::Oscillator::new(m, c, k, alpha.min(2.0 - f64::EPSILON))
+        .map_or(f64::INFINITY, |p| fracosc_green::s_plus(&p))
 }
 
 /// Smallest `q` with `q ln(q / (e x)) ≥ b ln 2`: where `x^q / q!` has fallen `2^{−b}` below its
@@ -342,11 +333,7 @@ pub fn solve_mp(
         osc.m().to_f64(),
         osc.c().to_f64(),
         osc.k().to_f64(),
-        if *osc.alpha() >= 1 {
-            1.0
-        } else {
-            osc.alpha().to_f64()
-        },
+        osc.alpha().to_f64(),
     )?;
     let sp = s_plus(
         osc.m().to_f64(),
@@ -355,10 +342,20 @@ pub fn solve_mp(
         osc.alpha().to_f64(),
     );
     let terms = build_terms(osc, y0, y1, derivative, force);
-    let constant = match derivative {
-        Derivative::Caputo => y0.clone(),
-        Derivative::RiemannLiouville => Float::with_val(y0.prec(), 0),
-    };
+    // the polynomial part c0 + c1 t of y: Caputo y0 (1 − k ∫G), and for α > 1 also
+    // y1 (t − k ∫∫G)
+    let caputo_y1 = derivative == Derivative::Caputo && *osc.alpha() > 1;
+    let constant = [
+        match derivative {
+            Derivative::Caputo => y0.clone(),
+            Derivative::RiemannLiouville => Float::with_val(y0.prec(), 0),
+        },
+        if caputo_y1 {
+            y1.clone()
+        } else {
+            Float::with_val(y1.prec(), 0)
+        },
+    ];
     let lam = terms.iter().map(|x| x.rate().abs_f64()).fold(0.0, f64::max);
     let rate = sp.max(lam);
     let series_count = terms.len().max(1) as f64 * 2.0;
@@ -371,7 +368,7 @@ pub fn solve_mp(
         } else {
             rate * tf * std::f64::consts::LOG2_E
         };
-        let bits = f64::from(digits) * std::f64::consts::LOG2_10 + cancel + 48.0;
+        let bits = f64::from(fracosc_green::mp::bits_for(f64::from(digits))) + cancel + 32.0;
         check_budget(osc, rate, tf, bits, series_count)?;
         plans.push(Plan { bits, rate });
     }
@@ -432,10 +429,20 @@ fn build_terms(
 ) -> Vec<TermSpec> {
     let mut v = Vec::new();
     if !y1.is_zero() {
-        v.push(TermSpec::Ic {
-            sigma_y: 1,
-            coef: Coef::MTimes(y1.clone()),
-        });
+        if derivative == Derivative::Caputo && *osc.alpha() > 1 {
+            // Caputo, 1 < α < 2: m y1 G + c y1 ∫H = y1 (t − k ∫∫G)
+            if !osc.k().is_zero() {
+                v.push(TermSpec::Ic {
+                    sigma_y: 3,
+                    coef: Coef::MinusKTimes(y1.clone()),
+                });
+            }
+        } else {
+            v.push(TermSpec::Ic {
+                sigma_y: 1,
+                coef: Coef::MTimes(y1.clone()),
+            });
+        }
     }
     if !y0.is_zero() {
         match derivative {
@@ -571,7 +578,7 @@ struct Eval {
 
 fn eval_at(
     osc: &OscillatorMp,
-    constant: &Float,
+    constant: &[Float; 2],
     specs: &[TermSpec],
     t: &Float,
     p: u32,
@@ -588,8 +595,10 @@ fn eval_at(
     let mut y_bound = Float::with_val(64, 0);
     let mut yd_bound = Float::with_val(64, 0);
     let mut terms = 0;
-    // Caputo: y = y0 (1 − k ∫G) + …; the constant is exact
-    y += constant;
+    // Caputo: y = y0 (1 − k ∫G) + y1 (t − k ∫∫G) (α > 1) + …; the polynomial is exact
+    y += &constant[0];
+    y += Float::with_val(constant[1].prec() + t.prec(), &constant[1] * t);
+    yd += &constant[1];
     for spec in specs {
         let term = spec.at(osc, p);
         for (sigma, into_y) in [(term.sigma_y, true), (term.sigma_y - 1, false)] {
@@ -667,27 +676,32 @@ fn point(
     osc: &OscillatorMp,
     y0: &Float,
     y1: &Float,
-    constant: &Float,
+    constant: &[Float; 2],
     specs: &[TermSpec],
     t: &Float,
     digits: u32,
     plan: Plan,
     series_count: f64,
 ) -> Result<PointValue, Error> {
-    let out_bits = (f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32 + 16;
+    let out_bits = fracosc_green::mp::bits_for(f64::from(digits));
     let tf = t.to_f64();
     if t.is_zero() || specs.is_empty() {
-        // y(0) = y0, ẏ(0) = y1 under both conventions; no terms: y ≡ y0 (Caputo with
-        // k = 0) or 0, ẏ ≡ 0 — exact
+        // y(0) = y0, ẏ(0) = y1 under both conventions; no terms: y ≡ y0 + y1 t (Caputo
+        // with k = 0; y1 only for α > 1) or 0 — exact
         let (y, yd) = if t.is_zero() {
             (
                 Float::with_val(out_bits.max(y0.prec()), y0),
                 Float::with_val(out_bits.max(y1.prec()), y1),
             )
         } else {
+            let lin = Float::with_val(constant[1].prec() + t.prec(), &constant[1] * t);
+            let y = Float::with_val(
+                out_bits.max(constant[0].prec()).max(lin.prec()) + 1,
+                &constant[0] + &lin,
+            );
             (
-                Float::with_val(out_bits.max(constant.prec()), constant),
-                Float::with_val(out_bits, 0),
+                y,
+                Float::with_val(out_bits.max(constant[1].prec()), &constant[1]),
             )
         };
         return Ok(PointValue {

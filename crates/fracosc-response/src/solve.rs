@@ -518,6 +518,16 @@ fn ic_terms(es: &ExpSum, osc: &Oscillator, ic: &InitialConditions, t: f64) -> Ro
     let mut yd = m * y1 * dg;
     let mut ey = (m * y1).abs() * (eg + 2.0 * eps * g.abs());
     let mut eyd = (m * y1).abs() * (edg + 2.0 * eps * dg.abs());
+    if y1 != 0.0 && osc.alpha() > 1.0 && osc.c() > 0.0 && ic.derivative() == Derivative::Caputo {
+        // Caputo, 1 < α < 2: c s^{α−2} y1 joins the right side: y += c y1 ∫H, ẏ += c y1 H
+        let (ih, eih) = es.eval_ih(t);
+        let (hv, ehv) = (es.eval_h(t), es.eval_h_bound(t));
+        let cy1 = osc.c() * y1;
+        y += cy1 * ih;
+        yd += cy1 * hv;
+        ey += cy1.abs() * (eih + 2.0 * eps * ih.abs());
+        eyd += cy1.abs() * (ehv + 2.0 * eps * hv.abs());
+    }
     if y0 != 0.0 {
         match ic.derivative() {
             Derivative::RiemannLiouville => {

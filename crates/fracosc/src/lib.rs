@@ -1,7 +1,7 @@
 //! fracosc: motion of the fractional oscillator
 //!
 //! ```text
-//! m y'' + c D^α y + k y = f(t),   y(0) = y0,  y'(0) = y1,   m > 0, c ≥ 0, k ≥ 0, 0 < α < 1,
+//! m y'' + c D^α y + k y = f(t),   y(0) = y0,  y'(0) = y1,   m > 0, c ≥ 0, k ≥ 0, 0 < α < 2,
 //! ```
 //!
 //! after Hong, Kim & Wang (2006), with the paper's errata corrected, correct at every t.

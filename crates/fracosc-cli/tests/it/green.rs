@@ -81,8 +81,8 @@ fn bad_green_input() {
         let r: Vec<&str> = v.iter().map(String::as_str).collect();
         bad(&r, needles);
     };
-    run(with("1.2", &["--t", "1"]), &["--alpha"]);
-    run(with("1", &["--t", "1"]), &["--alpha"]);
+    run(with("2", &["--t", "1"]), &["--alpha"]);
+    run(with("2.5", &["--t", "1"]), &["--alpha"]);
     run(with("nan", &["--t", "1"]), &["--alpha"]);
     run(with("pi/4", &["--t=-1"]), &["--t"]);
     run(with("pi/4", &["--t", "1,x"]), &["--t"]);

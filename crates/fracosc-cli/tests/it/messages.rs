@@ -19,7 +19,7 @@ fn every_bad_input_message() {
         "green --m 0 --c 20 --k 400 --alpha pi/4 --t 1",
         "green --m 1 --c -1 --k 400 --alpha pi/4 --t 1",
         "green --m 1 --c 20 --k -4 --alpha pi/4 --t 1",
-        "green --m 1 --c 20 --k 400 --alpha 1.2 --t 1",
+        "green --m 1 --c 20 --k 400 --alpha 2 --t 1",
         "green {OSC} --t=-1",
         "green {OSC} --t-range 0:1:1",
         "green {OSC} --t-range 2:1:5",

@@ -196,7 +196,7 @@ fn bad_response_input() {
     bad(&args(&["--force", "exp(-6*t)"]), &["--t"]);
     bad(
         &[
-            "response", "--m", "1", "--c", "20", "--k", "400", "--alpha", "1.2", "--t", "1",
+            "response", "--m", "1", "--c", "20", "--k", "400", "--alpha", "2", "--t", "1",
         ],
         &["--alpha"],
     );

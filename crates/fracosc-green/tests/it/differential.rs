@@ -229,3 +229,34 @@ proptest! {
         check_mp(p, kernel, t, digits)?;
     }
 }
+
+/// The whole accepted family: m in 10⁻²…10², c and k in 10⁻³…10³ or exactly 0, α over
+/// (0, 2) with α = 1 exactly, both sides of 1 and the approach to 2.
+fn params_whole_family() -> impl Strategy<Value = Oscillator> {
+    let m = (-2.0f64..2.0).prop_map(|e| 10f64.powf(e));
+    let ck = || (0u32..6, -3.0f64..3.0).prop_map(|(z, e)| if z == 0 { 0.0 } else { 10f64.powf(e) });
+    let a = prop_oneof![
+        3 => 0.001f64..1.999,
+        1 => Just(1.0),
+        1 => (-3.0f64..-1.0).prop_map(|e| 1.0 + 10f64.powf(e)),
+        1 => (-2.5f64..-1.0).prop_map(|e| 2.0 - 10f64.powf(e)),
+    ];
+    (m, ck(), ck(), a).prop_map(|(m, c, k, a)| Oscillator::new(m, c, k, a).expect("accepted"))
+}
+
+fn any_kernel() -> impl Strategy<Value = Kernel> {
+    proptest::sample::select(Kernel::ALL.to_vec())
+}
+
+proptest! {
+    #![proptest_config(config(200, 1500, 0x6733_0003))]
+
+    #[test]
+    fn f64_within_contract_over_the_whole_family(
+        p in params_whole_family(),
+        kernel in any_kernel(),
+        t in (-3.0f64..1.7).prop_map(|e| 10f64.powf(e)),
+    ) {
+        check_f64(p, kernel, t)?;
+    }
+}

@@ -36,20 +36,6 @@ fn bad_parameters() {
 }
 
 #[test]
-fn alpha_from_one_on_is_refused_by_the_f64_and_rug_evaluators() {
-    let f = |x: f64| Float::with_val(53, x);
-    for a in [1.0, 1.5, 1.99] {
-        let p = Oscillator::new(1.0, 1.0, 1.0, a).unwrap();
-        let e = Green::new(p).unwrap_err();
-        assert!(matches!(e, Error::OutOfRange { name: "alpha", .. }), "{e}");
-        assert!(e.is_bad_input());
-        let pm = OscillatorMp::new(f(1.0), f(1.0), f(1.0), f(a)).unwrap();
-        let e = mp::eval(&pm, &f(1.0), Kernel::G, 20, Method::Auto).unwrap_err();
-        assert!(matches!(e, Error::OutOfRange { name: "alpha", .. }), "{e}");
-    }
-}
-
-#[test]
 fn bad_times_and_digits() {
     let g = Green::new(Oscillator::new(1.0, 1.0, 1.0, 0.5).unwrap()).unwrap();
     for t in [-1.0, -0.0 - 1e-300, f64::NAN, f64::INFINITY] {

@@ -247,3 +247,30 @@ fn caputo_kernel_at_small_alpha_is_finite() {
         }
     }
 }
+
+#[test]
+fn k_zero_beyond_alpha_one_integral() {
+    // k = 0, α > 1: the cut density's leading power r^{−1−α} is not integrable and its f64
+    // subtraction cancelled (∫G off by 1.1e-13 of the contract scale at t = 44); the f64
+    // evaluator now answers G and ∫G there through the arbitrary-precision path
+    run(check_f64(
+        params(
+            0.14946014442538322,
+            0.01882979154005143,
+            0.0,
+            1.4102199039318246,
+        ),
+        Kernel::IntegralG,
+        43.92245632087111,
+    ));
+}
+
+#[test]
+fn k_zero_at_alpha_three_halves_has_a_pole_at_zero() {
+    // 1/P = s^{−3/2}/c − (m/c²) s^{−1} + …: the s^{−1} term has no cut (sin π·integer = 0) but
+    // a residue −m/c²; it was dropped (G off by exactly m/c² = 0.25)
+    for t in [0.5, 2.5, 10.0] {
+        run(check_f64(params(1.0, 2.0, 0.0, 1.5), Kernel::G, t));
+        run(check_mp(params(1.0, 2.0, 0.0, 1.5), Kernel::G, t, 20));
+    }
+}

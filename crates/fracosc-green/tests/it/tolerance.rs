@@ -20,3 +20,8 @@ pub const F64_IDENTITY: f64 = 1e-13;
 pub const SMALL_T_G: f64 = 1e-5;
 /// Small-t asymptotics of G'' at `s₊ t = 1e-3` (next term ~ (s₊t)^{2−α}).
 pub const SMALL_T_D2G: f64 = 1e-2;
+/// `α = 1` against the classical oscillator written out at 200 bits: the f64 contract,
+/// `|v − r| / max(|r|, max|r|/100)`.
+pub const ALPHA_ONE_CLASSICAL: f64 = 1e-14;
+/// `max_t |G_α − G_1| ≤ ALPHA_ONE_SLOPE · |α − 1|` on `t ≤ 10` (the measured slope is below 1).
+pub const ALPHA_ONE_SLOPE: f64 = 5.0;

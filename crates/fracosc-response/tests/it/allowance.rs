@@ -40,3 +40,8 @@ pub(crate) const ALLOWANCE_GREEN: f64 = 1e-13;
 
 /// The rug path at 30 digits, rounded to f64: its own error relative to the curve's maximum.
 pub(crate) const MP30: f64 = 1e-29;
+/// Bagley–Torvik `y = 1 + t` on [0, 20] (quadrature of the formula force `1 + t`): the
+/// target of the family's acceptance test.
+pub(crate) const BAGLEY_TORVIK: f64 = 1e-13;
+/// `1 < α < 2`, Caputo, f64 closed form vs the rug path: `|Δy| / max|y|`.
+pub(crate) const WIDE_MP: f64 = 1e-12;

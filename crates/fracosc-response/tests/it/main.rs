@@ -11,3 +11,4 @@ mod mp;
 mod mp_diff;
 mod reference;
 mod regressions;
+mod wide;

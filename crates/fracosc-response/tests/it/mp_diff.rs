@@ -74,7 +74,34 @@ prop_compose! {
 }
 
 prop_compose! {
-    pub(crate) fn case()((m, c, k, alpha) in oscillator(),
+    /// Beyond the paper: `1 < α ≤ 1.8` (k > 0, c = 0 sometimes) and the underdamped `α = 1`.
+    /// (Closer to 2 the rug series' rows decay like `1/Γ((2−α)j)` and a case takes minutes.)
+    fn oscillator_beyond_one()(m in decade(-2.0, 2.0), c in decade(-2.0, 2.0),
+        k in decade(-2.0, 3.0), zero in 0u8..8, alpha in 1.001f64..1.8)
+        -> (f64, f64, f64, f64) {
+        match zero {
+            0 => (m, 0.0, k, alpha),
+            // α = 1 with c² < 4 m k
+            1 => (m, c.min(1.9 * (m * k).sqrt()), k, 1.0),
+            _ => (m, c, k, alpha),
+        }
+    }
+}
+
+fn any_oscillator(beyond_one: bool) -> BoxedStrategy<(f64, f64, f64, f64)> {
+    if beyond_one {
+        oscillator_beyond_one().boxed()
+    } else {
+        oscillator().boxed()
+    }
+}
+
+pub(crate) fn case() -> impl Strategy<Value = Case> {
+    case_of(false)
+}
+
+prop_compose! {
+    fn case_of(beyond_one: bool)((m, c, k, alpha) in any_oscillator(beyond_one),
         y0 in prop_oneof![Just(0.0), -2.0f64..2.0], y1 in prop_oneof![Just(0.0), -2.0f64..2.0],
         caputo in any::<bool>(), force in 0u8..3,
         h in decade(-1.0, 1.0), v in signed(-2.0, 1.5), theta in -1.0f64..1.0,
@@ -218,5 +245,21 @@ proptest! {
     #[test]
     fn f64_closed_form_within_its_estimate(c in case()) {
         f64_within_estimate(&c)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(config(if extensive() { 600 } else { 80 }, 0x6d70_0003))]
+    #[test]
+    fn f64_closed_form_within_its_estimate_beyond_alpha_one(c in case_of(true)) {
+        f64_within_estimate(&c)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(config(if extensive() { 200 } else { 30 }, 0x6d70_0004))]
+    #[test]
+    fn mp_agrees_with_itself_beyond_alpha_one(c in case_of(true)) {
+        self_consistent(&c, 20)?;
     }
 }
