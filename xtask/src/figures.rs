@@ -1,31 +1,34 @@
 //! `cargo xtask figures`: regenerates `docs/figures/` (SVG, PNG, PDF and CSV of the paper's
-//! Figures 1–4, drawn from `fracosc-paper`'s data) by running `fracosc figure all`.
+//! Figures 1–4 and of the Bagley–Torvik figure, drawn from `fracosc-paper`'s data) by running
+//! `fracosc figure all` and `fracosc figure bagley-torvik`.
 
 use std::process::Command;
 
-/// Runs `fracosc figure all --out docs/figures` through cargo.
+/// Runs `fracosc figure all --out docs/figures`, then `fracosc figure bagley-torvik`, through
+/// cargo.
 pub fn run() -> Result<(), String> {
     let root = crate::project_root();
     let out = root.join("docs").join("figures");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    let status = Command::new(cargo)
-        .current_dir(&root)
-        .args([
-            "run",
-            "--quiet",
-            "--package",
-            "fracosc-cli",
-            "--",
-            "figure",
-            "all",
-            "--out",
-        ])
-        .arg(&out)
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("`fracosc figure all` failed ({status})"))
+    for which in ["all", "bagley-torvik"] {
+        let status = Command::new(&cargo)
+            .current_dir(&root)
+            .args([
+                "run",
+                "--quiet",
+                "--package",
+                "fracosc-cli",
+                "--",
+                "figure",
+                which,
+                "--out",
+            ])
+            .arg(&out)
+            .status()
+            .map_err(|e| format!("cannot run cargo: {e}"))?;
+        if !status.success() {
+            return Err(format!("`fracosc figure {which}` failed ({status})"));
+        }
     }
+    Ok(())
 }

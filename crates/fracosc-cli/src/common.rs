@@ -93,7 +93,7 @@ pub struct OscArgs {
     /// Stiffness k ≥ 0.
     #[arg(long = "k", value_name = "K", allow_hyphen_values = true)]
     pub k: String,
-    /// Order of the fractional derivative, 0 < α < 1 (e.g. `pi/4`).
+    /// Order of the fractional derivative, 0 < α < 2 (e.g. `pi/4`, `3/2`).
     #[arg(long = "alpha", value_name = "A", allow_hyphen_values = true)]
     pub alpha: String,
 }

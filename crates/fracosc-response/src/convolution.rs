@@ -134,22 +134,44 @@ pub(crate) fn convolve_samples(
             abs[i] += pabs[i];
         }
     }
-    // interpolation error |f − L f| ≤ max|δ²f|/8 on every step, integrated against |G|, |G'|
-    let mut d2 = 0.0f64;
+    // interpolation error |f − L f| on each step, from the second divided differences at
+    // its ends: e_j = h_j² max|δ²f|/8. Two bounds of ∫ (f − L f)(s) G(t − s) ds, the smaller
+    // is kept: the largest e_j times ∫_0^t |G|, and Σ_{steps before t} e_j h_j · sup|G| (local:
+    // one jump or kink in otherwise linear data costs one step, not the whole history).
+    let mut dd = vec![0.0f64; n];
     for i in 1..n.saturating_sub(1) {
         let (h0, h1) = (ts[i] - ts[i - 1], ts[i + 1] - ts[i]);
-        // second divided difference times the local step squared
-        let dd = 2.0 * ((fs[i + 1] - fs[i]) / h1 - (fs[i] - fs[i - 1]) / h0) / (h0 + h1);
-        d2 = d2.max(dd.abs() * h0.max(h1).powi(2));
+        dd[i] = (2.0 * ((fs[i + 1] - fs[i]) / h1 - (fs[i] - fs[i - 1]) / h0) / (h0 + h1)).abs();
     }
-    let interp = d2 / 8.0;
+    let step_err: Vec<f64> = (0..n.saturating_sub(1))
+        .map(|j| {
+            let h = ts[j + 1] - ts[j];
+            dd[j].max(dd[j + 1]) * h * h / 8.0
+        })
+        .collect();
+    let interp = step_err.iter().copied().fold(0.0, f64::max);
+    // prefix[j] = Σ_{i < j} e_i h_i (whole steps before node j)
+    let mut prefix = Vec::with_capacity(n);
+    prefix.push(0.0f64);
+    for (j, e) in step_err.iter().enumerate() {
+        let last = prefix[j];
+        prefix.push(last + e * (ts[j + 1] - ts[j]));
+    }
+    let (g_sup, dg_sup) = abs_kernel_sup(es);
     let eps = 16.0 * f64::EPSILON * (n as f64).sqrt();
     let mut y_error = Vec::with_capacity(t.len());
     let mut ydot_error = Vec::with_capacity(t.len());
     for (i, &tq) in t.iter().enumerate() {
         let (ig, idg) = abs_kernel_integrals(es, tq);
-        y_error.push(eps * abs[i] + interp * ig);
-        ydot_error.push(eps * (abs[i] + ydot[i].abs()) + interp * idg);
+        // steps that start before tq: whole ones, then the part of the one holding tq
+        let j = ts.partition_point(|&s| s < tq);
+        let local = if j == 0 {
+            0.0
+        } else {
+            prefix[j - 1] + step_err.get(j - 1).copied().unwrap_or(0.0) * (tq - ts[j - 1])
+        };
+        y_error.push(eps * abs[i] + (interp * ig).min(local * g_sup));
+        ydot_error.push(eps * (abs[i] + ydot[i].abs()) + (interp * idg).min(local * dg_sup));
     }
     Ok(ConvOut {
         y,
@@ -158,6 +180,18 @@ pub(crate) fn convolve_samples(
         ydot_error,
         work: n * (real_mu.len() + 2),
     })
+}
+
+/// `(Σ|w|, Σ|w μ|)` over the terms `w e^{μτ}` (all decaying or constant): bounds of
+/// `sup_{τ ≥ 0} |G(τ)|` and `sup |G'(τ)|`.
+fn abs_kernel_sup(es: &ExpSum) -> (f64, f64) {
+    let mut g = 2.0 * es.res.norm() + es.lump.abs();
+    let mut dg = 2.0 * es.res.norm() * es.s1.norm();
+    for (&r, &w) in es.r.iter().zip(&es.w) {
+        g += w.abs();
+        dg += w.abs() * r;
+    }
+    (g, dg)
 }
 
 /// `(∫_0^t Σ|w e^{μτ}| dτ, ∫_0^t Σ|w μ e^{μτ}| dτ)`: bounds of `∫|G|`, `∫|G'|`.

@@ -451,7 +451,7 @@ pub struct OscillatorExact {
     pub c: Real,
     /// Stiffness k ≥ 0.
     pub k: Real,
-    /// Order 0 < α < 1.
+    /// Order 0 < α < 2.
     pub alpha: Real,
 }
 

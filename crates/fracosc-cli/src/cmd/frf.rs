@@ -59,15 +59,6 @@ pub fn map_err(e: freq::Error) -> CliError {
             value,
             allowed,
         }) => CliError::flag(&flags(name), value, format!("{name} must be {allowed}")),
-        freq::Error::Green(G::OutOfRange {
-            name,
-            value,
-            allowed,
-        }) => CliError::flag(
-            &flags(name),
-            value,
-            format!("outside the range of the Green's-function evaluator ({allowed})"),
-        ),
         _ if e.is_bad_input() => CliError::BadInput(e.to_string()),
         _ => CliError::Compute(e.to_string()),
     }

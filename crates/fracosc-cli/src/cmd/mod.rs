@@ -6,6 +6,6 @@ pub mod frf;
 pub mod green;
 pub mod mdof;
 pub mod ml;
-pub mod random;
 pub mod plot;
+pub mod random;
 pub mod response;

@@ -14,5 +14,5 @@ pub const FIG2_ERROR_CONSISTENCY: f64 = 1e-9;
 pub const FIG4_PARTS_SUM: f64 = 1e-14;
 /// Bagley–Torvik: the response to the sampled load (a ramp over one step h = 0.01 at t = 1)
 /// against the response to the exact rectangle, relative to max|y| (expected: about
-/// 0.04·max|G| / max|y| < 1 %; not yet measurable: the solvers refuse α = 3/2 so far).
-pub const BAGLEY_TORVIK_RAMP: f64 = 0.02;
+/// 0.04·max|G| / max|y| < 1 %; measured 0.51 %).
+pub const BAGLEY_TORVIK_RAMP: f64 = 0.0075;
