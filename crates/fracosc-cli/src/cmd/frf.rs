@@ -22,7 +22,7 @@ pub struct FrfArgs {
         long = "omega",
         value_name = "W1,W2,...",
         allow_hyphen_values = true,
-        conflicts_with = "omega_range"
+        conflicts_with_all = ["omega_range", "omega_file"]
     )]
     omega: Option<String>,
     /// N ≥ 2 frequencies from W0 to W1 inclusive, written W0:W1:N (equally spaced, or
@@ -30,15 +30,23 @@ pub struct FrfArgs {
     #[arg(
         long = "omega-range",
         value_name = "W0:W1:N",
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        conflicts_with = "omega_file"
     )]
     omega_range: Option<String>,
+    /// Frequencies from a file (`-`: standard input), one per line (blank lines and `#`
+    /// comments skipped), or the CSV column named by `--column`.
+    #[arg(long = "omega-file", value_name = "FILE")]
+    omega_file: Option<std::path::PathBuf>,
+    /// The CSV column (by its header name) that `--omega-file` reads.
+    #[arg(long, value_name = "NAME")]
+    column: Option<String>,
     /// Log spacing for --omega-range (needs W0 > 0).
     #[arg(long, requires = "omega_range")]
     log: bool,
     /// Print the resonance (omega_peak,abs_peak,half_power_low,half_power_high,zeta_eq)
     /// instead of the frequency response.
-    #[arg(long, conflicts_with_all = ["omega", "omega_range"])]
+    #[arg(long, conflicts_with_all = ["omega", "omega_range", "omega_file"])]
     resonance: bool,
 }
 
@@ -118,6 +126,33 @@ enum Exact {
 }
 
 fn read_omegas(a: &FrfArgs) -> CliResult<Omegas> {
+    if a.column.is_some() && a.omega_file.is_none() {
+        return Err(CliError::BadInput(
+            "--column needs a frequency file (--omega-file FILE)".into(),
+        ));
+    }
+    if let Some(path) = &a.omega_file {
+        let flag = "--omega-file";
+        let mut f = Vec::new();
+        let mut srcs = Vec::new();
+        crate::input::read_values(flag, path, a.column.as_deref(), |_, v| {
+            let w = fracosc_expr::number(v).map_err(|e| e.to_string())?;
+            if w < 0.0 {
+                return Err("frequencies must be >= 0".into());
+            }
+            f.push(w);
+            // the text is kept only where the rug path reads it exactly
+            if a.digits > 15 {
+                srcs.push(v.to_string());
+            }
+            Ok(())
+        })?;
+        return Ok(Omegas {
+            f,
+            flag,
+            exact: Exact::List(srcs),
+        });
+    }
     if let Some(list) = &a.omega {
         let mut f = Vec::new();
         let mut srcs = Vec::new();
@@ -138,7 +173,7 @@ fn read_omegas(a: &FrfArgs) -> CliResult<Omegas> {
     }
     let Some(src) = a.omega_range.as_deref() else {
         return Err(CliError::BadInput(
-            "one of --omega, --omega-range or --resonance is required".into(),
+            "one of --omega, --omega-range, --omega-file or --resonance is required".into(),
         ));
     };
     let flag = "--omega-range";
@@ -198,10 +233,24 @@ fn read_omegas(a: &FrfArgs) -> CliResult<Omegas> {
 }
 
 impl Omegas {
-    /// The frequencies at `prec` bits, read exactly from the flag.
+    /// The frequency `i` at `prec` bits: as written where the text is kept, else exactly the
+    /// f64 read from a file.
+    fn mp_at(&self, i: usize, prec: u32) -> CliResult<Float> {
+        match &self.exact {
+            Exact::List(srcs) if srcs.len() == self.f.len() => num_mp(self.flag, &srcs[i], prec),
+            Exact::List(_) => Ok(Float::with_val(prec, self.f[i])),
+            Exact::Range { .. } => Ok(self.mp(prec)?.swap_remove(i)),
+        }
+    }
+
+    /// The frequencies at `prec` bits, read exactly from the flag (a file's values as the
+    /// f64 read where their text was not kept, at 15 digits or fewer).
     fn mp(&self, prec: u32) -> CliResult<Vec<Float>> {
         match &self.exact {
-            Exact::List(srcs) => srcs.iter().map(|s| num_mp(self.flag, s, prec)).collect(),
+            Exact::List(srcs) if srcs.len() == self.f.len() => {
+                srcs.iter().map(|s| num_mp(self.flag, s, prec)).collect()
+            }
+            Exact::List(_) => Ok(self.f.iter().map(|&w| Float::with_val(prec, w)).collect()),
             Exact::Range { w0, w1, n, log } => {
                 let a = num_mp(self.flag, w0, prec)?;
                 let b = num_mp(self.flag, w1, prec)?;
@@ -352,7 +401,7 @@ fn rows_f64(fo: &FreqOsc, om: &Omegas) -> CliResult<Vec<[Option<f64>; 8]>> {
             Err(freq::Error::OutOfRange { .. }) => {
                 // beyond the f64 range of an intermediate: the verified rug path at 17 digits
                 let prec = common::flag_precision(17);
-                let wm = om.mp(prec)?.swap_remove(i);
+                let wm = om.mp_at(i, prec)?;
                 let r = mp::receptance(&fo.mp(prec)?, &wm, 17).map_err(map_err)?;
                 let abs = r.abs.to_f64();
                 if !(abs.is_normal()) {

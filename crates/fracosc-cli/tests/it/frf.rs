@@ -245,3 +245,44 @@ fn bad_input_names_the_flag() {
         &["unbounded", "c = 0"],
     );
 }
+
+#[test]
+fn omega_file_gives_the_rows_of_the_same_list() {
+    use crate::support::{fracosc_stdin, temp_file};
+    let list = ok(&args(&["--omega", "0.5,1e1,20,pi"]));
+    let file = temp_file("frf-omega", "# frequencies\n0.5\n\n1e1\n20\npi\n");
+    let path = file.to_str().expect("utf-8");
+    assert_eq!(ok(&args(&["--omega-file", path])), list);
+    // a CSV column by name, from standard input
+    let csv = "omega,weight\n0.5,1\n1e1,2\n20,3\npi,4\n";
+    let r = fracosc_stdin(&args(&["--omega-file", "-", "--column", "omega"]), csv);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.stdout, list);
+    // more than 15 digits: the file's text is read exactly, as from --omega
+    assert_eq!(
+        ok(&args(&["--omega-file", path, "--digits", "20"])),
+        ok(&args(&["--omega", "0.5,1e1,20,pi", "--digits", "20"]))
+    );
+}
+
+#[test]
+fn omega_file_refuses_bad_lines_by_number() {
+    let neg = crate::support::temp_file("frf-omega-neg", "1\n2\n-3\n");
+    bad(
+        &args(&["--omega-file", neg.to_str().expect("utf-8")]),
+        &["--omega-file", "line 3", ">= 0"],
+    );
+    let word = crate::support::temp_file("frf-omega-word", "1\nfast\n");
+    bad(
+        &args(&["--omega-file", word.to_str().expect("utf-8")]),
+        &["--omega-file", "line 2", "fast"],
+    );
+    bad(
+        &args(&["--omega", "1", "--column", "w"]),
+        &["--column", "--omega-file"],
+    );
+    bad(
+        &args(&["--omega", "1", "--omega-file", "-"]),
+        &["--omega", "--omega-file"],
+    );
+}
