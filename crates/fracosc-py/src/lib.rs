@@ -32,6 +32,7 @@
 mod arrays;
 mod coiflet;
 mod error;
+mod frequency;
 mod layers;
 mod solve;
 
@@ -200,6 +201,9 @@ fn _fracosc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rust_green_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(solve::py_solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::py_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency::py_frf, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency::py_resonance, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency::py_random_stationary, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_filter, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_table, m)?)?;
     m.add_class::<solve::PyOscillator>()?;

@@ -27,8 +27,11 @@ __all__ = [
     "SweepResult",
     "coiflet_filter",
     "coiflet_table",
+    "frf",
     "green",
     "ml",
+    "random_stationary",
+    "resonance",
     "solve",
     "sweep",
     "__version__",
@@ -147,6 +150,18 @@ def sweep(m, c, k, alpha, t, *, force=None, y0=0.0, y1=0.0, derivative="rl", met
     shape = pshape + t.shape
     return SweepResult(*(d[n].reshape(shape) for n in ("y", "ydot", "y_error", "ydot_error")),
                        np.array(d["method"], dtype=object).reshape(pshape))
+
+
+def frf(m, c, k, alpha, omega):
+    return _shaped(_fracosc.frf(m, c, k, alpha, omega))
+
+
+def resonance(m, c, k, alpha, *, response="displacement"):
+    return _fracosc.resonance(m, c, k, alpha, response=response)
+
+
+def random_stationary(m, c, k, alpha, psd):
+    return _fracosc.random_stationary(m, c, k, alpha, tuple(psd))
 
 
 def coiflet_filter(n, *, family="standard", digits=None):

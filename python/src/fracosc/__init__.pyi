@@ -348,6 +348,99 @@ def sweep(m: _Real, c: _Real, k: _Real, alpha: _Real, t: _Real, *,
     (2, 11)
     """
 
+def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
+    """Receptance ``H(i omega) = 1/(k - m omega^2 + c (i omega)^alpha)``.
+
+    Parameters
+    ----------
+    m, c, k, alpha : float
+        The oscillator (as :class:`Oscillator`), ``0 < alpha < 2``.
+    omega : float or array_like
+        Frequencies ``omega >= 0`` (rad per unit time), any shape.
+
+    Returns
+    -------
+    numpy.ndarray or complex
+        complex128 in the shape of ``omega`` (within a few ulps, as ``fracosc frf``).
+
+    Raises
+    ------
+    ValueError
+        Invalid parameters, a negative or non-finite frequency, ``omega = 0`` with ``k = 0``.
+    ComputationError
+        A value outside the f64 range.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> complex(fracosc.frf(1.0, 2.0, 1.0, 1.0, 1.0))   # classical: 1/(2i) at omega = 1
+    -0.5j
+    """
+
+def resonance(m: float, c: float, k: float, alpha: float, *,
+              response: str = "displacement") -> Optional[dict]:
+    """The interior maximum of ``|H|``, ``|i omega H|`` or ``|omega^2 H|``.
+
+    Parameters
+    ----------
+    m, c, k, alpha : float
+        The oscillator, ``0 < alpha < 2``, ``c > 0`` where ``k > 0``.
+    response : {"displacement", "velocity", "acceleration"}
+        Which modulus.
+
+    Returns
+    -------
+    dict or None
+        ``omega_peak``, ``abs_peak``, ``half_power_low``, ``half_power_high``, ``zeta_eq``
+        (``None`` where undefined), or ``None`` when there is no interior maximum.
+
+    Raises
+    ------
+    ValueError
+        Invalid parameters or ``response``; ``c = 0`` with ``k > 0`` (an unbounded peak).
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> r = fracosc.resonance(1.0, 0.1, 1.0, 1.0)   # classical: sqrt(1 - 2 zeta^2)
+    >>> round(r["omega_peak"], 12)
+    0.997496867163
+    """
+
+def random_stationary(m: float, c: float, k: float, alpha: float,
+                      psd: Any) -> Tuple[float, float]:
+    """Stationary variances ``(sigma2_y, sigma2_ydot)`` under a random force.
+
+    Parameters
+    ----------
+    m, c, k, alpha : float
+        The oscillator, ``0 < alpha < 2``, ``c > 0``.
+    psd : tuple
+        ``("white", S0)`` or ``("kanai-tajimi", S0, omega_g, zeta_g)``: the two-sided PSD
+        of the force (``-m`` times the Kanai-Tajimi ground acceleration).
+
+    Returns
+    -------
+    tuple of float
+        ``sigma2_y = int |H|^2 S d omega`` and ``sigma2_ydot = int omega^2 |H|^2 S d omega``
+        over the whole real line.
+
+    Raises
+    ------
+    ValueError
+        Invalid parameters or PSD, or a variance that diverges (``c = 0``; ``k = 0`` with
+        ``alpha >= 1/2`` for white noise).
+    ComputationError
+        A quadrature that did not reach its tolerance.
+
+    Examples
+    --------
+    >>> import math, fracosc
+    >>> s2y, s2v = fracosc.random_stationary(1.0, 0.2, 1.0, 1.0, ("white", 1.0))
+    >>> round(s2y / (math.pi / (0.2 * 1.0)), 12)   # classical: pi S0 / (c k)
+    1.0
+    """
+
 def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",
                    digits: Optional[int] = None) -> np.ndarray:
     """Coiflet filter ``a_k``, ``k = 0..3N-1``, ``phi(x) = sum a_k phi(2x - k)``, ``sum a_k = 2``.
