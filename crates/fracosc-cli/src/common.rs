@@ -456,6 +456,17 @@ mod rounding {
         assert_eq!(r, 1.73e-4);
         assert!(e >= (x - r).abs() + 1e-19);
     }
+
+    #[test]
+    fn rug_values_print_with_an_exponent_in_every_decade() {
+        let f = |x: f64| Float::with_val(80, x);
+        assert_eq!(fmt_mp(&f(1.25), 5), "1.2500e0");
+        assert_eq!(fmt_mp(&f(-2.0), 3), "-2.00e0");
+        assert_eq!(fmt_mp(&f(12.5), 3), "1.25e1");
+        assert_eq!(fmt_mp(&f(0.125), 3), "1.25e-1");
+        assert_eq!(fmt_mp(&f(0.0), 20), "0e0");
+        assert_eq!(fmt_mp(&f(-0.0), 20), "0e0");
+    }
 }
 
 /// An f64 value as printed for `--digits D`: the shortest round-trip form at the default
@@ -478,11 +489,12 @@ pub fn round_with_bound(x: f64, e: f64, digits: u32) -> (f64, f64) {
     (r, (e + (x - r).abs()) * (1.0 + 4.0 * f64::EPSILON))
 }
 
-/// A decimal string for a rug Float with `digits` significant digits (`NaN`/`inf` for a
-/// non-finite value, refused by [`Table::check`]).
+/// A decimal string for a rug Float with `digits` significant digits, always with an
+/// exponent (`1.25e0`, `0e0`: the style of the f64 columns) (`NaN`/`inf` for a non-finite
+/// value, refused by [`Table::check`]).
 pub fn fmt_mp(x: &Float, digits: u32) -> String {
     if x.is_zero() {
-        return "0".into();
+        return "0e0".into();
     }
     if !x.is_finite() {
         return if x.is_nan() {
@@ -493,7 +505,22 @@ pub fn fmt_mp(x: &Float, digits: u32) -> String {
             "-inf".into()
         };
     }
-    x.to_string_radix(10, Some(digits as usize))
+    // 0.d1d2d3… × 10^exp, printed as d1.d2d3…e(exp − 1)
+    let (neg, ds, exp) = x.to_sign_string_exp(10, Some(digits.max(1) as usize));
+    let exp = exp.unwrap_or(0) - 1;
+    let mut s = String::with_capacity(ds.len() + 8);
+    if neg {
+        s.push('-');
+    }
+    let (first, rest) = ds.split_at(1);
+    s.push_str(first);
+    if !rest.is_empty() {
+        s.push('.');
+        s.push_str(rest);
+    }
+    s.push('e');
+    s.push_str(&exp.to_string());
+    s
 }
 
 /// Whether `cell` is a finite decimal number: `[+-]?digits[.digits][(e|E)[+-]digits]`. This
