@@ -18,7 +18,7 @@ use serde_json::Value;
 pub enum ForceSpec {
     /// `null`: no force on this degree of freedom.
     None,
-    /// `{"expr": ".."}`: a formula in `t`.
+    /// `{"expr": ".."}` (or the bare string `".."`): a formula in `t`.
     Expr(String),
     /// `{"exp": [H, V, THETA]}`: `H^(V t + THETA)`.
     Exp {
@@ -288,10 +288,12 @@ fn force_spec(dof: usize, v: &Value) -> Result<ForceSpec, Error> {
     let bad = |message: String| Error::Force { dof, message };
     let obj = match v {
         Value::Null => return Ok(ForceSpec::None),
+        // a bare string is the formula, as `{"expr": ..}`
+        Value::String(s) => return Ok(ForceSpec::Expr(s.clone())),
         Value::Object(o) if o.len() == 1 => o,
         _ => {
             return Err(bad(format!(
-                "{v} is not allowed: null, {{\"expr\": ..}}, {{\"exp\": [H,V,THETA]}}, {{\"harmonic\": [\"sin\"|\"cos\", OMEGA, A]}} or {{\"csv\": FILE}}"
+                "{v} is not allowed: null, a formula string, {{\"expr\": ..}}, {{\"exp\": [H,V,THETA]}}, {{\"harmonic\": [\"sin\"|\"cos\", OMEGA, A]}} or {{\"csv\": FILE}}"
             )));
         }
     };

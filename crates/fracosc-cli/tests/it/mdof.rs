@@ -61,6 +61,32 @@ fn the_response_has_the_contract_columns_and_the_reference_values() {
 }
 
 #[test]
+fn a_bare_formula_string_is_the_expr_force() {
+    let model = |force: &str| {
+        format!(
+            r#"{{"alpha": 1.5, "M": [[1, 0], [0, 1]], "C": [[0.2, -0.1], [-0.1, 0.1]],
+             "K": [[2, -1], [-1, 1]], "force": [null, {force}]}}"#
+        )
+    };
+    let run = |name: &str, force: &str| {
+        let p = model_file(name, &model(force));
+        ok(&[
+            "mdof",
+            "--model",
+            p.to_str().expect("path"),
+            "--t",
+            "0.5,3,12",
+        ])
+    };
+    let bare = run("bare-formula", r#""sin(t)*exp(-t/10)""#);
+    assert_eq!(
+        bare,
+        run("expr-formula", r#"{"expr": "sin(t)*exp(-t/10)"}"#)
+    );
+    assert_eq!(bare.lines().count(), 4);
+}
+
+#[test]
 fn modes_of_the_three_storey_building() {
     let p = model_file("building-modes", BUILDING);
     let out = ok(&[
