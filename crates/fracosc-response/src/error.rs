@@ -167,6 +167,15 @@ pub enum Error {
         /// what is allowed
         allowed: &'static str,
     },
+    /// A derived output (acceleration, damper force, energy) that this force, method or
+    /// setting cannot produce with a verified error estimate.
+    #[error("output {output} is not available: {reason}")]
+    OutputNotSupported {
+        /// the output's name (`yddot`, `damper`, `spring`, `energy`)
+        output: &'static str,
+        /// why, and what is supported
+        reason: String,
+    },
     /// An error from the Green's-function crate (oscillator parameters, kernel evaluation).
     #[error(transparent)]
     Green(#[from] fracosc_green::Error),

@@ -140,6 +140,26 @@ impl Formula {
         }
         Ok(v)
     }
+
+    /// The formula `f'(t)` with its own derivative `f''(t)`, for the acceleration route
+    /// `ÿ = G' f(0) + G' ∗ f'` (its text is `d/dt (f)`).
+    ///
+    /// # Errors
+    /// [`Error::FormulaDerivative`] when the derivative could not be formed.
+    pub(crate) fn derivative_formula(&self) -> Result<Formula, Error> {
+        let d = self
+            .df
+            .as_ref()
+            .map_err(|reason| Error::FormulaDerivative {
+                formula: self.text.clone(),
+                reason: reason.clone(),
+            })?;
+        Ok(Formula {
+            text: format!("d/dt ({})", self.text),
+            f: d.clone(),
+            df: d.derivative().map_err(|e| e.to_string()),
+        })
+    }
 }
 
 /// Sampled force values `f_i = f(t_i)`, times strictly increasing from `t_0 ≥ 0`.
@@ -345,6 +365,11 @@ impl Force {
             Repr::Formula(f) => ForceKind::Formula(f),
             Repr::Sampled(s) => ForceKind::Sampled(s),
         }
+    }
+
+    /// A formula force from a parsed [`Formula`].
+    pub(crate) fn from_formula(f: Formula) -> Force {
+        Force(Repr::Formula(Box::new(f)))
     }
 
     /// Whether the force has a closed form (none, exponential, harmonic).

@@ -47,6 +47,7 @@ mod kernel;
 mod mp;
 mod mp_series;
 mod options;
+mod outputs;
 mod quadrature;
 mod solve;
 mod wavelet;
@@ -61,4 +62,5 @@ pub use options::{
     CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MAX_CONVOLUTION_STEPS,
     MIN_CONVOLUTION_STEPS, Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
 };
+pub use outputs::{MAX_ENERGY_PANELS, Output, Outputs, Series, solve_outputs};
 pub use solve::{Response, solve};

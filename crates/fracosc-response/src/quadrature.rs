@@ -144,6 +144,8 @@ struct PanelValue {
     eyd: f64,
     abs_y: f64,
     abs_yd: f64,
+    /// `∫|f|` over the panel
+    abs_f: f64,
 }
 
 fn apply(
@@ -151,14 +153,15 @@ fn apply(
     f: &(dyn Fn(f64) -> Result<f64, Error> + Sync),
     t: f64,
 ) -> Result<PanelValue, Error> {
-    let sum = |nodes: &[[f64; 4]]| -> Result<[f64; 4], Error> {
-        let mut s = [0.0; 4];
+    let sum = |nodes: &[[f64; 4]]| -> Result<[f64; 5], Error> {
+        let mut s = [0.0; 5];
         for &[tau, w, g, dg] in nodes {
             let fv = f(t - tau)?;
             s[0] += w * g * fv;
             s[1] += w * dg * fv;
             s[2] += w * (g * fv).abs();
             s[3] += w * (dg * fv).abs();
+            s[4] += w * fv.abs();
         }
         Ok(s)
     };
@@ -173,7 +176,20 @@ fn apply(
         eyd: (whole[1] - halves[1]).abs(),
         abs_y: halves[2],
         abs_yd: halves[3],
+        abs_f: halves[4],
     })
+}
+
+/// `(Σ|w|, Σ|w μ|)` over all modes of the kernel: the magnitudes whose rounding bounds that
+/// of `G` and `G'` at any `τ ≥ 0`.
+fn abs_sums(es: &ExpSum) -> (f64, f64) {
+    let mut g = 2.0 * es.res.norm() + es.lump.abs();
+    let mut dg = 2.0 * es.res.norm() * es.s1.norm();
+    for (&r, &w) in es.r.iter().zip(&es.w) {
+        g += w.abs();
+        dg += w.abs() * r;
+    }
+    (g, dg)
 }
 
 /// The integrals at time `t` with per-point tolerance `rtol` relative to `∫|G f|`.
@@ -236,6 +252,7 @@ pub(crate) fn duhamel(
         .map(|p| p.abs_yd)
         .sum::<f64>()
         .max(f64::MIN_POSITIVE);
+    let (g_floor, dg_floor) = abs_sums(es);
     let tol_y = rtol * scale_y;
     let tol_yd = rtol * scale_yd;
     let mut done: Vec<PanelValue> = Vec::new();
@@ -243,8 +260,11 @@ pub(crate) fn duhamel(
         let frac = ((p.b - p.a) / t).max(1e-3);
         // accepted when within tolerance, or when the difference is rounding noise
         let noise = 64.0 * f64::EPSILON;
-        let ok = (p.ey <= tol_y * frac || p.ey <= noise * p.abs_y)
-            && (p.eyd <= tol_yd * frac || p.eyd <= noise * p.abs_yd);
+        // the kernel's own rounding floor: each G (G') node carries about eps times the sum
+        // of its terms' magnitudes, which dwarfs |G| ~ τ/m at tiny τ
+        let floor = 4.0 * f64::EPSILON * p.abs_f;
+        let ok = (p.ey <= tol_y * frac || p.ey <= noise * p.abs_y || p.ey <= floor * g_floor)
+            && (p.eyd <= tol_yd * frac || p.eyd <= noise * p.abs_yd || p.eyd <= floor * dg_floor);
         let tiny = (p.b - p.a) <= 1e-13 * t;
         if ok || tiny {
             done.push(p);

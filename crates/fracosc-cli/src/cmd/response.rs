@@ -9,8 +9,8 @@ use crate::stream::{Json, Out, Progress, chunks, csv_row, format_rows};
 use clap::{Args, ValueEnum};
 use fracosc::digits::{ForcingExact, Number, OscillatorExact, Real};
 use fracosc::response::{
-    self, CoifletFamily, ConvolutionOptions, Derivative, Force, HarmonicKind, Method, Parallelism,
-    QuadratureOptions, Samples, WaveletOptions,
+    self, CoifletFamily, ConvolutionOptions, Derivative, Force, HarmonicKind, Method, Output,
+    Parallelism, QuadratureOptions, Samples, WaveletOptions,
 };
 
 /// Meaning of D^α for the initial conditions.
@@ -114,6 +114,11 @@ pub struct ResponseArgs {
     /// over [0, max t] (sampled forces use their own grid). The method is second order.
     #[arg(long, value_name = "N", default_value_t = 100_000)]
     steps: usize,
+    /// Columns to print, from y,ydot,yddot,damper,spring,energy: displacement, velocity,
+    /// acceleration, damper force c D^α y (of the chosen --derivative), spring force k y, and
+    /// the energy dissipated by the damper ∫_0^t c D^α y ẏ dτ; each adds `<name>_error`.
+    #[arg(long, value_name = "LIST", default_value = "y,ydot")]
+    output: String,
     /// Correct significant digits wanted.
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
@@ -145,6 +150,7 @@ fn map_err_at(e: response::Error, tflag: &str) -> CliError {
             CliError::BadInput(format!("{flag}: {e}"))
         }
         E::Time { .. } => CliError::BadInput(format!("{tflag}: {e}")),
+        E::OutputNotSupported { .. } => CliError::BadInput(format!("--output: {e}")),
         _ => CliError::BadInput(e.to_string()),
     }
 }
@@ -399,6 +405,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 .into(),
         ));
     }
+    let outputs = read_outputs(&a.output, digits)?;
     let force = read_force(a, digits)?;
     let method = read_method(a)?;
     let times = a.times.read_for(digits)?;
@@ -434,6 +441,34 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         Parallelism::Rayon,
     )
     .map_err(|e| map_facade(e, times.flag()))?;
+    let extra: Vec<Output> = outputs
+        .iter()
+        .copied()
+        .filter(|o| !matches!(o, Output::Y | Output::Ydot))
+        .collect();
+    let derived = if extra.is_empty() {
+        None
+    } else {
+        let o = response::Oscillator::new(
+            osc.m.to_f64(),
+            osc.c.to_f64(),
+            osc.k.to_f64(),
+            osc.alpha.to_f64(),
+        )
+        .map_err(|e| map_err_at(response::Error::from(e), times.flag()))?;
+        let ic = response::InitialConditions::new(
+            y0.real(digits)?.to_f64(),
+            y1.real(digits)?.to_f64(),
+            derivative_of(a.derivative),
+        )
+        .map_err(|e| map_err_at(e, times.flag()))?;
+        let f = force_f64(&force).map_err(|e| map_err_at(e, times.flag()))?;
+        let tf: Vec<f64> = ts.iter().map(Real::to_f64).collect();
+        Some(
+            response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
+                .map_err(|e| map_err_at(e, times.flag()))?,
+        )
+    };
     drop(spinner);
     drop(ts);
     let hint = if sampled_or_formula {
@@ -442,37 +477,54 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         OVERFLOW_HINT
     };
     let mp = digits > 15;
-    // below 15 digits the printed values are rounded and their error columns grow by the
-    // rounding
+    // the columns: (name, values, errors)
+    let mut cols: Vec<(&'static str, Vec<Number>, Vec<f64>)> = Vec::new();
     let mut r = r;
-    if digits < 15 {
-        for i in 0..r.y.len() {
-            for (v, e) in [
-                (&mut r.y[i], &mut r.y_error[i]),
-                (&mut r.ydot[i], &mut r.ydot_error[i]),
-            ] {
-                let (x, b) = common::round_with_bound(v.to_f64(), *e, digits);
-                *v = Number::F64(x);
-                *e = b;
+    for &o in &outputs {
+        match o {
+            Output::Y => cols.push(("y", std::mem::take(&mut r.y), r.y_error.clone())),
+            Output::Ydot => cols.push(("ydot", std::mem::take(&mut r.ydot), r.ydot_error.clone())),
+            other => {
+                let (v, e) = derived.as_ref().and_then(|d| d.get(other)).ok_or_else(|| {
+                    CliError::Compute(format!("output {} was not computed", other.name()))
+                })?;
+                cols.push((
+                    other.name(),
+                    v.iter().map(|x| Number::F64(*x)).collect(),
+                    e.to_vec(),
+                ));
             }
         }
     }
-    let header: &[&str] = if mp {
-        &["t", "y", "ydot"]
-    } else {
-        &["t", "y", "ydot", "y_error", "ydot_error"]
-    };
+    // below 15 digits the printed values are rounded and their error columns grow by the
+    // rounding
+    if digits < 15 {
+        for (_, v, e) in &mut cols {
+            for i in 0..v.len() {
+                let (x, b) = common::round_with_bound(v[i].to_f64(), e[i], digits);
+                v[i] = Number::F64(x);
+                e[i] = b;
+            }
+        }
+    }
+    let error_names: Vec<String> = cols.iter().map(|c| format!("{}_error", c.0)).collect();
+    let mut header: Vec<&str> = vec!["t"];
+    header.extend(cols.iter().map(|c| c.0));
+    if !mp {
+        header.extend(error_names.iter().map(String::as_str));
+    }
+    let header = &header[..];
     let n = times.len();
     let rows = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
         format_rows(header, range, hint, |i| {
-            let mut row = vec![
-                fmt_f64(times.f[i]),
-                number(&r.y[i], digits),
-                number(&r.ydot[i], digits),
-            ];
+            let mut row = vec![fmt_f64(times.f[i])];
+            for (_, v, _) in &cols {
+                row.push(number(&v[i], digits));
+            }
             if !mp {
-                row.push(fmt_f64(r.y_error[i]));
-                row.push(fmt_f64(r.ydot_error[i]));
+                for (_, _, e) in &cols {
+                    row.push(fmt_f64(e[i]));
+                }
             }
             row
         })
@@ -510,7 +562,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 js.item(t)?;
             }
             js.close()?;
-            for (key, col) in [("y", &r.y), ("ydot", &r.ydot)] {
+            for (key, col, _) in &cols {
                 js.open(key)?;
                 for v in col {
                     match v {
@@ -521,7 +573,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 js.close()?;
             }
             if !mp {
-                for (key, col) in [("y_error", &r.y_error), ("ydot_error", &r.ydot_error)] {
+                for ((_, _, col), key) in cols.iter().zip(&error_names) {
                     js.open(key)?;
                     for x in col {
                         js.item(x)?;
@@ -535,6 +587,58 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     match res {
         Ok(()) => out.finish().map(|()| String::new()),
         Err(e) => Err(out.fail(e)),
+    }
+}
+
+/// Parses `--output`: names from `y,ydot,yddot,damper,spring,energy`, each once; above 15
+/// digits only `y` and `ydot` (the derived outputs are computed in f64).
+fn read_outputs(src: &str, digits: u32) -> CliResult<Vec<Output>> {
+    let allowed =
+        "a comma-separated list of y, ydot, yddot, damper, spring, energy (each at most once)";
+    let mut out = Vec::new();
+    for name in src.split(',').map(str::trim) {
+        let o = Output::from_name(name).ok_or_else(|| {
+            CliError::flag(
+                "--output",
+                src,
+                format!("unknown output '{name}'; expected {allowed}"),
+            )
+        })?;
+        if out.contains(&o) {
+            return Err(CliError::flag(
+                "--output",
+                src,
+                format!("'{name}' is listed twice; expected {allowed}"),
+            ));
+        }
+        out.push(o);
+    }
+    if digits > 15
+        && let Some(o) = out.iter().find(|o| !matches!(o, Output::Y | Output::Ydot))
+    {
+        return Err(CliError::BadInput(format!(
+            "--output: {} is computed in f64 only; with --digits {digits} the outputs are y and ydot (use --digits 15 or less for yddot, damper, spring, energy)",
+            o.name()
+        )));
+    }
+    Ok(out)
+}
+
+/// The f64 force of the exact one.
+fn force_f64(f: &ForcingExact) -> Result<Force, response::Error> {
+    match f {
+        ForcingExact::F64(f) => Ok(f.clone()),
+        ForcingExact::Exp { h, v, theta } => Force::exp(h.to_f64(), v.to_f64(), theta.to_f64()),
+        ForcingExact::Harmonic {
+            kind,
+            omega,
+            amplitude,
+        } => Force::harmonic(*kind, omega.to_f64(), amplitude.to_f64()),
+        #[allow(unreachable_patterns)]
+        _ => Err(response::Error::OutputNotSupported {
+            output: "yddot",
+            reason: "this kind of force is not supported".to_string(),
+        }),
     }
 }
 

@@ -9,6 +9,7 @@ mod green;
 mod identities;
 mod mp;
 mod mp_diff;
+mod outputs;
 mod reference;
 mod regressions;
 mod wide;
