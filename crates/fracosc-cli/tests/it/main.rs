@@ -15,4 +15,5 @@ mod random;
 mod reference;
 mod regressions;
 mod response;
+mod response_outputs;
 mod support;
