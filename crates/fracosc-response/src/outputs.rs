@@ -190,8 +190,8 @@ pub fn solve_outputs(
         let acc = accel(osc, ic, force, method, t, par, name)?;
         let damper = if want(Output::Damper) {
             let mut d = Series::default();
-            for i in 0..t.len() {
-                let (v, e) = damper_at(osc, force, t[i], &response, i, &acc)?;
+            for (i, &ti) in t.iter().enumerate() {
+                let (v, e) = damper_at(osc, force, ti, &response, i, &acc)?;
                 d.values.push(v);
                 d.error.push(e);
             }
@@ -250,6 +250,7 @@ fn damper_at(
 }
 
 /// The acceleration `ÿ` at the points `t` (see the module documentation).
+#[allow(clippy::needless_range_loop)]
 fn accel(
     osc: &Oscillator,
     ic: &InitialConditions,

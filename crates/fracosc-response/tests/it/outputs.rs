@@ -49,6 +49,7 @@ fn gauss(n: usize) -> (Vec<f64>, Vec<f64>) {
 
 /// The classical oscillator `m ÿ + c ẏ + k y = A cos(ω t)` (underdamped or `c = 0`):
 /// `(y, ẏ, ÿ)` exactly.
+#[allow(clippy::too_many_arguments)]
 fn classical(m: f64, c: f64, k: f64, a: f64, w: f64, y0: f64, y1: f64, t: f64) -> [f64; 3] {
     // particular: Re[A e^{iωt} / (k − mω² + i c ω)]
     let (dr, di) = (k - m * w * w, c * w);
