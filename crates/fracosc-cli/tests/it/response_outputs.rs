@@ -1,4 +1,5 @@
 //! `fracosc response --output`: columns, JSON keys, the default layout, and refusals.
+#![allow(clippy::unwrap_used)]
 
 use crate::support::{bad, fracosc, json, ok, temp_file};
 
