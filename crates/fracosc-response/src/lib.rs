@@ -23,6 +23,11 @@
 //! | convolution | samples, formulas | O(h²), exact weights, O(N) per mode |
 //! | wavelet | formulas | O(h^{4−α}) (the paper's method, corrected) |
 //!
+//! [`solve_outputs`] adds the acceleration `ÿ` (from the same representation:
+//! `G'∗f' + (f(0) − k y0) G' + m y1 G''`), the damper force `c D^α y = f − m ÿ − k y`, the
+//! spring force `k y` and the dissipated energy `∫_0^t c D^α y ẏ dτ`, each with an error
+//! estimate.
+//!
 //! # Examples
 //! ```
 //! use fracosc_response::*;
