@@ -124,10 +124,18 @@ pub(crate) fn convolve_samples(
         Parallelism::Rayon => chunks.par_iter().map(run_real).collect(),
     };
     let pole = sweep_pole(es.s1, es.res, ts, fs, t, &order);
+    let double = match es.double {
+        Some((mu, w)) => sweep_double(mu, w, ts, fs, t, &order),
+        None => (vec![0.0; t.len()], vec![0.0; t.len()], vec![0.0; t.len()]),
+    };
     let mut y = vec![0.0; t.len()];
     let mut ydot = vec![0.0; t.len()];
     let mut abs = vec![0.0; t.len()];
-    for (py, pyd, pabs) in parts.iter().chain(std::iter::once(&pole)) {
+    for (py, pyd, pabs) in parts
+        .iter()
+        .chain(std::iter::once(&pole))
+        .chain(std::iter::once(&double))
+    {
         for i in 0..t.len() {
             y[i] += py[i];
             ydot[i] += pyd[i];
@@ -157,7 +165,7 @@ pub(crate) fn convolve_samples(
         let last = prefix[j];
         prefix.push(last + e * (ts[j + 1] - ts[j]));
     }
-    let (g_sup, dg_sup) = abs_kernel_sup(es);
+    let (g_sup, dg_sup) = abs_kernel_sup(es, t_last);
     let eps = 16.0 * f64::EPSILON * (n as f64).sqrt();
     let mut y_error = Vec::with_capacity(t.len());
     let mut ydot_error = Vec::with_capacity(t.len());
@@ -184,9 +192,19 @@ pub(crate) fn convolve_samples(
 
 /// `(Σ|w|, Σ|w μ|)` over the terms `w e^{μτ}` (all decaying or constant): bounds of
 /// `sup_{τ ≥ 0} |G(τ)|` and `sup |G'(τ)|`.
-fn abs_kernel_sup(es: &ExpSum) -> (f64, f64) {
+fn abs_kernel_sup(es: &ExpSum, horizon: f64) -> (f64, f64) {
     let mut g = 2.0 * es.res.norm() + es.lump.abs();
     let mut dg = 2.0 * es.res.norm() * es.s1.norm();
+    if let Some((mu, w)) = es.double {
+        // sup τ e^{μτ} = 1/(|μ| e) (μ < 0), the horizon for μ = 0; |(1 + μτ) e^{μτ}| ≤ 1
+        g += w.abs()
+            * if mu < 0.0 {
+                1.0 / (-mu * std::f64::consts::E)
+            } else {
+                horizon
+            };
+        dg += w.abs();
+    }
     for (&r, &w) in es.r.iter().zip(&es.w) {
         g += w.abs();
         dg += w.abs() * r;
@@ -199,6 +217,12 @@ fn abs_kernel_integrals(es: &ExpSum, t: f64) -> (f64, f64) {
     let a = 2.0 * es.res.norm() * t * crate::kernel::exprel_real(es.s1.re * t);
     let mut ig = a + es.lump.abs() * t;
     let mut idg = a * es.s1.norm();
+    if let Some((mu, w)) = es.double {
+        // ∫|w τ e^{μτ}| and ∫|w (1 + μτ) e^{μτ}| ≤ |w| (∫e^{μτ} + |μ| ∫τ e^{μτ})
+        let (p0, p1, _) = crate::kernel::psi012(mu * t);
+        ig += w.abs() * t * t * p1;
+        idg += w.abs() * (t * p0 + mu.abs() * t * t * p1);
+    }
     for (&r, &w) in es.r.iter().zip(&es.w) {
         let v = w.abs() * t * crate::kernel::exprel_real(-r * t);
         ig += v;
@@ -280,6 +304,58 @@ fn sweep_real(
         for q in 0..nm {
             z[q] = e[q] * z[q] + c0[q] * f0 + c1[q] * f1;
         }
+    }
+    (out_y, out_yd, out_abs)
+}
+
+/// Sweeps the double mode `w τ e^{μτ}` (`μ ≤ 0`): states `z₀ = ∫ e^{μ(t−τ)} f`,
+/// `z₁ = ∫ (t−τ) e^{μ(t−τ)} f`, advanced exactly for piecewise-linear `f` by
+/// `z₁ ← e^{x}(z₁ + Δ z₀) + Δ² [f_{i+1} ψ₁ + (f_i − f_{i+1}) ψ₂]`,
+/// `z₀ ← e^{x} z₀ + Δ [f_{i+1} ψ₀ + (f_i − f_{i+1}) ψ₁]`, `x = μΔ`,
+/// `ψ_j(x) = ∫_0^1 v^j e^{xv} dv`. Returns per query `(w z₁, w (z₀ + μ z₁), |w z₁| + |w z₀|)`.
+fn sweep_double(
+    mu: f64,
+    w: f64,
+    ts: &[f64],
+    fs: &[f64],
+    t: &[f64],
+    order: &[usize],
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let step = |z0: f64, z1: f64, d: f64, fa: f64, fb: f64| -> (f64, f64) {
+        let x = mu * d;
+        let (p0, p1, p2) = crate::kernel::psi012(x);
+        let e = x.exp();
+        let n1 = e * (z1 + d * z0) + d * d * (fb * p1 + (fa - fb) * p2);
+        let n0 = e * z0 + d * (fb * p0 + (fa - fb) * p1);
+        (n0, n1)
+    };
+    let (mut z0, mut z1) = (0.0, 0.0);
+    let mut out_y = vec![0.0; t.len()];
+    let mut out_yd = vec![0.0; t.len()];
+    let mut out_abs = vec![0.0; t.len()];
+    let mut qi = 0;
+    for i in 0..ts.len() {
+        while qi < order.len() {
+            let idx = order[qi];
+            let tq = t[idx];
+            let (q0, q1) = if tq == ts[i] {
+                (z0, z1)
+            } else if i + 1 < ts.len() && tq > ts[i] && tq < ts[i + 1] {
+                let d = tq - ts[i];
+                let fq = fs[i] + (fs[i + 1] - fs[i]) * d / (ts[i + 1] - ts[i]);
+                step(z0, z1, d, fs[i], fq)
+            } else {
+                break;
+            };
+            out_y[idx] = w * q1;
+            out_yd[idx] = w * (q0 + mu * q1);
+            out_abs[idx] = (w * q1).abs() + (w * q0).abs();
+            qi += 1;
+        }
+        if i + 1 == ts.len() {
+            break;
+        }
+        (z0, z1) = step(z0, z1, ts[i + 1] - ts[i], fs[i], fs[i + 1]);
     }
     (out_y, out_yd, out_abs)
 }

@@ -20,35 +20,130 @@ pub(crate) trait OscillatorExt {
     fn pole(&self) -> Result<Complex64, Error>;
 }
 
-/// The oscillators the response paths cover: `0 < α < 2` with one zero pair of `P` on the
-/// principal sheet (not `k = 0` with `α > 1`, not an over- or critically damped `α = 1`), `c`
-/// and `k` not both zero.
+/// The oscillators the response paths cover: every oscillator fracosc-green accepts
+/// (`m > 0`, `c, k ≥ 0`, `0 < α < 2`). Kept as the single place a future restriction goes.
 ///
 /// # Errors
-/// [`Error::Parameter`] naming `k` or `c`.
-pub(crate) fn supported(m: f64, c: f64, k: f64, alpha: f64) -> Result<(), Error> {
-    if k == 0.0 && alpha > 1.0 && c > 0.0 {
-        return Err(Error::Parameter {
-            name: "k",
-            value: k,
-            allowed: "k > 0 when alpha > 1 (for k = 0 the response paths, built on the zero pair of m s^2 + c s^alpha + k, do not apply; fracosc-green evaluates G)",
-        });
-    }
-    if alpha == 1.0 && c > 0.0 && c * c >= 4.0 * m * k {
-        return Err(Error::Parameter {
-            name: "c",
-            value: c,
-            allowed: "c^2 < 4 m k when alpha = 1 (the over- and critically damped classical oscillator has no complex zero pair; fracosc-green evaluates G)",
-        });
-    }
-    if c == 0.0 && k == 0.0 {
-        return Err(Error::Parameter {
-            name: "k",
-            value: k,
-            allowed: "c and k not both zero (the free mass m y'' = f is not handled)",
-        });
-    }
+/// None today; the signature keeps [`Error::Parameter`] for the callers.
+pub(crate) fn supported(_m: f64, _c: f64, _k: f64, _alpha: f64) -> Result<(), Error> {
     Ok(())
+}
+
+/// How the Green's function is represented for the response paths.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Shape {
+    /// a complex zero pair of `P` plus the discretised cut (the fractional and the
+    /// underdamped classical oscillator)
+    PolesCut,
+    /// `α = 1`, `c² > 4mk`: two real simple zeros (one of them `0` when `k = 0`)
+    RealPoles,
+    /// a double zero: `α = 1`, `c² = 4mk` (`G = t e^{−γt}/m`), or `c = k = 0` (`G = t/m`)
+    DoublePole,
+    /// `k = 0`, `1 < α < 2`: no zero on the principal sheet and a cut density
+    /// `~ r^{−α}` that is not integrable at `r = 0` (`G ~ t^{α−1}/(c Γ(α))` grows); `G`, `G'`,
+    /// `G''` come from fracosc-green's evaluator
+    Growing,
+}
+
+/// The shape of `1/P` for these parameters.
+pub(crate) fn shape_of(osc: &Oscillator) -> Shape {
+    let (m, c, k, a) = (osc.m(), osc.c(), osc.k(), osc.alpha());
+    if c == 0.0 && k == 0.0 {
+        return Shape::DoublePole;
+    }
+    if k == 0.0 && a > 1.0 {
+        return Shape::Growing;
+    }
+    if a == 1.0 && c > 0.0 {
+        let (gamma, q, _) = damped_q(m, c, k);
+        if q.abs() <= CRITICAL * gamma * gamma {
+            return Shape::DoublePole;
+        }
+        if q > 0.0 {
+            return Shape::RealPoles;
+        }
+    }
+    Shape::PolesCut
+}
+
+/// `α = 1` with `|γ² − k/m| ≤ CRITICAL · γ²` is taken as critically damped: that is the
+/// rounding of `c = 2√(mk)` typed in f64 (a few ulps), where the two-mode forms
+/// `e^{−γt} sinh(μt)/μ`, `sin(ωt)/ω` would lose `γ/μ` in accuracy. The change of `G` is
+/// `e^{−γt} q t³/(6m) (1 + O(q t²))`, at most `0.61 |q|/γ² ≤ 1e-14` of `max G`
+/// ([`critical_snap`] gives the relative size for the error estimates).
+pub(crate) const CRITICAL: f64 = 16.0 * f64::EPSILON;
+
+/// The relative model change `0.61 |q|/γ²` (times `max|G|`) of taking a nearly critical
+/// `α = 1` oscillator as critical; 0 otherwise.
+pub(crate) fn critical_snap(osc: &Oscillator) -> f64 {
+    if osc.alpha() != 1.0 || osc.c() == 0.0 {
+        return 0.0;
+    }
+    let (gamma, q, _) = damped_q(osc.m(), osc.c(), osc.k());
+    if q.abs() <= CRITICAL * gamma * gamma {
+        0.61 * q.abs() / (gamma * gamma)
+    } else {
+        0.0
+    }
+}
+
+/// `(γ, q)` with `γ = c/(2m)`, `q = γ² − k/m` from 128-bit arithmetic (the sign of `q` is
+/// exact for the f64 inputs up to the 128-bit rounding), and `μ = √q` for `q > 0`.
+fn damped_q(m: f64, c: f64, k: f64) -> (f64, f64, f64) {
+    use rug::Float;
+    let prec = 160;
+    let f = |x: f64| Float::with_val(prec, x);
+    let gamma = Float::with_val(prec, f(c) / f(2.0 * m));
+    let q = Float::with_val(prec, gamma.square_ref()) - f(k) / f(m);
+    let mu = if q > 0 {
+        Float::with_val(prec, q.sqrt_ref()).to_f64()
+    } else {
+        0.0
+    };
+    (gamma.to_f64(), q.to_f64(), mu)
+}
+
+/// `ψ_j(x) = ∫_0^1 v^j e^{xv} dv` for `j = 0, 1, 2` (real), accurate near `x = 0`.
+pub(crate) fn psi012(x: f64) -> (f64, f64, f64) {
+    if x.abs() < 0.5 {
+        // Σ x^n/(n! (n + j + 1))
+        let (mut p0, mut p1, mut p2) = (0.0, 0.0, 0.0);
+        let mut term = 1.0;
+        for n in 0..24 {
+            let nf = n as f64;
+            p0 += term / (nf + 1.0);
+            p1 += term / (nf + 2.0);
+            p2 += term / (nf + 3.0);
+            term *= x / (nf + 1.0);
+        }
+        (p0, p1, p2)
+    } else {
+        let e = x.exp();
+        let p0 = x.exp_m1() / x;
+        let p1 = (e - p0) / x;
+        let p2 = (e - 2.0 * p1) / x;
+        (p0, p1, p2)
+    }
+}
+
+/// `ψ₁(z) = ∫_0^1 v e^{zv} dv` (complex), accurate near `z = 0`.
+pub(crate) fn psi1_complex(z: Complex64) -> Complex64 {
+    if z.norm() < 1.0 {
+        let mut term = Complex64::new(1.0, 0.0);
+        let mut sum = Complex64::new(0.0, 0.0);
+        for n in 0..40 {
+            let nf = n as f64;
+            let v = term / (nf + 2.0);
+            sum += v;
+            if v.norm() < 1e-18 * sum.norm() {
+                break;
+            }
+            term *= z / (nf + 1.0);
+        }
+        sum
+    } else {
+        (z.exp() * (z - 1.0) + 1.0) / (z * z)
+    }
 }
 
 impl OscillatorExt for Oscillator {
@@ -142,6 +237,13 @@ pub(crate) struct ExpSum {
     osc: Oscillator,
     /// fracosc-green's cut density `K(r)`
     density: fracosc_green::CutDensity,
+    /// the double-zero mode `w τ e^{μτ}` as `(μ, w)` ([`Shape::DoublePole`])
+    pub double: Option<(f64, f64)>,
+    /// fracosc-green's evaluator ([`Shape::Growing`]: no exponential sum)
+    green: Option<Box<fracosc_green::Green>>,
+    /// the kernel's fastest rate (`|s₁|`, the fast real zero, or the oscillator's own
+    /// scale): the width of quadrature panels
+    pub rate: f64,
 }
 
 /// Terms below this fraction of the largest are dropped.
@@ -157,6 +259,10 @@ impl ExpSum {
             });
         }
         let horizon = horizon.max(1e-300);
+        let shape = shape_of(osc);
+        if shape != Shape::PolesCut {
+            return ExpSum::other(osc, shape);
+        }
         let s1 = osc.pole()?;
         let density = fracosc_green::CutDensity::new(osc);
         let res = 1.0 / osc.dp(s1);
@@ -312,7 +418,101 @@ impl ExpSum {
             u_last,
             osc: *osc,
             density,
+            double: None,
+            green: None,
+            rate: s1.norm(),
         })
+    }
+
+    /// The shapes without a complex zero pair: real modes, a double mode, or fracosc-green.
+    fn other(osc: &Oscillator, shape: Shape) -> Result<ExpSum, Error> {
+        let (m, c, k) = (osc.m(), osc.c(), osc.k());
+        let mut r = Vec::new();
+        let mut w = Vec::new();
+        let mut lump = 0.0;
+        let mut double = None;
+        let mut green = None;
+        let rate;
+        match shape {
+            Shape::RealPoles => {
+                let (gamma, _, mu) = damped_q(m, c, k);
+                // zeros −(γ + μ) and −(k/m)/(γ + μ) (no cancellation), residues ∓1/(2 m μ)
+                let fast = gamma + mu;
+                let slow = (k / m) / fast;
+                let wt = 1.0 / (2.0 * m * mu);
+                r.push(fast);
+                w.push(-wt);
+                if slow > 0.0 {
+                    r.push(slow);
+                    w.push(wt);
+                } else {
+                    lump = wt;
+                }
+                rate = fast;
+            }
+            Shape::DoublePole => {
+                let gamma = c / (2.0 * m);
+                double = Some((-gamma, 1.0 / m));
+                rate = if gamma > 0.0 { gamma } else { 1.0 };
+            }
+            Shape::Growing => {
+                green = Some(Box::new(fracosc_green::Green::new(*osc)?));
+                rate = (c / m).powf(1.0 / (2.0 - osc.alpha()));
+            }
+            Shape::PolesCut => {
+                return Err(Error::Root {
+                    reason: "internal: the pole pair has its own constructor".to_string(),
+                });
+            }
+        }
+        // α = 1: H = L⁻¹[s⁰/P] = G
+        let (wh, lump_h) = if osc.alpha() == 1.0 {
+            (w.clone(), lump)
+        } else {
+            (vec![0.0; r.len()], 0.0)
+        };
+        Ok(ExpSum {
+            s1: Complex64::new(0.0, rate),
+            res: Complex64::new(0.0, 0.0),
+            r,
+            w,
+            lump,
+            res_h: Complex64::new(0.0, 0.0),
+            wh,
+            lump_h,
+            lump_h_error: 0.0,
+            s1_error: 0.0,
+            res_sensitivity: 0.0,
+            h: 1.0,
+            u_last: 0.0,
+            osc: *osc,
+            density: fracosc_green::CutDensity::new(osc),
+            double,
+            green,
+            rate,
+        })
+    }
+
+    /// fracosc-green's evaluator when there is no exponential sum ([`Shape::Growing`]).
+    pub(crate) fn green(&self) -> Option<&fracosc_green::Green> {
+        self.green.as_deref()
+    }
+
+    /// `(G, G', G'')` of the double mode at `t` and `Σ|terms|` of each (for bounds).
+    fn double_terms(&self, t: f64) -> ([f64; 3], [f64; 3]) {
+        match self.double {
+            None => ([0.0; 3], [0.0; 3]),
+            Some((mu, w)) => {
+                let e = w * (mu * t).exp();
+                let v = [e * t, e * (1.0 + mu * t), e * mu * (2.0 + mu * t)];
+                let a = [
+                    v[0].abs(),
+                    e.abs() * (1.0 + (mu * t).abs()),
+                    (e * mu).abs() * (2.0 + (mu * t).abs()),
+                ];
+                (v, a)
+            }
+        }
     }
 
     /// The pole part's weights and exponents: `[(R, s₁), (R̄, s̄₁)]`.
@@ -374,6 +574,12 @@ impl ExpSum {
             }
         }
         v += cut;
+        let (dv, _) = self.double_terms(t);
+        v += match d {
+            Deriv::G => dv[0],
+            Deriv::D1 => dv[1],
+            Deriv::D2 => dv[2],
+        };
         v
     }
 }
@@ -413,6 +619,21 @@ pub(crate) fn exp_conv(mu: Complex64, lambda: Complex64, t: f64) -> Complex64 {
 }
 
 impl ExpSum {
+    /// `(G(τ), G'(τ))` for every shape: fracosc-green's evaluator for [`Shape::Growing`],
+    /// [`ExpSum::eval_pair`] otherwise.
+    ///
+    /// # Errors
+    /// fracosc-green's evaluation errors ([`Shape::Growing`] only).
+    pub(crate) fn eval_pair_checked(&self, tau: f64) -> Result<(f64, f64), Error> {
+        match self.green() {
+            Some(g) => Ok((
+                g.eval(tau, fracosc_green::Kernel::G)?,
+                g.eval(tau, fracosc_green::Kernel::DG)?,
+            )),
+            None => Ok(self.eval_pair(tau)),
+        }
+    }
+
     /// `(G(τ), G'(τ))` together, sharing the exponentials.
     pub(crate) fn eval_pair(&self, tau: f64) -> (f64, f64) {
         let pole = self.res * Complex64::new(self.s1.re * tau, self.s1.im * tau).exp();
@@ -423,7 +644,8 @@ impl ExpSum {
             g += e;
             dg -= r * e;
         }
-        (g, dg)
+        let (dv, _) = self.double_terms(tau);
+        (g + dv[0], dg + dv[1])
     }
 
     /// The Caputo kernel `H(t) = L⁻¹[s^{α−1}/P](t)` (`c > 0`; `H(0) = 0`).
@@ -435,6 +657,10 @@ impl ExpSum {
         let mut v = 2.0 * pole.re + self.lump_h;
         for (&r, &w) in self.r.iter().zip(&self.wh) {
             v += w * (-r * t).exp();
+        }
+        if self.osc.alpha() == 1.0 {
+            // H = G
+            v += self.double_terms(t).0[0];
         }
         v
     }
@@ -494,6 +720,12 @@ impl ExpSum {
             abs += v;
             err += v * eps * (8.0 + r.ln().abs() + r * t);
         }
+        let (_, da) = self.double_terms(t);
+        if let Some((mu, _)) = self.double {
+            let a = da[p as usize];
+            abs += a;
+            err += a * eps * (8.0 + 2.0 * (mu * t).abs());
+        }
         let n = (self.r.len() + 3) as f64;
         let mut bound = err + eps * n * abs;
         if d == Deriv::D2 {
@@ -519,6 +751,11 @@ impl ExpSum {
             let v = w.abs() * (-r * t).exp();
             abs += v;
             err += v * eps * (8.0 + r.ln().abs() + r * t);
+        }
+        if let (Some((mu, _)), true) = (self.double, self.osc.alpha() == 1.0) {
+            let a = self.double_terms(t).1[0];
+            abs += a;
+            err += a * eps * (8.0 + 2.0 * (mu * t).abs());
         }
         let n = (self.r.len() + 3) as f64;
         err + eps * n * abs

@@ -34,7 +34,7 @@ pub(crate) const MAX_PANEL_WORK: f64 = 4e6;
 
 /// Refuses, before any work, requests whose panel count exceeds the limits.
 pub(crate) fn check_budget(es: &ExpSum, t: &[f64]) -> Result<(), Error> {
-    let h = 3.0 / es.s1.norm();
+    let h = 3.0 / es.rate;
     let horizon = t.iter().copied().fold(0.0, f64::max);
     let base = horizon / h;
     if base > MAX_BASE_PANELS as f64 {
@@ -70,29 +70,37 @@ pub(crate) struct PanelNodes {
     halves: Vec<[f64; 4]>,
 }
 
-fn rule_nodes(es: &ExpSum, x: &[f64], w: &[f64], lo: f64, hi: f64, out: &mut Vec<[f64; 4]>) {
+fn rule_nodes(
+    es: &ExpSum,
+    x: &[f64],
+    w: &[f64],
+    lo: f64,
+    hi: f64,
+    out: &mut Vec<[f64; 4]>,
+) -> Result<(), Error> {
     let half = 0.5 * (hi - lo);
     let mid = 0.5 * (hi + lo);
     for (xi, wi) in x.iter().zip(w) {
         let tau = mid + half * xi;
-        let (g, dg) = es.eval_pair(tau);
+        let (g, dg) = es.eval_pair_checked(tau)?;
         out.push([tau, wi * half, g, dg]);
     }
+    Ok(())
 }
 
-fn panel_nodes(es: &ExpSum, x: &[f64], w: &[f64], a: f64, b: f64) -> PanelNodes {
+fn panel_nodes(es: &ExpSum, x: &[f64], w: &[f64], a: f64, b: f64) -> Result<PanelNodes, Error> {
     let mut whole = Vec::with_capacity(NODES);
     let mut halves = Vec::with_capacity(2 * NODES);
-    rule_nodes(es, x, w, a, b, &mut whole);
+    rule_nodes(es, x, w, a, b, &mut whole)?;
     let m = 0.5 * (a + b);
-    rule_nodes(es, x, w, a, m, &mut halves);
-    rule_nodes(es, x, w, m, b, &mut halves);
-    PanelNodes {
+    rule_nodes(es, x, w, a, m, &mut halves)?;
+    rule_nodes(es, x, w, m, b, &mut halves)?;
+    Ok(PanelNodes {
         a,
         b,
         whole,
         halves,
-    }
+    })
 }
 
 /// The fixed panels for time points up to `horizon`, with `G`, `G'` at their nodes.
@@ -104,10 +112,10 @@ pub(crate) struct PanelSet {
 }
 
 impl PanelSet {
-    pub(crate) fn new(es: &ExpSum, horizon: f64) -> PanelSet {
+    pub(crate) fn new(es: &ExpSum, horizon: f64) -> Result<PanelSet, Error> {
         let (x, w) = gauss_legendre(NODES);
         // base width: about 3 radians of the kernel's oscillation
-        let omega = es.s1.norm();
+        let omega = es.rate;
         let h = (3.0 / omega).min(horizon.max(f64::MIN_POSITIVE));
         let mut bounds = Vec::new();
         let mut edge = h;
@@ -125,8 +133,8 @@ impl PanelSet {
         let panels = bounds
             .windows(2)
             .map(|p| panel_nodes(es, &x, &w, p[0], p[1]))
-            .collect();
-        PanelSet { x, w, panels }
+            .collect::<Result<Vec<_>, Error>>()?;
+        Ok(PanelSet { x, w, panels })
     }
 
     /// Number of `G`/`G'` evaluations behind the cached panels.
@@ -221,7 +229,7 @@ pub(crate) fn duhamel(
             bounds.push(t);
         }
         for pair in bounds.windows(2) {
-            let pn = panel_nodes(es, &set.x, &set.w, pair[0], pair[1]);
+            let pn = panel_nodes(es, &set.x, &set.w, pair[0], pair[1])?;
             evaluations += 3 * NODES;
             todo.push(apply(&pn, f, t)?);
         }
@@ -261,7 +269,7 @@ pub(crate) fn duhamel(
         }
         let m = 0.5 * (p.a + p.b);
         for (lo, hi) in [(p.a, m), (m, p.b)] {
-            let pn = panel_nodes(es, &set.x, &set.w, lo, hi);
+            let pn = panel_nodes(es, &set.x, &set.w, lo, hi)?;
             evaluations += 3 * NODES;
             todo.push(apply(&pn, f, t)?);
         }

@@ -7,7 +7,7 @@
 use crate::convolution;
 use crate::error::Error;
 use crate::force::{Force, Scaled};
-use crate::kernel::{Deriv, ExpSum, Oscillator, exp_conv, exprel};
+use crate::kernel::{Deriv, ExpSum, Oscillator, Shape, exp_conv, exprel, psi1_complex};
 use crate::options::{
     ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS, Method, MethodUsed,
     Parallelism, QuadratureOptions,
@@ -86,7 +86,31 @@ pub fn solve(
         }
     }
     crate::kernel::supported(osc.m(), osc.c(), osc.k(), osc.alpha())?;
-    let resolved = resolve(method, force)?;
+    let shape = crate::kernel::shape_of(osc);
+    let resolved = resolve(method, force, shape)?;
+    if shape == Shape::Growing {
+        let refuse = |name: &'static str, what: &str| Error::MethodNotApplicable {
+            method: name,
+            reason: format!(
+                "for k = 0 with 1 < alpha < 2 (alpha = {}) the Green's function grows like \
+                 t^(alpha-1)/(c Gamma(alpha)) and has no exponential-sum form, which {what} \
+                 needs; the quadrature method (--method quadrature, chosen by auto) takes this \
+                 oscillator with any force given by a formula or closed form",
+                osc.alpha()
+            ),
+        };
+        match resolved {
+            Method::ClosedForm => return Err(refuse("closed-form", "the closed form")),
+            Method::Convolution(_) => {
+                return Err(refuse(
+                    "convolution",
+                    "the convolution (and so a sampled force)",
+                ));
+            }
+            Method::Wavelet(_) => return Err(refuse("wavelet", "the wavelet method's table")),
+            _ => {}
+        }
+    }
     let units = Units::of(osc)?;
     if units.scaled() && matches!(resolved, Method::Wavelet(_)) {
         return Err(Error::MethodNotApplicable {
@@ -147,7 +171,7 @@ pub fn solve(
                 });
             }
             quadrature::check_budget(&es, t)?;
-            let set = quadrature::PanelSet::new(&es, horizon);
+            let set = quadrature::PanelSet::new(&es, horizon)?;
             let rows = map_points(t, par, |ti| {
                 quadrature::duhamel(&es, &set, &|x| sf.eval(x), ti, opts.rtol())
             })?;
@@ -202,11 +226,21 @@ pub fn solve(
     )?;
     if nic.y0() != 0.0 || nic.y1() != 0.0 {
         for (i, &ti) in t.iter().enumerate() {
-            let (a, b, ea, eb) = ic_terms(&es, &nosc, &nic, ti);
+            let (a, b, ea, eb) = ic_terms(&es, &nosc, &nic, ti)?;
             y[i] += a;
             ydot[i] += b;
             y_error[i] += ea;
             ydot_error[i] += eb;
+        }
+    }
+    // a nearly critical α = 1 taken as critical: its relative model change, on the response's
+    // own size and the initial values' (all in normalised time)
+    let snap = crate::kernel::critical_snap(&nosc);
+    if snap > 0.0 {
+        let gamma = nosc.c() / (2.0 * nosc.m());
+        for (i, &ti) in t.iter().enumerate() {
+            y_error[i] += snap * (y[i].abs() + nic.y0().abs() + (nic.y1() * ti).abs());
+            ydot_error[i] += snap * (ydot[i].abs() + gamma * nic.y0().abs() + nic.y1().abs());
         }
     }
     // back to the caller's time unit: ẏ = Y'(τ) / T; the final roundings
@@ -284,6 +318,9 @@ impl Units {
         let (lt, lk) = if k > 0.0 {
             let lt = 0.5 * (m.log2() - k.log2());
             (lt, k.log2())
+        } else if c == 0.0 {
+            // the free mass has no time scale of its own: keep t, scale the force by m
+            (0.0, m.log2())
         } else {
             let lt = (m.log2() - c.log2()) / (2.0 - a);
             (lt, m.log2() - 2.0 * lt)
@@ -340,11 +377,13 @@ fn unreachable_auto() -> Result<Forced, Error> {
     })
 }
 
-/// Picks the method `auto` stands for.
-pub(crate) fn resolve(method: &Method, force: &Force) -> Result<Method, Error> {
+/// Picks the method `auto` stands for: the closed form for closed-form forces (quadrature
+/// when the kernel has no exponential sum, `k = 0` with `α > 1`), the convolution for samples,
+/// the quadrature for formulas.
+pub(crate) fn resolve(method: &Method, force: &Force, shape: Shape) -> Result<Method, Error> {
     Ok(match method {
         Method::Auto => {
-            if force.is_closed_form() {
+            if force.is_closed_form() && shape != Shape::Growing {
                 Method::ClosedForm
             } else if force.samples().is_some() {
                 // Sampled forces use their own grid; the step count is not used.
@@ -416,6 +455,35 @@ fn exp_conv_bound(mu: Complex64, lambda: Complex64, t: f64, scaled: bool) -> (Co
     }
 }
 
+/// `∫_0^t u e^{μu} e^{λ(t−u)} du` (`μ ≤ 0` real) with a bound of its rounding error, divided
+/// by `e^{λt}` when `scaled` (`Re λ > 0`), as [`exp_conv_bound`].
+fn double_conv_bound(mu: f64, lambda: Complex64, t: f64, scaled: bool) -> (Complex64, f64) {
+    let eps = f64::EPSILON;
+    let z = (Complex64::new(mu, 0.0) - lambda) * t;
+    let lt = (lambda * t).norm();
+    let grow = 10.0 + 2.0 * z.norm() + lt + (mu * t).abs();
+    if scaled || z.norm() <= 1.0 || z.re <= 0.0 {
+        // e^{λt} t² ψ₁(z): |ψ₁| ≤ (1 + e^{Re z}) (|z| + 2) / max(1, |z|)²
+        let p = psi1_complex(z) * t * t;
+        let zn = z.norm().max(1.0);
+        let bound = eps * grow * t * t * (1.0 + z.re.exp()) * (zn + 2.0) / (zn * zn);
+        if scaled {
+            return (p, bound + eps * p.norm() * (2.0 + lt));
+        }
+        let el = (lambda * t).exp();
+        return (
+            p * el,
+            bound * el.norm() + eps * (p * el).norm() * (2.0 + lt),
+        );
+    }
+    // Re z > 0, |z| > 1: t² [e^{μt}(z − 1) + e^{λt}] / z² (no overflow of e^z)
+    let em = (mu * t).exp();
+    let el = (lambda * t).exp();
+    let v = (em * (z - 1.0) + el) * t * t / (z * z);
+    let err = eps * grow * t * t * (em * (z.norm() + 1.0) + el.norm()) / z.norm_sqr();
+    (v, err + 2.0 * eps * v.norm())
+}
+
 /// `z · e^{λt}` for `Re λ > 0` without overflow of `e^{λt}` where the product is finite.
 fn times_exp(z: Complex64, lambda: Complex64, t: f64) -> Complex64 {
     let x = lambda * t;
@@ -462,6 +530,20 @@ fn closed_form_point(es: &ExpSum, exps: &[(Complex64, Complex64)], t: f64) -> Ro
             ey += e;
             eyd += e * mu.norm() + v.norm() * es.s1_error;
         }
+        if let Some((mu, w)) = es.double {
+            // w τ e^{μτ}: ∫_0^t u e^{μu} e^{λ(t−u)} du = e^{λt} t² ψ₁((μ − λ) t); G' is
+            // w (1 + μτ) e^{μτ}
+            let (i1, ei1) = double_conv_bound(mu, lambda, t, scaled);
+            let (i0, ei0) = exp_conv_bound(Complex64::new(mu, 0.0), lambda, t, scaled);
+            let v = a * w * i1;
+            let vd = a * w * (i0 + mu * i1);
+            y += v;
+            yd += vd;
+            abs_y += v.norm();
+            abs_yd += vd.norm();
+            ey += (a * w).norm() * ei1;
+            eyd += (a * w).norm() * (ei0 + mu.abs() * ei1);
+        }
         // lump mode μ = 0
         let (c, ec) = exp_conv_bound(Complex64::new(0.0, 0.0), lambda, t, scaled);
         let v = a * es.lump * c;
@@ -506,8 +588,11 @@ fn closed_form_point(es: &ExpSum, exps: &[(Complex64, Complex64)], t: f64) -> Ro
 
 /// Initial-condition terms `(y, ẏ, err y, err ẏ)` at `t`, with the kernel's error bounds
 /// ([`ExpSum::eval_bound`]) carried through.
-fn ic_terms(es: &ExpSum, osc: &Oscillator, ic: &InitialConditions, t: f64) -> Row {
+fn ic_terms(es: &ExpSum, osc: &Oscillator, ic: &InitialConditions, t: f64) -> Result<Row, Error> {
     let eps = f64::EPSILON;
+    if let Some(green) = es.green() {
+        return ic_terms_growing(green, osc, ic, t);
+    }
     let m = osc.m();
     let g = es.eval(t, Deriv::G);
     let dg = es.eval(t, Deriv::D1);
@@ -553,5 +638,40 @@ fn ic_terms(es: &ExpSum, osc: &Oscillator, ic: &InitialConditions, t: f64) -> Ro
             }
         }
     }
-    (y, yd, ey + 2.0 * eps * y.abs(), eyd + 2.0 * eps * yd.abs())
+    Ok((y, yd, ey + 2.0 * eps * y.abs(), eyd + 2.0 * eps * yd.abs()))
+}
+
+/// fracosc-green's f64 accuracy contract, relative to the value (the kernels of `k = 0`,
+/// `α > 1` are monotone in the growing tail, so `max|G|/100` is not smaller than `|G(t)|/100`).
+const GREEN_CONTRACT: f64 = 1e-14;
+
+/// [`ic_terms`] for `k = 0`, `1 < α < 2` ([`Shape::Growing`]): Riemann–Liouville
+/// `y = m y0 G' + m y1 G`, `ẏ = m y0 G'' + m y1 G'`; Caputo (`P − k = m s² + c s^α`):
+/// `Y = y0/s + y1/s²` exactly, `y = y0 + y1 t`, `ẏ = y1`.
+fn ic_terms_growing(
+    green: &fracosc_green::Green,
+    osc: &Oscillator,
+    ic: &InitialConditions,
+    t: f64,
+) -> Result<Row, Error> {
+    use fracosc_green::Kernel;
+    let eps = f64::EPSILON;
+    let (y0, y1) = (ic.y0(), ic.y1());
+    if ic.derivative() == Derivative::Caputo {
+        let y = y0 + y1 * t;
+        return Ok((y, y1, 2.0 * eps * (y0.abs() + (y1 * t).abs()), 0.0));
+    }
+    let m = osc.m();
+    let g = green.eval(t, Kernel::G)?;
+    let dg = green.eval(t, Kernel::DG)?;
+    let d2g = if y0 != 0.0 {
+        green.eval(t, Kernel::D2G)?
+    } else {
+        0.0
+    };
+    let y = m * y1 * g + m * y0 * dg;
+    let yd = m * y1 * dg + m * y0 * d2g;
+    let ey = GREEN_CONTRACT * ((m * y1 * g).abs() + (m * y0 * dg).abs()) + 2.0 * eps * y.abs();
+    let eyd = GREEN_CONTRACT * ((m * y1 * dg).abs() + (m * y0 * d2g).abs()) + 2.0 * eps * yd.abs();
+    Ok((y, yd, ey, eyd))
 }

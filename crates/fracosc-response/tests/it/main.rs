@@ -3,6 +3,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod allowance;
+mod classical;
 mod differential;
 mod errors;
 mod green;
