@@ -1,8 +1,8 @@
 //! Responses `y(t)`, `ẏ(t)` of the fractional oscillator to initial conditions and forcing:
 //! closed forms, Duhamel quadrature, the paper's Coiflet method and fast convolution.
 //!
-//! For `m y'' + c D^α y + k y = f(t)`, `y(0) = y0`, `ẏ(0) = y1`, `0 < α < 2` (with one zero
-//! pair of `P` on the principal sheet: `k > 0` when `α > 1`, underdamped when `α = 1`):
+//! For `m y'' + c D^α y + k y = f(t)`, `y(0) = y0`, `ẏ(0) = y1`, `0 < α < 2`, `c, k ≥ 0` (every
+//! oscillator fracosc-green accepts; `k = 0` with `α > 1` by the quadrature only):
 //!
 //! - Riemann–Liouville (the paper's Eq. 5, default): `y = m y0 G' + m y1 G + G∗f`,
 //!   `ẏ = m y0 G'' + m y1 G' + G'∗f`;
@@ -12,7 +12,9 @@
 //!
 //! with `G = L⁻¹[1/(m s² + c s^α + k)]`. `G` is represented as its complex pole pair plus the
 //! branch-cut integral discretised by the trapezoidal rule in `ln r`: a sum of about 150–300
-//! exponentials accurate to ~1e-16 of `max|G|` uniformly on `[0, max t]`. The methods
+//! exponentials accurate to ~1e-16 of `max|G|` uniformly on `[0, max t]`; the over-damped
+//! `α = 1` by its two real modes, the critical `α = 1` and the free mass by the exact double
+//! mode `t e^{−γt}/m`, and `k = 0` with `α > 1` (no exponential sum) by fracosc-green's `G`. The methods
 //! ([`Method`]):
 //!
 //! | method | forces | accuracy (Fig. 2 case, relative to max abs y) |

@@ -133,9 +133,8 @@ fn map_err_at(e: response::Error, tflag: &str) -> CliError {
     match &e {
         E::NotConverged { .. } | E::Root { .. } => CliError::Compute(e.to_string()),
         E::Coiflet(_) | E::Overflow { .. } => CliError::Compute(e.to_string()),
-        E::Parameter { name, allowed, .. } => {
+        E::Parameter { name, .. } => {
             let flag = match *name {
-                "k" if allowed.contains("not both zero") => "--k/--c",
                 "m" => "--m",
                 "c" => "--c",
                 "k" => "--k",

@@ -123,9 +123,23 @@ fn force_csv_columns_by_name_comments_and_stdin() {
 fn messages_name_the_flag() {
     bad(
         &[
-            "response", "--m", "1", "--c", "0", "--k", "0", "--alpha", "0.5", "--t", "1",
+            "response",
+            "--m",
+            "1",
+            "--c",
+            "1",
+            "--k",
+            "0",
+            "--alpha",
+            "1.5",
+            "--method",
+            "closed-form",
+            "--force-harmonic",
+            "sin,1",
+            "--t",
+            "1",
         ],
-        &["--k/--c", "not both zero"],
+        &["closed-form", "k = 0", "quadrature"],
     );
     bad(
         &args(
@@ -141,4 +155,77 @@ fn messages_name_the_flag() {
         ),
         &["--t:", "2^52"],
     );
+}
+
+/// The oscillators without a complex zero pair answer: the overdamped classical one against
+/// its textbook solution, the free mass exactly, `k = 0` with `α > 1` in f64 and rug alike.
+#[test]
+fn every_accepted_oscillator_responds() {
+    // m = 1, c = 3, k = 1, α = 1, f = sin t, Caputo y(0) = 1, ẏ(0) = 1/2
+    let out = ok(&[
+        "response",
+        "--m",
+        "1",
+        "--c",
+        "3",
+        "--k",
+        "1",
+        "--alpha",
+        "1",
+        "--force",
+        "sin(t)",
+        "--t",
+        "1,5",
+        "--y0",
+        "1",
+        "--y1",
+        "0.5",
+        "--derivative",
+        "caputo",
+    ]);
+    // y_p = a sin t + b cos t: (k − m)a − 3b = 1, 3a + (k − m)b = 0
+    let (a, b) = (0.0, -1.0 / 3.0);
+    let mu = 1.25f64.sqrt();
+    let (r1, r2) = (-1.5 - mu, -1.5 + mu);
+    let (c0, c1) = (1.0 - b, 0.5 - a);
+    let big = (c1 - r2 * c0) / (r1 - r2);
+    for (cell, t) in column(&out, 1).iter().zip([1.0f64, 5.0]) {
+        let want = a * t.sin() + b * t.cos() + big * (r1 * t).exp() + (c0 - big) * (r2 * t).exp();
+        let got: f64 = cell.parse().expect("number");
+        assert!((got - want).abs() < 1e-14, "t={t}: {got} vs {want}");
+    }
+    // free mass: y = y0 + y1 t + t²/2 for f = 1
+    let out = ok(&[
+        "response", "--m", "1", "--c", "0", "--k", "0", "--alpha", "0.5", "--force", "1", "--t",
+        "2", "--y0", "1", "--y1", "0.5",
+    ]);
+    let got: f64 = column(&out, 1)[0].parse().expect("number");
+    assert!((got - 4.0).abs() < 1e-14, "{got}");
+    // k = 0, α = 3/2: quadrature in f64 against the rug series at 25 digits
+    let base = [
+        "response",
+        "--m",
+        "1",
+        "--c",
+        "1",
+        "--k",
+        "0",
+        "--alpha",
+        "1.5",
+        "--force-harmonic",
+        "sin,1",
+        "--t",
+        "1",
+        "--y0",
+        "1",
+    ];
+    let f = ok(&base);
+    let mut long = base.to_vec();
+    long.extend(["--digits", "25"]);
+    let r = ok(&long);
+    let (x, y): (f64, f64) = (
+        column(&f, 1)[0].parse().expect("number"),
+        column(&r, 1)[0].parse().expect("number"),
+    );
+    assert!((x - y).abs() < 1e-14 * y.abs(), "{x} vs {y}");
 }
