@@ -132,26 +132,37 @@ fn caputo_beyond_alpha_one_matches_arbitrary_precision() {
 }
 
 #[test]
-fn cases_outside_the_response_paths_are_refused() {
+fn cases_without_a_zero_pair_are_answered() {
+    // Caputo free responses from y(0) = 1: k = 0, α = 3/2 stays at 1; the over-damped
+    // classical y = (r₂ e^{r₁t} − r₁ e^{r₂t})/(r₂ − r₁); critical y = (1 + t) e^{−t}
     let ic = InitialConditions::new(1.0, 0.0, Derivative::Caputo).unwrap();
-    for (m, c, k, a, name) in [
-        (1.0, 1.0, 0.0, 1.5, "k"),
-        (1.0, 3.0, 1.0, 1.0, "c"),
-        (1.0, 2.0, 1.0, 1.0, "c"),
+    let t = 1.0f64;
+    let (r1, r2) = (-1.5 - 1.25f64.sqrt(), -1.5 + 1.25f64.sqrt());
+    for (m, c, k, a, want) in [
+        (1.0, 1.0, 0.0, 1.5, 1.0),
+        (
+            1.0,
+            3.0,
+            1.0,
+            1.0,
+            (r2 * (r1 * t).exp() - r1 * (r2 * t).exp()) / (r2 - r1),
+        ),
+        (1.0, 2.0, 1.0, 1.0, (1.0 + t) * (-t).exp()),
     ] {
         let osc = Oscillator::new(m, c, k, a).unwrap();
-        let e = solve(
+        let r = solve(
             &osc,
             &ic,
             &Force::none(),
             &Method::Auto,
-            &[1.0],
+            &[t],
             Parallelism::Sequential,
         )
-        .unwrap_err();
+        .unwrap();
         assert!(
-            matches!(e, Error::Parameter { name: n, .. } if n == name),
-            "{e}"
+            (r.y[0] - want).abs() < 1e-15,
+            "{m} {c} {k} {a}: {} vs {want}",
+            r.y[0]
         );
     }
 }
