@@ -32,7 +32,7 @@ pub enum Error {
     },
     /// A force formula uses a name that is neither `t`, a constant nor a known function.
     #[error(
-        "unknown name '{name}' in force formula '{formula}'; allowed: the variable t, the constants pi and e, and exp ln log10 sqrt abs sin cos tan sinh cosh tanh"
+        "unknown name '{name}' in force formula '{formula}'; allowed: the variable t, the constants pi and e, and exp ln log10 sqrt abs sin cos tan sinh cosh tanh heaviside step min max if"
     )]
     FormulaUnknownName {
         /// the formula as given

@@ -40,8 +40,10 @@ impl Formula {
     /// fracosc is read with).
     ///
     /// Syntax: numbers (`2`, `0.5`, `1e-3`, `2.5E-4`), the constants `pi` and `e`, the
-    /// variable `t`, `+ - * / ^`, parentheses, and the functions
-    /// `exp ln log10 sqrt abs sin cos tan sinh cosh tanh`. Unary minus binds looser than `^`
+    /// variable `t`, `+ - * / ^`, parentheses, the functions
+    /// `exp ln log10 sqrt abs sin cos tan sinh cosh tanh`, the loads `heaviside(x)` (= `step`,
+    /// 1 from `x = 0` on), `min(a, b)`, `max(a, b)`, `if(cond, a, b)`, the comparisons
+    /// `< <= > >= == !=` (1 or 0) and `&&`, `||`. Unary minus binds looser than `^`
     /// (`-t^2 = -(t^2)`, `2^-t = 2^(-t)`), `^` is right associative, products are written
     /// out (`2*t`, not `2t`). At most 10,000 characters and nesting depth 200. The derivative
     /// `f'(t)` is formed symbolically (`|u|' = sign(u) u'`).

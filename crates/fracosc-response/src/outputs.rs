@@ -240,6 +240,10 @@ fn damper_at(
 ) -> Result<(f64, f64), Error> {
     let eps = f64::EPSILON;
     let (m, k) = (osc.m(), osc.k());
+    if osc.c() == 0.0 {
+        // no damper: exactly zero, not the rounding of f − m ÿ − k y
+        return Ok((0.0, 0.0));
+    }
     let f = force.eval(t)?;
     let a = acc.values[i];
     let y = r.y[i];

@@ -491,3 +491,39 @@ fn unsupported_outputs_are_refused() {
     .unwrap_err();
     assert!(e.to_string().contains("Caputo"), "{e}");
 }
+
+#[test]
+fn without_a_damper_the_damper_force_and_energy_are_exactly_zero() {
+    // free mass and undamped spring: f − m ÿ − k y would leave its rounding
+    for (k, alpha) in [(0.0, 0.5), (1.0, 1.5), (2.0, 1.0)] {
+        let osc = Oscillator::new(1.0, 0.0, k, alpha).unwrap();
+        let ic = InitialConditions::new(0.0, 0.5, Derivative::Caputo).unwrap();
+        let ts = [0.0, 1.0, 5.0, 13.0];
+        let r = solve_outputs(
+            &osc,
+            &ic,
+            &Force::formula("sin(t)").unwrap(),
+            &Method::Auto,
+            &ts,
+            Parallelism::Sequential,
+            &[Output::Yddot, Output::Damper, Output::Energy],
+        )
+        .unwrap();
+        let d = r.damper.unwrap();
+        let e = r.energy.unwrap();
+        assert!(d.values.iter().chain(&d.error).all(|&v| v == 0.0), "{d:?}");
+        assert!(e.values.iter().chain(&e.error).all(|&v| v == 0.0), "{e:?}");
+        // and the acceleration is the force balance itself: ÿ = f − k y
+        let a = r.yddot.unwrap();
+        let (yv, ye) = (&r.response.y, &r.response.y_error);
+        for i in 0..ts.len() {
+            let want = ts[i].sin() - k * yv[i];
+            assert!(
+                (a.values[i] - want).abs() <= a.error[i] + k * ye[i] + 1e-15,
+                "k = {k}, t = {}: {} vs {want}",
+                ts[i],
+                a.values[i]
+            );
+        }
+    }
+}
