@@ -48,7 +48,8 @@ class Oscillator:
     k : float
         Stiffness, ``k >= 0``.
     alpha : float
-        Order of the fractional derivative.
+        Order of the fractional derivative, ``0 < alpha < 2`` (``alpha = 1``: the classical
+        viscous damper; ``alpha = 1.5``: Bagley-Torvik).
 
     Raises
     ------
