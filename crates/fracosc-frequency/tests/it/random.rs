@@ -135,3 +135,76 @@ fn unbounded_variances_are_refused() {
     let free = Oscillator::new(1.0, 1.0, 0.0, 0.3).expect("valid");
     assert!(stationary(&free, &white).expect("finite").sigma2_y > 0.0);
 }
+
+/// With m = k = 1, `ω → 1/ω` maps `|P_α(iω)|` to `ω^{-2} |P_{2−α}(i/ω)|` (since
+/// `i^{2−α} = −conj(i^α)`), so under white noise `σ_y²(α) = σ_ẏ²(2 − α)`: the order above 1
+/// checked against the order below 1, through the same quadrature but other integrands.
+#[test]
+fn white_noise_variances_mirror_at_two_minus_alpha() {
+    for alpha in [0.05, 0.3, 0.5, std::f64::consts::FRAC_PI_4, 0.9, 0.999, 1.0] {
+        for c in [0.01, 0.5, 3.0] {
+            let s = |a: f64| {
+                stationary(
+                    &Oscillator::new(1.0, c, 1.0, a).expect("valid"),
+                    &Psd::white(1.0).expect("psd"),
+                )
+                .expect("integrates")
+            };
+            let (lo, hi) = (s(alpha), s(2.0 - alpha));
+            assert!(
+                rel(lo.sigma2_y, hi.sigma2_ydot) < 1e-12,
+                "alpha = {alpha}, c = {c}: {} vs {}",
+                lo.sigma2_y,
+                hi.sigma2_ydot
+            );
+            assert!(
+                rel(lo.sigma2_ydot, hi.sigma2_y) < 1e-12,
+                "alpha = {alpha}, c = {c}: {} vs {}",
+                lo.sigma2_ydot,
+                hi.sigma2_y
+            );
+        }
+    }
+}
+
+/// Scales 40 decades apart (`(k/c)^{1/α} = 1e40`): σ_y² was 2991.77 (a quarter of the
+/// resonance's tail lost to one panel over [1, 1e40]). Reference: mpmath 1.3 at 30 digits,
+/// `2 ∫_0^∞ ω^{2j} |1/(1 − ω² + c (iω)^α)|² dω` by `mp.quad` split at
+/// [0, 0.5, 0.9, 0.99, 0.999, 1, 1.001, 1.01, 1.1, 2, 10, ∞].
+#[test]
+fn widely_separated_scales_keep_the_whole_resonance() {
+    for (alpha, c, s2y, s2v) in [
+        (
+            0.05,
+            0.01,
+            "3984.29563772683821646",
+            "4024.02447028438273148",
+        ),
+        (
+            0.3,
+            0.01,
+            "688.928636416861894621",
+            "695.070264503530739906",
+        ),
+    ] {
+        let (s2y, s2v): (f64, f64) = (
+            s2y.parse().expect("mpmath value"),
+            s2v.parse().expect("mpmath value"),
+        );
+        let r = stationary(
+            &Oscillator::new(1.0, c, 1.0, alpha).expect("valid"),
+            &Psd::white(1.0).expect("psd"),
+        )
+        .expect("integrates");
+        assert!(
+            rel(r.sigma2_y, s2y) < 1e-12,
+            "{alpha}: {} vs {s2y}",
+            r.sigma2_y
+        );
+        assert!(
+            rel(r.sigma2_ydot, s2v) < 1e-12,
+            "{alpha}: {} vs {s2v}",
+            r.sigma2_ydot
+        );
+    }
+}
