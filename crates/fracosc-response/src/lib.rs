@@ -57,6 +57,7 @@ mod options;
 mod outputs;
 mod quadrature;
 mod solve;
+mod stepping;
 mod wavelet;
 
 pub use error::Error;
@@ -67,7 +68,8 @@ pub use mp::{
 };
 pub use options::{
     CoifletFamily, ConvolutionOptions, Derivative, InitialConditions, MAX_CONVOLUTION_STEPS,
-    MIN_CONVOLUTION_STEPS, Method, MethodUsed, Parallelism, QuadratureOptions, WaveletOptions,
+    MIN_CONVOLUTION_STEPS, Method, MethodUsed, Parallelism, QuadratureGrid, QuadratureOptions,
+    WaveletOptions,
 };
 pub use outputs::{MAX_ENERGY_PANELS, Output, Outputs, Series, solve_outputs};
 pub use solve::{Response, solve};

@@ -80,6 +80,21 @@ impl InitialConditions {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QuadratureOptions {
     rtol: f64,
+    grid: QuadratureGrid,
+}
+
+/// How the quadrature covers many output times.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum QuadratureGrid {
+    /// Stepping from four distinct output times on (the kernel permitting), one adaptive
+    /// quadrature per point otherwise.
+    #[default]
+    Auto,
+    /// One adaptive quadrature per output time (the cost grows with `t` at every point).
+    PerPoint,
+    /// Exact stepping of the kernel's modes from one output time to the next, with the force
+    /// interpolated on adaptively bisected pieces: all points for about the cost of the last.
+    Stepping,
 }
 
 impl QuadratureOptions {
@@ -103,11 +118,30 @@ impl QuadratureOptions {
                 allowed: "1e-16 <= rtol <= 1e-2",
             });
         }
-        Ok(QuadratureOptions { rtol })
+        Ok(QuadratureOptions {
+            rtol,
+            grid: QuadratureGrid::Auto,
+        })
     }
     /// The tolerance.
     pub fn rtol(&self) -> f64 {
         self.rtol
+    }
+    /// The same options with another way of covering the output times.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_response::{QuadratureGrid, QuadratureOptions};
+    /// let o = QuadratureOptions::new(1e-15)?.with_grid(QuadratureGrid::PerPoint);
+    /// assert_eq!(o.grid(), QuadratureGrid::PerPoint);
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn with_grid(self, grid: QuadratureGrid) -> QuadratureOptions {
+        QuadratureOptions { grid, ..self }
+    }
+    /// How the output times are covered.
+    pub fn grid(&self) -> QuadratureGrid {
+        self.grid
     }
 }
 

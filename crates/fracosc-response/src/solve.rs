@@ -10,9 +10,10 @@ use crate::force::{Force, Scaled};
 use crate::kernel::{Deriv, ExpSum, Oscillator, Shape, exp_conv, exprel, psi1_complex};
 use crate::options::{
     ConvolutionOptions, Derivative, InitialConditions, MIN_CONVOLUTION_STEPS, Method, MethodUsed,
-    Parallelism, QuadratureOptions,
+    Parallelism, QuadratureGrid, QuadratureOptions,
 };
 use crate::quadrature;
+use crate::stepping;
 use crate::wavelet;
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -170,24 +171,41 @@ pub fn solve(
                     reason: "sampled forces are integrated by the convolution method".to_string(),
                 });
             }
-            quadrature::check_budget(&es, t)?;
-            let set = quadrature::PanelSet::new(&es, horizon)?;
-            let rows = map_points(t, par, |ti| {
-                quadrature::duhamel(&es, &set, &|x| sf.eval(x), ti, opts.rtol())
-            })?;
-            let mut work = set.evaluations();
-            let mut a = Vec::with_capacity(t.len());
-            let mut b = Vec::with_capacity(t.len());
-            let mut c = Vec::with_capacity(t.len());
-            let mut d = Vec::with_capacity(t.len());
-            for r in rows {
-                a.push(r.y);
-                b.push(r.ydot);
-                c.push(r.y_error);
-                d.push(r.ydot_error);
-                work += r.evaluations;
+            let stepped = match opts.grid() {
+                QuadratureGrid::Stepping => true,
+                QuadratureGrid::PerPoint => false,
+                QuadratureGrid::Auto => stepping::worthwhile(&es, t),
+            };
+            if stepped {
+                let out = stepping::solve(&es, &|x| sf.eval(x), t, opts.rtol(), par)?;
+                (
+                    out.y,
+                    out.ydot,
+                    out.y_error,
+                    out.ydot_error,
+                    MethodUsed::Quadrature,
+                    out.work,
+                )
+            } else {
+                quadrature::check_budget(&es, t)?;
+                let set = quadrature::PanelSet::new(&es, horizon)?;
+                let rows = map_points(t, par, |ti| {
+                    quadrature::duhamel(&es, &set, &|x| sf.eval(x), ti, opts.rtol())
+                })?;
+                let mut work = set.evaluations();
+                let mut a = Vec::with_capacity(t.len());
+                let mut b = Vec::with_capacity(t.len());
+                let mut c = Vec::with_capacity(t.len());
+                let mut d = Vec::with_capacity(t.len());
+                for r in rows {
+                    a.push(r.y);
+                    b.push(r.ydot);
+                    c.push(r.y_error);
+                    d.push(r.ydot_error);
+                    work += r.evaluations;
+                }
+                (a, b, c, d, MethodUsed::Quadrature, work)
             }
-            (a, b, c, d, MethodUsed::Quadrature, work)
         }
         Method::Convolution(opts) => {
             let out = convolution::solve(&es, &sf, t, opts.steps(), par)?;

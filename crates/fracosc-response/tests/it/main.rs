@@ -13,4 +13,5 @@ mod mp_diff;
 mod outputs;
 mod reference;
 mod regressions;
+mod stepping;
 mod wide;
