@@ -1,7 +1,8 @@
 //! Error versus cost of every method on the paper's Fig. 2 case (k = 400, c = 20, α = π/4,
 //! m = 1, f = e^{−6t}, 41 points on [0, 2]), the wavelet error at j = 4, 6, 8, 10, and the
 //! convolution's cost from 10³ to 10⁶ samples, with a naive O(N²) product-integration
-//! trapezoid as the baseline measured in the same run.
+//! trapezoid as the baseline measured in the same run; formula forces on time grids, the
+//! quadrature's stepping against its per-point form and the closed form.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -208,6 +209,111 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
+/// Formula forces on time grids: the quadrature's stepping against its per-point form and
+/// against the closed form of the same force (harmonic cases), in one run.
+fn grids(c: &mut Criterion) {
+    let mut group = c.benchmark_group("grids");
+    group
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_millis(300))
+        .sample_size(10);
+    let ic = InitialConditions::rest();
+    let q = |g| Method::Quadrature(QuadratureOptions::new(1e-15).unwrap().with_grid(g));
+    let grid = |t_max: f64, n: usize| -> Vec<f64> {
+        (0..n).map(|i| i as f64 * t_max / (n - 1) as f64).collect()
+    };
+    let fig4 = Oscillator::new(1.0, 40.0, 100.0, std::f64::consts::FRAC_PI_4).unwrap();
+    let light = Oscillator::new(1.0, 0.5, 39.5, 0.5).unwrap();
+    let unit = Oscillator::new(1.0, 0.5, 1.0, 0.5).unwrap();
+    let w15 = 3.0 * std::f64::consts::PI;
+    let cases: Vec<(
+        &str,
+        Oscillator,
+        Force,
+        Vec<f64>,
+        Vec<(&str, Force, Method)>,
+    )> = vec![
+        (
+            "fig4 201 points",
+            fig4,
+            Force::formula("2^(-t)*ln(t^2+7/10)*sin(10*pi*t)^9").unwrap(),
+            grid(2.0, 201),
+            vec![(
+                "per point",
+                Force::formula("2^(-t)*ln(t^2+7/10)*sin(10*pi*t)^9").unwrap(),
+                q(QuadratureGrid::PerPoint),
+            )],
+        ),
+        (
+            "1.5 Hz 501 points",
+            light,
+            Force::formula(&format!("sin({w15:?}*t)")).unwrap(),
+            grid(50.0, 501),
+            vec![(
+                "closed form",
+                Force::harmonic(HarmonicKind::Sin, w15, 1.0).unwrap(),
+                Method::ClosedForm,
+            )],
+        ),
+        (
+            "sin(2t) 10^4 points",
+            unit,
+            Force::formula("sin(2*t)").unwrap(),
+            grid(1000.0, 10_001),
+            vec![(
+                "closed form",
+                Force::harmonic(HarmonicKind::Sin, 2.0, 1.0).unwrap(),
+                Method::ClosedForm,
+            )],
+        ),
+    ];
+    for (name, osc, force, t, peers) in &cases {
+        let st = solve(
+            osc,
+            &ic,
+            force,
+            &q(QuadratureGrid::Stepping),
+            t,
+            Parallelism::Sequential,
+        )
+        .unwrap();
+        for (peer, pf, pm) in peers {
+            let r = solve(osc, &ic, pf, pm, t, Parallelism::Sequential).unwrap();
+            let scale = r.y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let d =
+                r.y.iter()
+                    .zip(&st.y)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+            println!(
+                "{name}: stepping vs {peer}: max|dy|/max|y| = {:.2e}",
+                d / scale
+            );
+            group.bench_function(BenchmarkId::new(*name, *peer), |b| {
+                b.iter(|| {
+                    let r = solve(osc, &ic, pf, pm, black_box(t), Parallelism::Sequential).unwrap();
+                    black_box(r.y.iter().sum::<f64>())
+                })
+            });
+        }
+        group.bench_function(BenchmarkId::new(*name, "stepping"), |b| {
+            b.iter(|| {
+                let r = solve(
+                    osc,
+                    &ic,
+                    force,
+                    &q(QuadratureGrid::Stepping),
+                    black_box(t),
+                    Parallelism::Sequential,
+                )
+                .unwrap();
+                black_box(r.y.iter().sum::<f64>())
+            })
+        });
+    }
+    group.finish();
+}
+
 fn green_table(osc: &Oscillator, grid: &[f64]) -> Vec<f64> {
     // G(t) = m·y for y0 = 0, y1 = 1/m, no force
     let ic = InitialConditions::new(0.0, 1.0 / osc.m(), Derivative::RiemannLiouville).unwrap();
@@ -223,5 +329,5 @@ fn green_table(osc: &Oscillator, grid: &[f64]) -> Vec<f64> {
     .y
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, bench, grids);
 criterion_main!(benches);
