@@ -4,6 +4,7 @@ pub mod coiflet;
 pub mod figure;
 pub mod frf;
 pub mod green;
+pub mod impulse;
 pub mod mdof;
 pub mod ml;
 pub mod plot;

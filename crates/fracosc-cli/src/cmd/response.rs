@@ -3,6 +3,7 @@
 //! a harmonic or samples from a CSV file.
 
 use crate::cmd::green::number;
+use crate::cmd::impulse::{self, Impulse};
 use crate::common::{self, Format, Num, OVERFLOW_HINT, OscArgs, TimeArgs, check_digits, fmt_f64};
 use crate::error::{CliError, CliResult};
 use crate::stream::{Json, Out, Progress, chunks, csv_row, format_rows};
@@ -94,6 +95,11 @@ pub struct ResponseArgs {
         group = "forcing"
     )]
     force_harmonic: Option<String>,
+    /// An impulse I at time T0 (default 0): adds I G(t − T0) to y and I G'(t − T0) to ydot
+    /// (0 before T0; at T0 the limits from the right), the response to the force I δ(t − T0);
+    /// combinable with the initial conditions and a force.
+    #[arg(long, value_name = "I[,T0]", allow_hyphen_values = true)]
+    impulse: Option<String>,
     /// Sampled force: a CSV file with header and columns t,f (times increasing).
     #[arg(long = "force-csv", value_name = "FILE", group = "forcing")]
     force_csv: Option<std::path::PathBuf>,
@@ -405,6 +411,10 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         ));
     }
     let outputs = read_outputs(&a.output, digits)?;
+    let impulse = a.impulse.as_deref().map(impulse::read).transpose()?;
+    if let Some(imp) = &impulse {
+        check_impulse(a, imp, &y0, &y1, &outputs)?;
+    }
     let force = read_force(a, digits)?;
     let method = read_method(a)?;
     let times = a.times.read_for(digits)?;
@@ -495,6 +505,21 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             }
         }
     }
+    if let Some(imp) = &impulse {
+        let tf: Vec<f64> = times.f.clone();
+        let ts = times.reals(0..times.len(), digits)?;
+        let p = impulse::part(
+            imp,
+            &osc,
+            digits,
+            &ts,
+            &tf,
+            &extra,
+            &|e| map_facade(e, times.flag()),
+            &|e| map_err_at(e, times.flag()),
+        )?;
+        add_impulse(&mut cols, &p, digits, &tf)?;
+    }
     // below 15 digits the printed values are rounded and their error columns grow by the
     // rounding
     if digits < 15 {
@@ -552,6 +577,9 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             js.field("y0", &y0.f)?;
             js.field("y1", &y1.f)?;
             js.field("derivative", derivative_name(a.derivative))?;
+            if let Some(src) = &a.impulse {
+                js.field("impulse", src)?;
+            }
             js.field("method", if mp { "closed-form" } else { r.method.name() })?;
             if mp {
                 js.field("digits", &digits)?;
@@ -587,6 +615,89 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         Ok(()) => out.finish().map(|()| String::new()),
         Err(e) => Err(out.fail(e)),
     }
+}
+
+/// Refuses what `--impulse` does not combine with, naming both flags: `--method` other than
+/// auto or closed-form without a force (the method applies to a force; the impulse response
+/// is computed exactly), and `--output energy` beside initial conditions or a force (the
+/// dissipated energy is quadratic in the motion, so the parts do not add).
+fn check_impulse(
+    a: &ResponseArgs,
+    imp: &Impulse,
+    y0: &Num,
+    y1: &Num,
+    outputs: &[Output],
+) -> CliResult<()> {
+    let has_force = a.force.is_some()
+        || a.force_exp.is_some()
+        || a.force_harmonic.is_some()
+        || a.force_csv.is_some();
+    if !has_force && !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
+        return Err(CliError::BadInput(format!(
+            "--method {} with --impulse {}: the method applies to a force, and there is none; the impulse response I G(t - t0) is computed exactly from the Green's function (use --method auto, or give a force)",
+            method_name(a.method),
+            imp.size.src
+        )));
+    }
+    if outputs.contains(&Output::Energy) {
+        let other = if has_force {
+            Some("the force")
+        } else if y0.f != 0.0 {
+            Some("--y0")
+        } else if y1.f != 0.0 {
+            Some("--y1")
+        } else {
+            None
+        };
+        if let Some(other) = other {
+            return Err(CliError::BadInput(format!(
+                "--output energy with --impulse and {other}: the dissipated energy is quadratic in the motion, so the impulse's share and the rest do not add; ask for energy with --impulse alone (from rest, no force) or without --impulse"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The name of a `--method` value.
+fn method_name(m: MethodArg) -> String {
+    m.to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default()
+}
+
+/// Adds the impulse's part to the columns. Above 15 digits the sum must still carry the
+/// digits asked for (the two parts may cancel): exit 1 otherwise.
+fn add_impulse(
+    cols: &mut [(&'static str, Vec<Number>, Vec<f64>)],
+    p: &impulse::Part,
+    digits: u32,
+    tf: &[f64],
+) -> CliResult<()> {
+    for (name, v, e) in cols.iter_mut() {
+        let (pv, pe): (Vec<Number>, &[f64]) = match *name {
+            "y" => (p.y.clone(), &p.y_error),
+            "ydot" => (p.ydot.clone(), &p.ydot_error),
+            other => match p.extra.iter().find(|(o, _, _)| o.name() == other) {
+                Some((_, dv, de)) => (dv.iter().map(|x| Number::F64(*x)).collect(), de),
+                None => continue,
+            },
+        };
+        for i in 0..v.len() {
+            let before = v[i].to_f64() != 0.0 && pv[i].to_f64() != 0.0;
+            v[i] = impulse::add(&v[i], &pv[i]);
+            e[i] += pe[i];
+            if digits > 15 && before {
+                let allowed = 0.5 * 10f64.powi(1 - digits as i32) * v[i].to_f64().abs();
+                if e[i] > allowed {
+                    return Err(CliError::Compute(format!(
+                        "{name} at t = {}: the impulse's part and the rest of the response cancel, and the sum keeps fewer than {digits} verified digits (bound {:e}); ask for fewer digits",
+                        tf[i], e[i]
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Parses `--output`: names from `y,ydot,yddot,damper,spring,energy`, each once; above 15
