@@ -103,6 +103,15 @@ pub struct ResponseArgs {
     /// Sampled force: a CSV file with header and columns t,f (times increasing).
     #[arg(long = "force-csv", value_name = "FILE", group = "forcing")]
     force_csv: Option<std::path::PathBuf>,
+    /// Base excitation: a CSV record of the ground acceleration a_g (columns t and a_g, or
+    /// `a`, or `--column`; or one column with `--dt`); the force is −m a_g(t) and y is the
+    /// displacement relative to the base.
+    #[arg(long = "ground-acceleration", value_name = "FILE", group = "forcing")]
+    ground_acceleration: Option<std::path::PathBuf>,
+    /// Sample interval of a `--force-csv` or `--ground-acceleration` record without a time
+    /// column: the i-th value (from 0) is at t = i DT.
+    #[arg(long, value_name = "DT", allow_hyphen_values = true)]
+    dt: Option<String>,
     /// Solution method.
     #[arg(long, value_enum, default_value = "auto")]
     method: MethodArg,
@@ -130,6 +139,35 @@ pub struct ResponseArgs {
     digits: u32,
     #[command(flatten)]
     times: TimeArgs,
+}
+
+impl ResponseArgs {
+    /// The sampled-load file and its flag, if any (`--force-csv`, `--ground-acceleration`).
+    fn record(&self) -> Option<(&'static str, &std::path::Path)> {
+        self.force_csv
+            .as_deref()
+            .map(|p| ("--force-csv", p))
+            .or_else(|| {
+                self.ground_acceleration
+                    .as_deref()
+                    .map(|p| ("--ground-acceleration", p))
+            })
+    }
+
+    /// The time flags, without `--column` when it names the record's value column instead
+    /// of a point file's.
+    fn time_args(&self) -> CliResult<TimeArgs> {
+        let mut t = self.times.clone();
+        if t.t_file.is_none() && t.column.column.is_some() {
+            if self.record().is_none() {
+                return Err(CliError::BadInput(
+                    "--column needs a file to read: a point file (--t-file FILE) or a record (--force-csv FILE, --ground-acceleration FILE)".into(),
+                ));
+            }
+            t.column.column = None;
+        }
+        Ok(t)
+    }
 }
 
 /// Maps a response error to the CLI's exit-code classes.
@@ -166,6 +204,11 @@ fn part(flag: &'static str, src: &str, digits: u32) -> CliResult<Real> {
 }
 
 fn read_force(a: &ResponseArgs, digits: u32) -> CliResult<ForcingExact> {
+    if a.dt.is_some() && a.record().is_none() {
+        return Err(CliError::BadInput(
+            "--dt is the sample interval of a --force-csv or --ground-acceleration record without a time column; neither is given".into(),
+        ));
+    }
     if let Some(text) = &a.force {
         return Force::formula(text).map(ForcingExact::F64).map_err(|e| {
             // A long formula is quoted by its start only.
@@ -221,9 +264,48 @@ fn read_force(a: &ResponseArgs, digits: u32) -> CliResult<ForcingExact> {
             amplitude,
         });
     }
+    let dt = match &a.dt {
+        Some(src) => {
+            let v = Num::new("--dt", src)?.f;
+            if !(v > 0.0) {
+                return Err(CliError::flag(
+                    "--dt",
+                    src,
+                    "the sample interval must be > 0",
+                ));
+            }
+            Some(v)
+        }
+        None => None,
+    };
+    // --column names the record's value column unless a point file (--t-file) takes it
+    let column = if a.times.t_file.is_none() {
+        a.times.column.column.as_deref()
+    } else {
+        None
+    };
+    let sampled = |flag: &'static str, path: &std::path::Path, names: &[&str], scale: f64| {
+        let spec = RecordSpec {
+            flag,
+            names,
+            column,
+            dt,
+        };
+        let (t, v) = read_record(path, &spec)?;
+        let v: Vec<f64> = v.into_iter().map(|x| scale * x).collect();
+        let shown = crate::input::file_name(path);
+        let s =
+            Samples::new(t, v).map_err(|e| CliError::BadInput(format!("{flag} {shown}: {e}")))?;
+        Ok::<_, CliError>(ForcingExact::F64(Force::sampled(s)))
+    };
     if let Some(path) = &a.force_csv {
-        return read_csv(path).map(ForcingExact::F64);
+        return sampled("--force-csv", path, &["f"], 1.0);
     }
+    if let Some(path) = &a.ground_acceleration {
+        let m = Num::new("--m", &a.osc.m)?.f;
+        return sampled("--ground-acceleration", path, &["a_g", "a"], -m);
+    }
+
     Ok(ForcingExact::F64(Force::none()))
 }
 
@@ -290,43 +372,159 @@ fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> Cli
     Ok(out)
 }
 
-/// Reads `--force-csv`: the columns named `t` and `f` in the header (else the first two),
-/// `#` comment lines and blank lines skipped; `-` is standard input.
+/// What a sampled-load file holds and how to read it (`--force-csv`, `--ground-acceleration`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct RecordSpec<'a> {
+    /// The flag that names the file (for messages).
+    pub flag: &'static str,
+    /// Header names of the value column, in order of preference (`f`; `a_g`, `a`).
+    pub names: &'a [&'a str],
+    /// `--column NAME`: the value column by name, overriding `names`.
+    pub column: Option<&'a str>,
+    /// `--dt DT`: the samples are `t = i DT` (no time column).
+    pub dt: Option<f64>,
+}
+
+/// Whether a cell reads as a number (a header cell does not).
+fn is_number(s: &str) -> bool {
+    s.parse::<f64>().is_ok()
+}
+
+/// Reads `--force-csv` with its defaults: the columns `t` and `f` (else the first two).
 pub(crate) fn read_csv(path: &std::path::Path) -> CliResult<Force> {
+    let spec = RecordSpec {
+        flag: "--force-csv",
+        names: &["f"],
+        column: None,
+        dt: None,
+    };
+    let (t, f) = read_record(path, &spec)?;
     let shown = crate::input::file_name(path);
-    let bad = |why: String| CliError::BadInput(format!("--force-csv {shown}: {why}"));
+    let s =
+        Samples::new(t, f).map_err(|e| CliError::BadInput(format!("--force-csv {shown}: {e}")))?;
+    Ok(Force::sampled(s))
+}
+
+/// Reads a sampled record `(t_i, v_i)`: a header of column names, then rows; `#` comment
+/// lines and blank lines skipped; `-` is standard input. The value column is `--column`,
+/// else the first of `spec.names` in the header, else the first column that is not `t`; the
+/// time column is `t`, else the first column. With `--dt` there is no time column
+/// (`t_i = i DT`, a `t` column is refused as ambiguous) and a file of one column may have no
+/// header.
+pub(crate) fn read_record(
+    path: &std::path::Path,
+    spec: &RecordSpec<'_>,
+) -> CliResult<(Vec<f64>, Vec<f64>)> {
+    let shown = crate::input::file_name(path);
+    let flag = spec.flag;
+    let bad = |why: String| CliError::BadInput(format!("{flag} {shown}: {why}"));
     let bytes = read_limited(path, &bad)?;
     let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(true)
+        .has_headers(false)
+        .flexible(true)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .from_reader(bytes.as_slice());
-    let header = rdr
-        .headers()
-        .map_err(|e| bad(format!("cannot read the header: {e}")))?
-        .clone();
-    if header.len() < 2 {
-        return Err(bad("expected a header with two columns t,f".into()));
-    }
-    if header.iter().take(2).any(|h| h.parse::<f64>().is_ok()) {
-        return Err(bad(
-            "the first line must be a header (t,f), not numbers".into()
-        ));
-    }
-    let by_name = |n: &str| header.iter().position(|h| h == n);
-    let (jt, jf) = match (by_name("t"), by_name("f")) {
-        (Some(a), Some(b)) => (a, b),
-        _ => (0, 1),
+    let mut records = rdr.records();
+    let line_of = |e: &csv::Error| e.position().map_or(0, csv::Position::line);
+    let first = loop {
+        match records.next() {
+            None => return Err(bad("no header and no data rows".into())),
+            Some(Err(e)) => return Err(bad(format!("line {}: {e}", line_of(&e)))),
+            Some(Ok(r)) if r.iter().all(str::is_empty) => continue,
+            Some(Ok(r)) => break r,
+        }
     };
-    let (mut ts, mut fs) = (Vec::new(), Vec::new());
-    for rec in rdr.records() {
-        let rec = rec.map_err(|e| {
-            let line = e.position().map_or(0, csv::Position::line);
-            bad(format!("line {line}: {e}"))
-        })?;
+    let headerless = first.iter().any(is_number);
+    let header: Vec<String> = if headerless {
+        Vec::new()
+    } else {
+        first.iter().map(str::to_string).collect()
+    };
+    let cols = header.join(",");
+    let by_name = |n: &str| header.iter().position(|h| h == n);
+    let (jt, jv) = match spec.dt {
+        Some(_) => {
+            if headerless {
+                if first.len() != 1 {
+                    return Err(bad(format!(
+                        "with --dt a file without a header must have one column, this one has {} (add a header line and name the column with --column)",
+                        first.len()
+                    )));
+                }
+                (None, 0)
+            } else {
+                if by_name("t").is_some() {
+                    return Err(bad(format!(
+                        "--dt and a t column (columns: {cols}): the times would be given twice; drop --dt or the t column"
+                    )));
+                }
+                let jv = match spec.column {
+                    Some(c) => by_name(c).ok_or_else(|| {
+                        bad(format!("--column {c}: no such column (columns: {cols})"))
+                    })?,
+                    None => match spec.names.iter().find_map(|n| by_name(n)) {
+                        Some(j) => j,
+                        None if header.len() == 1 => 0,
+                        None => {
+                            return Err(bad(format!(
+                                "which column holds the values? none is named {} (columns: {cols}); name it with --column",
+                                spec.names.join(" or ")
+                            )));
+                        }
+                    },
+                };
+                (None, jv)
+            }
+        }
+        None => {
+            if headerless {
+                return Err(bad(format!(
+                    "the first line must be a header ({}), not numbers (a single column of values needs --dt)",
+                    if spec.names.is_empty() {
+                        "t,f".to_string()
+                    } else {
+                        format!("t,{}", spec.names[0])
+                    }
+                )));
+            }
+            if header.len() < 2 {
+                return Err(bad(format!(
+                    "one column ({cols}) and no --dt: expected a time column t and a value column, or --dt DT for samples at t = i DT"
+                )));
+            }
+            let jt = by_name("t").unwrap_or(0);
+            let jv = match spec.column {
+                Some(c) => by_name(c).ok_or_else(|| {
+                    bad(format!("--column {c}: no such column (columns: {cols})"))
+                })?,
+                None => spec
+                    .names
+                    .iter()
+                    .find_map(|n| by_name(n))
+                    .unwrap_or(if jt == 0 { 1 } else { 0 }),
+            };
+            if jv == jt {
+                return Err(bad(format!(
+                    "the value column is the time column t (columns: {cols})"
+                )));
+            }
+            (Some(jt), jv)
+        }
+    };
+    let (mut ts, mut vs) = (Vec::new(), Vec::new());
+    let mut push = |rec: &csv::StringRecord| -> CliResult<()> {
         let line = rec.position().map_or(0, csv::Position::line);
-        if rec.len() <= jt.max(jf) {
-            return Err(bad(format!("line {line}: expected the columns t,f")));
+        if rec.iter().all(str::is_empty) {
+            return Ok(());
+        }
+        let need = jt.unwrap_or(0).max(jv);
+        if rec.len() <= need {
+            return Err(bad(format!(
+                "line {line}: {} cells, expected at least {}",
+                rec.len(),
+                need + 1
+            )));
         }
         let num = |s: &str, what: &str| -> CliResult<f64> {
             match s.parse::<f64>() {
@@ -336,11 +534,29 @@ pub(crate) fn read_csv(path: &std::path::Path) -> CliResult<Force> {
                 ))),
             }
         };
-        ts.push(num(&rec[jt], "t")?);
-        fs.push(num(&rec[jf], "f")?);
+        let what = if headerless { "value" } else { &header[jv] };
+        vs.push(num(&rec[jv], what)?);
+        match (jt, spec.dt) {
+            (Some(j), _) => ts.push(num(&rec[j], "t")?),
+            (None, Some(dt)) => ts.push(dt * (ts.len() as f64)),
+            (None, None) => {}
+        }
+        Ok(())
+    };
+    if headerless {
+        push(&first)?;
     }
-    let s = Samples::new(ts, fs).map_err(|e| bad(e.to_string()))?;
-    Ok(Force::sampled(s))
+    for rec in records {
+        let rec = rec.map_err(|e| bad(format!("line {}: {e}", line_of(&e))))?;
+        push(&rec)?;
+    }
+    if let Some(dt) = spec.dt
+        && let Some(&last) = ts.last()
+        && !last.is_finite()
+    {
+        return Err(bad(format!("--dt {dt}: the last time i DT is not finite")));
+    }
+    Ok((ts, vs))
 }
 
 fn read_method(a: &ResponseArgs) -> CliResult<Method> {
@@ -399,16 +615,16 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     let y0 = Num::new("--y0", &a.y0)?;
     let y1 = Num::new("--y1", &a.y1)?;
     check_mp_force(a, digits)?;
-    if a.force_csv.as_deref().is_some_and(|p| p.as_os_str() == "-")
+    if a.record().is_some_and(|(_, p)| p.as_os_str() == "-")
         && a.times
             .t_file
             .as_deref()
             .is_some_and(|p| p.as_os_str() == "-")
     {
-        return Err(CliError::BadInput(
-            "--force-csv - and --t-file - cannot both read standard input; give one of them a file"
-                .into(),
-        ));
+        return Err(CliError::BadInput(format!(
+            "{} - and --t-file - cannot both read standard input; give one of them a file",
+            a.record().map_or("--force-csv", |r| r.0)
+        )));
     }
     let outputs = read_outputs(&a.output, digits)?;
     let impulse = a.impulse.as_deref().map(impulse::read).transpose()?;
@@ -417,7 +633,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     }
     let force = read_force(a, digits)?;
     let method = read_method(a)?;
-    let times = a.times.read_for(digits)?;
+    let times = a.time_args()?.read_for(digits)?;
     if digits > 15 && !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
         return Err(CliError::BadInput(format!(
             "--digits {digits} needs --method auto or closed-form: the {} method is computed in f64",
@@ -434,7 +650,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         alpha: osc_flags.alpha.real(digits)?,
     };
     let ts = times.reals(0..times.len(), digits)?;
-    let sampled_or_formula = a.force.is_some() || a.force_csv.is_some();
+    let sampled_or_formula = a.force.is_some() || a.record().is_some();
     let slow = digits > 40
         || (sampled_or_formula && !matches!(a.method, MethodArg::Convolution) && ts.len() > 20);
     let spinner = Progress::spinner(slow, "computing the response");
@@ -631,7 +847,7 @@ fn check_impulse(
     let has_force = a.force.is_some()
         || a.force_exp.is_some()
         || a.force_harmonic.is_some()
-        || a.force_csv.is_some();
+        || a.record().is_some();
     if !has_force && !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
         return Err(CliError::BadInput(format!(
             "--method {} with --impulse {}: the method applies to a force, and there is none; the impulse response I G(t - t0) is computed exactly from the Green's function (use --method auto, or give a force)",
@@ -765,11 +981,11 @@ fn derivative_of(d: DerivativeArg) -> Derivative {
 /// More than 15 digits exist for closed-form forces only: a formula or sampled force with
 /// `--digits` > 15 is bad input (exit 2), refused before the force is read.
 fn check_mp_force(a: &ResponseArgs, digits: u32) -> CliResult<()> {
-    if digits > 15 && (a.force.is_some() || a.force_csv.is_some()) {
+    if digits > 15 && (a.force.is_some() || a.record().is_some()) {
         return Err(CliError::BadInput(format!(
             "--digits {digits}: more than 15 digits are available for closed-form forces only \
-             (none, --force-exp, --force-harmonic); --force and --force-csv are computed in f64 \
-             (use --digits 15 or less)"
+             (none, --force-exp, --force-harmonic); --force, --force-csv and \
+             --ground-acceleration are computed in f64 (use --digits 15 or less)"
         )));
     }
     Ok(())
