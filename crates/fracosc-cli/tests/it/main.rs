@@ -6,6 +6,7 @@ mod coiflet;
 mod frf;
 mod green;
 mod inputs;
+mod loads;
 mod mdof;
 mod messages;
 mod ml;
