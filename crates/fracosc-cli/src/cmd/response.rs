@@ -193,7 +193,11 @@ fn map_err_at(e: response::Error, tflag: &str) -> CliError {
             CliError::BadInput(format!("{flag}: {e}"))
         }
         E::Time { .. } => CliError::BadInput(format!("{tflag}: {e}")),
-        E::OutputNotSupported { .. } => CliError::BadInput(format!("--output: {e}")),
+        E::OutputNotSupported { .. } => CliError::BadInput(format!(
+            "--output: {}",
+            e.to_string()
+                .replace("for --force-csv", "for --force-csv and --ground-acceleration")
+        )),
         _ => CliError::BadInput(e.to_string()),
     }
 }
