@@ -143,6 +143,33 @@ impl Formula {
         Ok(v)
     }
 
+    /// The switching points of the formula on `[t0, t1]` (`Expr::breakpoints`): where a
+    /// `heaviside`/`step`, a comparison, an `if`, `&&` or `||` may jump, or `min`, `max`,
+    /// `abs` have a kink; sorted, inside `[t0, t1]`. Between two neighbouring points every
+    /// part of the formula takes one branch, so a quadrature with panel ends there integrates
+    /// smooth pieces.
+    ///
+    /// Where the points cannot be listed (more than the grammar's limit, or roots too close
+    /// for its grids to resolve) the list is empty: the quadrature then finds the jumps by
+    /// bisection, as it does for any force, at more cost and the same accuracy target.
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Formula::parse("8*heaviside(1-t) + abs(t-2)")?;
+    /// assert_eq!(f.switching_points(0.0, 5.0), vec![1.0, 2.0]);
+    /// assert!(fracosc_response::Formula::parse("sin(t)")?.switching_points(0.0, 9.0).is_empty());
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn switching_points(&self, t0: f64, t1: f64) -> Vec<f64> {
+        self.f
+            .breakpoints(t0, t1)
+            .map(|mut v| {
+                v.retain(|x| (t0..=t1).contains(x));
+                v
+            })
+            .unwrap_or_default()
+    }
+
     /// The formula `f'(t)` with its own derivative `f''(t)`, for the acceleration route
     /// `ÿ = G' f(0) + G' ∗ f'` (its text is `d/dt (f)`).
     ///
@@ -526,6 +553,24 @@ impl Force {
         Ok(v)
     }
 
+    /// The times in `[t0, t1]` where the force may jump or have a kink: the formula's
+    /// [`Formula::switching_points`]; none for the closed forms (smooth) and for sampled data
+    /// (its interpolant is integrated exactly by the convolution method).
+    ///
+    /// # Examples
+    /// ```
+    /// let f = fracosc_response::Force::formula("8*(t >= 1 && t < 3)")?;
+    /// assert_eq!(f.switching_points(0.0, 10.0), vec![1.0, 3.0]);
+    /// assert!(fracosc_response::Force::none().switching_points(0.0, 10.0).is_empty());
+    /// # Ok::<(), fracosc_response::Error>(())
+    /// ```
+    pub fn switching_points(&self, t0: f64, t1: f64) -> Vec<f64> {
+        match &self.0 {
+            Repr::Formula(f) => f.switching_points(t0, t1),
+            _ => Vec::new(),
+        }
+    }
+
     /// `f'(t)` where it exists (formula: symbolic; closed forms: exact).
     ///
     /// # Errors
@@ -610,6 +655,20 @@ impl Scaled<'_> {
     /// `f̃(τ)`.
     pub(crate) fn eval(&self, tau: f64) -> Result<f64, Error> {
         Ok(self.force.eval(self.t * tau)? / self.k)
+    }
+
+    /// The force's switching points in `τ ∈ [0, horizon]`: those of `f` in `[0, T horizon]`,
+    /// divided by `T` (exact: `T` is a power of two).
+    pub(crate) fn switching_points(&self, horizon: f64) -> Vec<f64> {
+        let t1 = self.t * horizon;
+        if !t1.is_finite() {
+            return Vec::new();
+        }
+        self.force
+            .switching_points(0.0, t1)
+            .into_iter()
+            .map(|x| x / self.t)
+            .collect()
     }
 
     /// `f̃'(τ) = T f'(T τ) / K`.

@@ -3,8 +3,15 @@
 //! `τ^{3−α}` term) and bisected where `G f` is not yet resolved. The panels are fixed in `τ`
 //! (graded panels inside `[0, H]`, then `[iH, (i+1)H]`), so `G` and `G'` at their nodes are
 //! computed once for all time points; only the last, partial panel `[b, t]` is new per point.
+//!
+//! A force that jumps or has a kink at `s` (a `heaviside`, a comparison, `if`, `min`, `max`,
+//! `abs` in a formula: [`crate::Force::switching_points`]) makes `f(t − τ)` switch at
+//! `τ = t − s`; a panel set built by [`PanelSet::for_force`] splits the panels there for
+//! each `t`, so every panel integrates a smooth piece and the Gauss rule keeps its order,
+//! instead of bisecting toward the jump (one bit of accuracy per bisection).
 
 use crate::error::Error;
+use crate::force::Scaled;
 use crate::gauss::gauss_legendre;
 use crate::kernel::ExpSum;
 
@@ -109,6 +116,8 @@ pub(crate) struct PanelSet {
     x: Vec<f64>,
     w: Vec<f64>,
     panels: Vec<PanelNodes>,
+    /// the force's switching times `s` (normalised time), ascending
+    jumps: Vec<f64>,
 }
 
 impl PanelSet {
@@ -134,7 +143,22 @@ impl PanelSet {
             .windows(2)
             .map(|p| panel_nodes(es, &x, &w, p[0], p[1]))
             .collect::<Result<Vec<_>, Error>>()?;
-        Ok(PanelSet { x, w, panels })
+        Ok(PanelSet {
+            x,
+            w,
+            panels,
+            jumps: Vec::new(),
+        })
+    }
+
+    /// [`PanelSet::new`] for the force `f`: with its switching points on `[0, horizon]`,
+    /// where [`duhamel`] places panel ends (at `τ = t − s` for each time `t`).
+    // The quadrature dispatch builds its panel set here for formula forces.
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(crate) fn for_force(es: &ExpSum, horizon: f64, f: &Scaled<'_>) -> Result<PanelSet, Error> {
+        let mut set = PanelSet::new(es, horizon)?;
+        set.jumps = f.switching_points(horizon);
+        Ok(set)
     }
 
     /// Number of `G`/`G'` evaluations behind the cached panels.
@@ -220,9 +244,41 @@ pub(crate) fn duhamel(
     let mut evaluations = 0usize;
     let mut todo: Vec<PanelValue> = Vec::new();
     let mut last_b = 0.0;
+    // where f(t − τ) switches: τ = t − s for the switching times 0 < s < t, ascending
+    let cuts: Vec<f64> = set
+        .jumps
+        .iter()
+        .rev()
+        .filter(|&&s| s > 0.0 && s < t)
+        .map(|&s| t - s)
+        .collect();
+    // the cuts strictly inside (a, b), not within rounding of its ends
+    let inside = |a: f64, b: f64| -> Vec<f64> {
+        let gap = 8.0 * f64::EPSILON * t;
+        let lo = cuts.partition_point(|&c| c <= a + gap);
+        let hi = cuts.partition_point(|&c| c < b - gap);
+        cuts[lo..hi.max(lo)].to_vec()
+    };
+    let mut split = |a: f64, b: f64, inner: &[f64], todo: &mut Vec<PanelValue>| {
+        let mut lo = a;
+        for &hi in inner.iter().chain(std::iter::once(&b)) {
+            if hi > lo {
+                let pn = panel_nodes(es, &set.x, &set.w, lo, hi)?;
+                evaluations += 3 * NODES;
+                todo.push(apply(&pn, f, t)?);
+            }
+            lo = hi;
+        }
+        Ok::<(), Error>(())
+    };
     for p in &set.panels {
         if p.b <= t {
-            todo.push(apply(p, f, t)?);
+            let inner = inside(p.a, p.b);
+            if inner.is_empty() {
+                todo.push(apply(p, f, t)?);
+            } else {
+                split(p.a, p.b, &inner, &mut todo)?;
+            }
             last_b = p.b;
         } else {
             break;
@@ -245,9 +301,8 @@ pub(crate) fn duhamel(
             bounds.push(t);
         }
         for pair in bounds.windows(2) {
-            let pn = panel_nodes(es, &set.x, &set.w, pair[0], pair[1])?;
-            evaluations += 3 * NODES;
-            todo.push(apply(&pn, f, t)?);
+            let inner = inside(pair[0], pair[1]);
+            split(pair[0], pair[1], &inner, &mut todo)?;
         }
     }
     let scale_y: f64 = todo
@@ -307,4 +362,148 @@ pub(crate) fn duhamel(
         ydot_error,
         evaluations,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::force::{Force, Scaled};
+    use fracosc_green::{Green, Kernel, Oscillator};
+
+    type Res = Result<(), Box<dyn std::error::Error>>;
+
+    /// `(y, ẏ, y_error, evaluations)` of the Duhamel integral of `force` at `ts`, by a panel
+    /// set with (`cut`) or without the force's switching points.
+    fn run(
+        osc: &Oscillator,
+        force: &Force,
+        ts: &[f64],
+        cut: bool,
+    ) -> Result<Vec<(f64, f64, f64, usize)>, Error> {
+        let horizon = ts.iter().copied().fold(0.0, f64::max);
+        let es = ExpSum::new(osc, horizon)?;
+        let sf = Scaled {
+            force,
+            t: 1.0,
+            k: 1.0,
+        };
+        let set = if cut {
+            PanelSet::for_force(&es, horizon, &sf)?
+        } else {
+            PanelSet::new(&es, horizon)?
+        };
+        ts.iter()
+            .map(|&t| {
+                let q = duhamel(&es, &set, &|x| sf.eval(x), t, 1e-15)?;
+                Ok((q.y, q.ydot, q.y_error, q.evaluations))
+            })
+            .collect()
+    }
+
+    /// `a (I(t − s) , G(t − s))` for `t ≥ s`, `I = ∫_0^t G`: the response to the step `a H(t − s)`.
+    fn step(g: &Green, a: f64, s: f64, t: f64) -> Result<(f64, f64), fracosc_green::Error> {
+        if t < s {
+            return Ok((0.0, 0.0));
+        }
+        Ok((
+            a * g.eval(t - s, Kernel::IntegralG)?,
+            a * g.eval(t - s, Kernel::G)?,
+        ))
+    }
+
+    /// The rectangular pulse `8 H(1 − t)` is `8 H(t) − 8 H(t − 1)` (H(x) = 1 from x = 0 on; the
+    /// value at the jump itself does not enter an integral): the difference of two step
+    /// responses, from the Green's function's own `∫G` and `G`.
+    #[test]
+    fn a_rectangular_pulse_is_the_difference_of_two_step_responses() -> Res {
+        let ts = [0.3, 0.999, 1.0, 1.001, 1.25, 1.5, 2.0, 2.7, 3.0];
+        for alpha in [std::f64::consts::FRAC_PI_4, 0.3, 1.5] {
+            let osc = Oscillator::new(1.0, 20.0, 400.0, alpha)?;
+            let g = Green::new(osc)?;
+            let force = Force::formula("8*heaviside(1-t)")?;
+            let want: Vec<(f64, f64)> = ts
+                .iter()
+                .map(|&t| {
+                    let (a, da) = step(&g, 8.0, 0.0, t)?;
+                    let (b, db) = step(&g, 8.0, 1.0, t)?;
+                    Ok((a - b, da - db))
+                })
+                .collect::<Result<_, fracosc_green::Error>>()?;
+            let ymax = want.iter().fold(0.0f64, |m, w| m.max(w.0.abs()));
+            let vmax = want.iter().fold(0.0f64, |m, w| m.max(w.1.abs()));
+            let cut = run(&osc, &force, &ts, true)?;
+            let plain = run(&osc, &force, &ts, false)?;
+            for (i, (&(y, yd, ye, _), &(wy, wyd))) in cut.iter().zip(&want).enumerate() {
+                assert!(
+                    (y - wy).abs() <= 1e-12 * ymax,
+                    "alpha {alpha}, t = {}: y = {y:e}, want {wy:e}",
+                    ts[i]
+                );
+                assert!(
+                    (yd - wyd).abs() <= 1e-12 * vmax,
+                    "alpha {alpha}, t = {}: ydot",
+                    ts[i]
+                );
+                assert!(
+                    (y - wy).abs() <= ye + 1e-15 * ymax,
+                    "alpha {alpha}, t = {}: the error estimate {ye:e} misses {:e}",
+                    ts[i],
+                    (y - wy).abs()
+                );
+            }
+            let n_cut: usize = cut.iter().map(|r| r.3).sum();
+            let n_plain: usize = plain.iter().map(|r| r.3).sum();
+            let worst = |r: &[(f64, f64, f64, usize)]| {
+                r.iter()
+                    .zip(&want)
+                    .fold(0.0f64, |m, (a, w)| m.max((a.0 - w.0).abs() / ymax))
+            };
+            eprintln!(
+                "alpha {alpha}: {n_cut} evaluations with the jump as a panel end (error {:.1e} of max|y|), {n_plain} without ({:.1e})",
+                worst(&cut),
+                worst(&plain)
+            );
+            assert!(
+                2 * n_cut < n_plain,
+                "alpha {alpha}: {n_cut} evaluations with the jump as a panel end, {n_plain} without"
+            );
+        }
+        Ok(())
+    }
+
+    /// A jump at a point that is not affine in t (`t^2 > 2` switches at √2) and a kink
+    /// (`abs(t − 1)`: `|t − 1| = (1 − t) + 2 (t − 1) H(t − 1)`, a ramp response from `∫∫G`
+    /// through `∫_0^t I`), each against its closed form.
+    #[test]
+    fn a_sampled_root_and_a_kink_are_panel_ends() -> Res {
+        let osc = Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?;
+        let g = Green::new(osc)?;
+        let ts = [1.0, 1.5, 2.5];
+        let f = Force::formula("if(t^2 > 2, 3, 0)")?;
+        let cut = run(&osc, &f, &ts, true)?;
+        let plain = run(&osc, &f, &ts, false)?;
+        for (i, &t) in ts.iter().enumerate() {
+            let (w, _) = step(&g, 3.0, 2f64.sqrt(), t)?;
+            assert!(
+                (cut[i].0 - w).abs() <= 1e-12 * 0.03,
+                "t = {t}: {} vs {w}",
+                cut[i].0
+            );
+        }
+        let n_cut: usize = cut.iter().map(|r| r.3).sum();
+        let n_plain: usize = plain.iter().map(|r| r.3).sum();
+        assert!(2 * n_cut < n_plain, "{n_cut} vs {n_plain}");
+        // the kink: its panel end costs less than bisecting toward it, same accuracy
+        let k = Force::formula("abs(t-1)")?;
+        let smooth_parts = Force::formula("if(t <= 1, 1 - t, t - 1)")?;
+        let a = run(&osc, &k, &ts, true)?;
+        let b = run(&osc, &smooth_parts, &ts, true)?;
+        for i in 0..ts.len() {
+            assert!((a[i].0 - b[i].0).abs() <= 1e-14, "t = {}", ts[i]);
+        }
+        let n_kink_plain: usize = run(&osc, &k, &ts, false)?.iter().map(|r| r.3).sum();
+        let n_kink_cut: usize = a.iter().map(|r| r.3).sum();
+        assert!(n_kink_cut < n_kink_plain, "{n_kink_cut} vs {n_kink_plain}");
+        Ok(())
+    }
 }
