@@ -195,8 +195,10 @@ fn map_err_at(e: response::Error, tflag: &str) -> CliError {
         E::Time { .. } => CliError::BadInput(format!("{tflag}: {e}")),
         E::OutputNotSupported { .. } => CliError::BadInput(format!(
             "--output: {}",
-            e.to_string()
-                .replace("for --force-csv", "for --force-csv and --ground-acceleration")
+            e.to_string().replace(
+                "for --force-csv",
+                "for --force-csv and --ground-acceleration"
+            )
         )),
         _ => CliError::BadInput(e.to_string()),
     }
@@ -271,7 +273,7 @@ fn read_force(a: &ResponseArgs, digits: u32) -> CliResult<ForcingExact> {
     let dt = match &a.dt {
         Some(src) => {
             let v = Num::new("--dt", src)?.f;
-            if !(v > 0.0) {
+            if v <= 0.0 {
                 return Err(CliError::flag(
                     "--dt",
                     src,
@@ -525,9 +527,14 @@ pub(crate) fn read_record(
         let need = jt.unwrap_or(0).max(jv);
         if rec.len() <= need {
             return Err(bad(format!(
-                "line {line}: {} cells, expected at least {}",
+                "line {line}: {} cell(s), expected at least {} (the columns: {})",
                 rec.len(),
-                need + 1
+                need + 1,
+                if headerless {
+                    "one value per line".to_string()
+                } else {
+                    cols.clone()
+                }
             )));
         }
         let num = |s: &str, what: &str| -> CliResult<f64> {
@@ -752,11 +759,10 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         }
     }
     let error_names: Vec<String> = cols.iter().map(|c| format!("{}_error", c.0)).collect();
+    // the same columns at every --digits: above 15 the error columns carry the verified bounds
     let mut header: Vec<&str> = vec!["t"];
     header.extend(cols.iter().map(|c| c.0));
-    if !mp {
-        header.extend(error_names.iter().map(String::as_str));
-    }
+    header.extend(error_names.iter().map(String::as_str));
     let header = &header[..];
     let n = times.len();
     let rows = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
@@ -765,10 +771,8 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             for (_, v, _) in &cols {
                 row.push(number(&v[i], digits));
             }
-            if !mp {
-                for (_, _, e) in &cols {
-                    row.push(fmt_f64(e[i]));
-                }
+            for (_, _, e) in &cols {
+                row.push(fmt_f64(e[i]));
             }
             row
         })
@@ -801,9 +805,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 js.field("impulse", src)?;
             }
             js.field("method", if mp { "closed-form" } else { r.method.name() })?;
-            if mp {
-                js.field("digits", &digits)?;
-            }
+            js.field("digits", &digits)?;
             js.open("t")?;
             for t in &times.f {
                 js.item(t)?;
@@ -814,19 +816,18 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 for v in col {
                     match v {
                         Number::F64(x) => js.item(x)?,
-                        Number::Mp(x) => js.item(&common::fmt_mp(x, digits))?,
+                        // a JSON number at every --digits, its text carrying the digits
+                        Number::Mp(x) => js.item_number_text(&common::fmt_mp(x, digits))?,
                     }
                 }
                 js.close()?;
             }
-            if !mp {
-                for ((_, _, col), key) in cols.iter().zip(&error_names) {
-                    js.open(key)?;
-                    for x in col {
-                        js.item(x)?;
-                    }
-                    js.close()?;
+            for ((_, _, col), key) in cols.iter().zip(&error_names) {
+                js.open(key)?;
+                for x in col {
+                    js.item(x)?;
                 }
+                js.close()?;
             }
             js.end()
         })(),

@@ -111,7 +111,7 @@ fn impulse_right_after_it_has_the_velocity_i_over_m() {
 #[test]
 fn impulse_at_30_digits_agrees_with_green_at_30_digits() {
     // m = 1, I = 1: y = G(t − t0) exactly, and τ = 0.75 − 0.5 = 0.25 is exact
-    let r = json(&[
+    let r = ok(&[
         "response",
         "--m",
         "1",
@@ -128,12 +128,20 @@ fn impulse_at_30_digits_agrees_with_green_at_30_digits() {
         "--digits",
         "30",
     ]);
-    let g = json(&[
+    let g = ok(&[
         "green", "--m", "1", "--c", "20", "--k", "400", "--alpha", "pi/4", "--t", "0.25",
         "--digits", "30",
     ]);
-    let y = r["y"][0].as_str().expect("a string at 30 digits");
-    let v = g["values"][0].as_str().expect("a string");
+    let cell = |s: &str, j: usize| -> String {
+        s.lines()
+            .nth(1)
+            .expect("a row")
+            .split(',')
+            .nth(j)
+            .expect("a cell")
+            .to_string()
+    };
+    let (y, v) = (cell(&r, 1), cell(&g, 1));
     // 29 significant digits agree (the last may be rounded differently by the two bounds)
     let head = |s: &str| -> (String, String) {
         let (m, e) = s.split_once('e').expect("exponent");
@@ -146,8 +154,14 @@ fn impulse_at_30_digits_agrees_with_green_at_30_digits() {
             e.to_string(),
         )
     };
-    assert_eq!(head(y), head(v), "{y} vs {v}");
-    assert!(y.starts_with('-') == v.starts_with('-'));
+    assert_eq!(head(&y), head(&v), "{y} vs {v}");
+    assert_eq!(y.starts_with('-'), v.starts_with('-'));
+    // the bound of the verified value is printed too
+    let bound: f64 = cell(&r, 3).parse().expect("y_error");
+    assert!(
+        bound < 1e-30 * v.parse::<f64>().expect("G").abs(),
+        "{bound}"
+    );
 }
 
 #[test]

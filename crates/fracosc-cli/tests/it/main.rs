@@ -17,4 +17,5 @@ mod reference;
 mod regressions;
 mod response;
 mod response_outputs;
+mod schema;
 mod support;

@@ -44,6 +44,28 @@ fn every_bad_input_message() {
         "response {OSC} --force exp(-6*t) --digits 16 --t 1",
         "response {OSC} --force-csv /dev/null --digits 20 --t 1",
         "response {OSC} --force-csv /dev/zero --t 1",
+        "response {OSC} --output y,bogus --t 1",
+        "response {OSC} --output y,ydot,y --t 1",
+        "response {OSC} --y0 1 --output yddot --t 1",
+        "response {OSC} --y0 1 --output damper --t 1",
+        "response {OSC} --output y,energy --digits 20 --t 1",
+        "response --m 1 --c 1 --k 1 --alpha 1.5 --y1 1 --output yddot --t 0,1",
+        "response {OSC} --impulse 3 --method wavelet --t 1",
+        "response {OSC} --impulse 3 --y0 1 --output energy --t 1",
+        "response {OSC} --impulse 3 --y1 1 --output energy --t 1",
+        "response {OSC} --impulse 3 --force 1 --output energy --t 1",
+        "response {OSC} --impulse 3,-1 --t 1",
+        "response {OSC} --impulse 3,1,2 --t 1",
+        "response {OSC} --impulse x --t 1",
+        "response --m 1 --c 1 --k 1 --alpha 1.5 --impulse 3,1 --output yddot --t 1",
+        "response {OSC} --force 1 --dt 0.5 --t 1",
+        "response {OSC} --force 1 --column f --t 1",
+        "response {OSC} --ground-acceleration /dev/null --t 1",
+        "response {OSC} --ground-acceleration /dev/null --force 1 --t 1",
+        "response {OSC} --ground-acceleration /dev/null --dt 0 --t 1",
+        "response {OSC} --ground-acceleration /dev/null --dt x --t 1",
+        "response {OSC} --ground-acceleration /dev/null --digits 20 --t 1",
+        "response {OSC} --ground-acceleration - --dt 1 --t-file -",
         "response {OSC} --force exp(-6*t) --method convolution --steps 100000000 --t 1",
         "response {OSC} --force-exp=2,{DASHES},0 --t 1",
         "response {OSC} --force-harmonic=sin,{DEEP} --t 1",
@@ -88,6 +110,57 @@ fn every_bad_input_message() {
             c.clone()
         };
         out.push_str(&format!("$ fracosc {shown}\n{}", r.stderr));
+    }
+    insta::assert_snapshot!(out);
+}
+
+/// The messages about sampled-load files (`--force-csv`, `--ground-acceleration`, `--dt`,
+/// `--column`) and the outputs refused for them; the files' folder is shown as `{DIR}`.
+#[test]
+fn every_record_message() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fracosc-messages");
+    std::fs::create_dir_all(&dir).expect("a folder for the records");
+    let files = [
+        ("tf.csv", "t,f\n0,1\n1,1\n2,1\n"),
+        ("ag3.csv", "time,acc,other\n0,0,9\n1,1,9\n"),
+        ("col0.csv", "0\n1\n2\n"),
+        ("two.csv", "0,1\n1,2\n"),
+        ("one.csv", "a_g\n0\n1\n"),
+        ("bad.csv", "t,a_g\n0,1\n1,x\n"),
+        ("back.csv", "t,a_g\n0,1\n1,2\n0.5,3\n"),
+        ("short.csv", "t,a_g,f\n0,1,1\n1\n"),
+    ];
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).expect("a record");
+    }
+    let cases = [
+        "--ground-acceleration {DIR}/ag3.csv --dt 1",
+        "--ground-acceleration {DIR}/ag3.csv --column nope",
+        "--force-csv {DIR}/tf.csv --dt 0.5",
+        "--ground-acceleration {DIR}/col0.csv",
+        "--ground-acceleration {DIR}/two.csv --dt 1",
+        "--force-csv {DIR}/one.csv",
+        "--ground-acceleration {DIR}/bad.csv",
+        "--ground-acceleration {DIR}/back.csv",
+        "--force-csv {DIR}/short.csv --column f",
+        "--force-csv {DIR}/tf.csv --output yddot",
+        "--ground-acceleration {DIR}/one.csv --dt 1 --output damper",
+        "--ground-acceleration {DIR}/one.csv --dt 1 --output energy",
+    ];
+    let shown_dir = dir.display().to_string();
+    let mut out = String::new();
+    for c in cases {
+        let line = format!("response {OSC} {c} --t 1");
+        let with_dir = line.replace("{DIR}", &shown_dir);
+        let args: Vec<&str> = with_dir.split_whitespace().collect();
+        let r = fracosc(&args);
+        assert_eq!(r.code, 2, "{line}: exit {} ({})", r.code, r.stderr);
+        assert!(r.stdout.is_empty(), "{line}: stdout {}", r.stdout);
+        assert_eq!(r.stderr.lines().count(), 1, "{line}: {}", r.stderr);
+        out.push_str(&format!(
+            "$ fracosc {line}\n{}",
+            r.stderr.replace(&shown_dir, "{DIR}")
+        ));
     }
     insta::assert_snapshot!(out);
 }

@@ -1,0 +1,105 @@
+//! One schema per command: the same JSON keys, in the same order, with the same value types
+//! at the default digits, at fewer and at more than 15 (`response`, `green`, `ml`), and the
+//! same CSV columns.
+
+use crate::support::ok;
+use serde_json::Value;
+
+/// The JSON type of a value, and of every item of an array (`"number[]"`, `"string[]"`,
+/// `"{re:string,im:string}[]"`).
+fn kind(v: &Value) -> String {
+    match v {
+        Value::Null => "null".into(),
+        Value::Bool(_) => "bool".into(),
+        Value::Number(_) => "number".into(),
+        Value::String(_) => "string".into(),
+        Value::Object(m) => format!(
+            "{{{}}}",
+            m.iter()
+                .map(|(k, v)| format!("{k}:{}", kind(v)))
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
+        Value::Array(a) => {
+            let kinds: std::collections::BTreeSet<String> = a.iter().map(kind).collect();
+            assert!(kinds.len() <= 1, "an array mixes types: {kinds:?}");
+            format!("{}[]", kinds.into_iter().next().unwrap_or_default())
+        }
+    }
+}
+
+/// `(key, type)` of every top-level key, in order.
+fn schema(args: &[&str], digits: &str) -> (Vec<(String, String)>, String) {
+    let mut a = args.to_vec();
+    a.extend(["--digits", digits, "--format", "json"]);
+    let text = ok(&a);
+    // arbitrary-precision numbers are JSON numbers with more digits than an f64: still JSON
+    let v: Value = serde_json::from_str(&text).expect("valid JSON");
+    let keys = v
+        .as_object()
+        .expect("an object")
+        .iter()
+        .map(|(k, v)| (k.clone(), kind(v)))
+        .collect();
+    let mut c = args.to_vec();
+    c.extend(["--digits", digits]);
+    let csv = ok(&c);
+    (keys, csv.lines().next().unwrap_or_default().to_string())
+}
+
+fn same_at_every_digits(args: &[&str]) -> Vec<(String, String)> {
+    let (base, head) = schema(args, "15");
+    for d in ["4", "30"] {
+        let (other, h) = schema(args, d);
+        assert_eq!(
+            base, other,
+            "fracosc {args:?}: JSON keys/types at --digits {d}"
+        );
+        assert_eq!(head, h, "fracosc {args:?}: CSV columns at --digits {d}");
+    }
+    base
+}
+
+#[test]
+fn response_has_one_schema_with_json_numbers() {
+    let osc = ["--m", "1", "--c", "20", "--k", "400", "--alpha", "pi/4"];
+    for extra in [
+        &["--y0", "1", "--t", "0,0.5,1"][..],
+        &["--force-exp", "e,-6,0", "--t", "0.5,1"][..],
+        &[
+            "--force-harmonic",
+            "sin,3",
+            "--impulse",
+            "2,0.25",
+            "--t",
+            "0.5,1",
+        ][..],
+    ] {
+        let mut a = vec!["response"];
+        a.extend(osc);
+        a.extend(extra);
+        let s = same_at_every_digits(&a);
+        let get = |k: &str| s.iter().find(|(n, _)| n == k).map(|(_, t)| t.as_str());
+        for key in ["y", "ydot", "y_error", "ydot_error", "t"] {
+            assert_eq!(get(key), Some("number[]"), "{key} in {s:?}");
+        }
+        assert_eq!(get("digits"), Some("number"));
+        assert_eq!(get("m"), Some("number"));
+    }
+}
+
+#[test]
+fn green_and_ml_have_one_schema_with_json_strings() {
+    let g = same_at_every_digits(&[
+        "green", "--m", "1", "--c", "20", "--k", "400", "--alpha", "pi/4", "--t", "0,0.5,1",
+    ]);
+    assert!(
+        g.contains(&("values".to_string(), "string[]".to_string())),
+        "{g:?}"
+    );
+    let m = same_at_every_digits(&["ml", "--alpha", "0.5", "--beta", "1", "--z", "1,-1+2i"]);
+    assert!(
+        m.contains(&("values".to_string(), "{re:string,im:string}[]".to_string())),
+        "{m:?}"
+    );
+}
