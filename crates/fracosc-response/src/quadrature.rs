@@ -506,4 +506,53 @@ mod tests {
         assert!(n_kink_cut < n_kink_plain, "{n_kink_cut} vs {n_kink_plain}");
         Ok(())
     }
+
+    /// A triangle `max(0, 1 − |t − 1|)` (kinks at 0, 1, 2) is `r(t) − 2 r(t − 1) + r(t − 2)`
+    /// with the ramp `r(t) = t`: its response is the same combination of ramp responses (a
+    /// smooth force, no switching point). Bisecting toward the kinks accepts panels whose two
+    /// rules agree by chance: without the kinks as panel ends the value at `t = 2.5` is off by
+    /// ~1e-10 (`y`) while its estimate says ~1e-16; with them it agrees to rounding.
+    #[test]
+    fn a_triangle_is_three_ramps() -> Res {
+        let osc = Oscillator::new(2.0, 1.0, 4.0, 0.5)?;
+        let tri = Force::formula("max(0, 1 - abs(t-1))")?;
+        let ramp = Force::formula("t")?;
+        let ts = [0.5, 1.5, 2.5, 3.0];
+        let cut = run(&osc, &tri, &ts, true)?;
+        let plain = run(&osc, &tri, &ts, false)?;
+        let r = run(&osc, &ramp, &[0.5, 1.0, 1.5, 2.0, 2.5, 3.0], false)?;
+        let at = |t: f64| -> (f64, f64) {
+            if t <= 0.0 {
+                return (0.0, 0.0);
+            }
+            let i = ((t / 0.5).round() as usize) - 1;
+            (r[i].0, r[i].1)
+        };
+        let mut worst_plain = 0.0f64;
+        for (j, &t) in ts.iter().enumerate() {
+            let (a, da) = at(t);
+            let (b, db) = at(t - 1.0);
+            let (c, dc) = at(t - 2.0);
+            let (w, dw) = (a - 2.0 * b + c, da - 2.0 * db + dc);
+            assert!(
+                (cut[j].0 - w).abs() <= 1e-14,
+                "t = {t}: y {} vs {w}",
+                cut[j].0
+            );
+            assert!(
+                (cut[j].1 - dw).abs() <= 1e-14,
+                "t = {t}: ydot {} vs {dw}",
+                cut[j].1
+            );
+            assert!(
+                (cut[j].0 - w).abs() <= cut[j].2 + 1e-15,
+                "t = {t}: estimate"
+            );
+            worst_plain = worst_plain.max((plain[j].0 - w).abs());
+        }
+        eprintln!(
+            "triangle: largest |y - 3 ramps| {worst_plain:.1e} without the kinks as panel ends"
+        );
+        Ok(())
+    }
 }

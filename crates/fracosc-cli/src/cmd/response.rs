@@ -700,10 +700,21 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         .map_err(|e| map_err_at(e, times.flag()))?;
         let f = force_f64(&force).map_err(|e| map_err_at(e, times.flag()))?;
         let tf: Vec<f64> = ts.iter().map(Real::to_f64).collect();
-        Some(
-            response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
+        let sampled = match f.kind() {
+            fracosc::ForceKind::Sampled(_) if extra.contains(&Output::Energy) => {
+                return Err(CliError::BadInput(format!(
+                    "--output energy is not computed for a sampled force ({}); y, ydot, yddot, damper and spring are",
+                    a.record().map_or("--force-csv", |r| r.0)
+                )));
+            }
+            fracosc::ForceKind::Sampled(s) => Some(s.clone()),
+            _ => None,
+        };
+        Some(match sampled {
+            Some(s) => sampled_outputs(&o, &ic, &f, &s, &tf, &r, &extra, times.flag())?,
+            None => response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
                 .map_err(|e| map_err_at(e, times.flag()))?,
-        )
+        })
     };
     drop(spinner);
     drop(ts);
@@ -951,6 +962,133 @@ fn read_outputs(src: &str, digits: u32) -> CliResult<Vec<Output>> {
             "--output: {} is computed in f64 only; with --digits {digits} the outputs are y and ydot (use --digits 15 or less for yddot, damper, spring, energy)",
             o.name()
         )));
+    }
+    Ok(out)
+}
+
+/// Most `G` evaluations (time points × samples before each) for the acceleration of a
+/// sampled force.
+pub const MAX_SAMPLED_ACC_WORK: usize = 20_000_000;
+
+#[allow(clippy::too_many_arguments)]
+/// `yddot`, `damper` and `spring` for a sampled force `f` (linear between the samples):
+/// `ÿ = (ÿ of the initial conditions alone) + f(0) G'(t) + Σ_i Δs_i G(t − t_i)`, with
+/// `Δs_i` the change of slope of the interpolant at `t_i` (its derivative is a sum of steps,
+/// and `G' ∗ H(· − t_i) = G(· − t_i)`), exact for the interpolant that `y` integrates; the
+/// damper force is `f − m ÿ − k y`. The sum's error: the Green's function's accuracy
+/// (`1e-16 max|G|`, `docs/accuracy.md`) times `Σ|Δs_i|`, plus `8 eps Σ|Δs_i G|`.
+fn sampled_outputs(
+    o: &response::Oscillator,
+    ic: &response::InitialConditions,
+    f: &Force,
+    s: &Samples,
+    t: &[f64],
+    r: &fracosc::digits::SolutionExact,
+    extra: &[Output],
+    tflag: &str,
+) -> CliResult<response::Outputs> {
+    use rayon::prelude::*;
+    let (ts, fs) = (s.times(), s.values());
+    let work: usize = t
+        .iter()
+        .map(|&x| ts.partition_point(|&ti| ti < x))
+        .fold(0usize, usize::saturating_add);
+    if work > MAX_SAMPLED_ACC_WORK {
+        return Err(CliError::BadInput(format!(
+            "--output: the acceleration of a sampled force sums one Green's function value per sample before each time point: {work} here, at most {MAX_SAMPLED_ACC_WORK} (ask for fewer points or a shorter record)"
+        )));
+    }
+    // the initial conditions' share (the usual refusals apply: RL with y0 != 0, ...)
+    let free = response::solve_outputs(
+        o,
+        ic,
+        &Force::none(),
+        &Method::Auto,
+        t,
+        Parallelism::Rayon,
+        &[Output::Yddot],
+    )
+    .map_err(|e| map_err_at(e, tflag))?;
+    let (acc0, acc0_err) = free
+        .get(Output::Yddot)
+        .map(|(v, e)| (v.to_vec(), e.to_vec()))
+        .ok_or_else(|| CliError::Compute("the free acceleration was not computed".into()))?;
+    let n = ts.len();
+    let slope = |i: usize| (fs[i + 1] - fs[i]) / (ts[i + 1] - ts[i]);
+    // the change of slope at each sample (0 beyond the last interval)
+    let ds: Vec<f64> = (0..n)
+        .map(|i| {
+            let after = if i + 1 < n { slope(i) } else { 0.0 };
+            let before = if i > 0 { slope(i - 1) } else { 0.0 };
+            after - before
+        })
+        .collect();
+    let g = fracosc::green::Green::new(*o).map_err(|e| crate::cmd::green::map_err_at(e, tflag))?;
+    let forced: Vec<(f64, f64, f64)> = t
+        .par_iter()
+        .map(|&x| -> CliResult<(f64, f64, f64)> {
+            let map = |e: fracosc::green::Error| {
+                CliError::Compute(format!(
+                    "the acceleration of the sampled force at t = {x}: {e}"
+                ))
+            };
+            let mut sum = fs[0] * g.eval(x, fracosc::Kernel::DG).map_err(map)?;
+            let mut abs = sum.abs();
+            let mut mass = fs[0].abs();
+            let mut gmax = 1.0 / o.m();
+            for i in 0..ts.partition_point(|&ti| ti < x) {
+                let gi = g.eval(x - ts[i], fracosc::Kernel::G).map_err(map)?;
+                sum += ds[i] * gi;
+                abs += (ds[i] * gi).abs();
+                mass += ds[i].abs();
+                gmax = gmax.max(gi.abs());
+            }
+            Ok((sum, abs, mass * gmax))
+        })
+        .collect::<CliResult<Vec<_>>>()?;
+    let eps = f64::EPSILON;
+    let mut acc = Vec::with_capacity(t.len());
+    let mut acc_err = Vec::with_capacity(t.len());
+    for (i, &(v, abs, scale)) in forced.iter().enumerate() {
+        acc.push(acc0[i] + v);
+        acc_err
+            .push(acc0_err[i] + 8.0 * eps * abs + 2e-16 * scale + 2.0 * eps * (acc0[i] + v).abs());
+    }
+    let y: Vec<f64> = r.y.iter().map(Number::to_f64).collect();
+    let (m, k) = (o.m(), o.k());
+    let series = |values: Vec<f64>, error: Vec<f64>| response::Series { values, error };
+    let mut out = response::Outputs {
+        response: free.response,
+        yddot: None,
+        damper: None,
+        spring: None,
+        energy: None,
+    };
+    if extra.contains(&Output::Damper) {
+        let mut v = Vec::with_capacity(t.len());
+        let mut e = Vec::with_capacity(t.len());
+        for i in 0..t.len() {
+            let fi = f.eval(t[i]).map_err(|e| map_err_at(e, tflag))?;
+            let d = fi - m * acc[i] - k * y[i];
+            v.push(d);
+            e.push(
+                m * acc_err[i]
+                    + k * r.y_error[i]
+                    + 4.0 * eps * (fi.abs() + m * acc[i].abs() + k * y[i].abs()),
+            );
+        }
+        out.damper = Some(series(v, e));
+    }
+    if extra.contains(&Output::Spring) {
+        out.spring = Some(series(
+            y.iter().map(|x| k * x).collect(),
+            (0..t.len())
+                .map(|i| k * r.y_error[i] + eps * (k * y[i]).abs())
+                .collect(),
+        ));
+    }
+    if extra.contains(&Output::Yddot) {
+        out.yddot = Some(series(acc, acc_err));
     }
     Ok(out)
 }

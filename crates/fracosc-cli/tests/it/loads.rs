@@ -504,3 +504,124 @@ fn record_refusals_name_the_flags() {
         bad(&a, &needles);
     }
 }
+
+#[test]
+fn a_sampled_force_has_acceleration_and_damper_force() {
+    // a triangle sampled every 0.25 (its kinks at samples: the interpolant is the triangle)
+    // is r(t) − 2 r(t − 1) + r(t − 2) with the ramp r(t) = t: its acceleration is that
+    // combination of the ramp's accelerations (a smooth force, by quadrature)
+    let mut text = String::from("t,f\n");
+    for i in 0..=12 {
+        let t = 0.25 * f64::from(i);
+        text.push_str(&format!("{t},{}\n", (1.0 - (t - 1.0).abs()).max(0.0)));
+    }
+    let rec = temp_file("triangle.csv", &text);
+    let ts = [0.1, 0.9, 1.6, 2.5, 3.0];
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let s = run_json(
+        "response",
+        &[
+            "--force-csv",
+            rec.to_str().expect("path"),
+            "--output",
+            "y,yddot,damper",
+            "--t",
+            &list(&ts),
+        ],
+    );
+    let ramp_at: Vec<f64> = ts
+        .iter()
+        .flat_map(|&t| [t, t - 1.0, t - 2.0])
+        .filter(|&x| x > 0.0)
+        .collect();
+    let r = run_json(
+        "response",
+        &[
+            "--force",
+            "t",
+            "--method",
+            "quadrature",
+            "--output",
+            "yddot",
+            "--t",
+            &list(&ramp_at),
+        ],
+    );
+    let (ra, rae) = (nums(&r, "yddot"), nums(&r, "yddot_error"));
+    let ramp = |t: f64| -> (f64, f64) {
+        if t <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let i = ramp_at
+            .iter()
+            .position(|&x| (x - t).abs() < 1e-12)
+            .expect("a ramp time");
+        (ra[i], rae[i])
+    };
+    let (acc, acc_e) = (nums(&s, "yddot"), nums(&s, "yddot_error"));
+    for (i, &t) in ts.iter().enumerate() {
+        let want = ramp(t).0 - 2.0 * ramp(t - 1.0).0 + ramp(t - 2.0).0;
+        let tol = ramp(t).1 + 2.0 * ramp(t - 1.0).1 + ramp(t - 2.0).1 + acc_e[i] + 1e-14;
+        assert!(
+            (acc[i] - want).abs() <= tol,
+            "t = {t}: yddot {} vs {want}",
+            acc[i]
+        );
+        assert!(acc_e[i] < 1e-13, "t = {t}: yddot error {}", acc_e[i]);
+    }
+    // the equation itself: m ÿ + damper + k y = f
+    let (y, d) = (nums(&s, "y"), nums(&s, "damper"));
+    let f = [0.1, 0.9, 0.4, 0.0, 0.0];
+    for i in 0..5 {
+        assert!(
+            (2.0 * acc[i] + d[i] + 4.0 * y[i] - f[i]).abs() < 1e-12,
+            "point {i}"
+        );
+    }
+    // with initial conditions (Caputo): the sampled part plus the free part
+    let both = run_json(
+        "response",
+        &[
+            "--force-csv",
+            rec.to_str().expect("path"),
+            "--y0",
+            "0.5",
+            "--y1",
+            "-1",
+            "--derivative",
+            "caputo",
+            "--output",
+            "yddot",
+            "--t",
+            &list(&ts),
+        ],
+    );
+    let free = run_json(
+        "response",
+        &[
+            "--y0",
+            "0.5",
+            "--y1",
+            "-1",
+            "--derivative",
+            "caputo",
+            "--output",
+            "yddot",
+            "--t",
+            &list(&ts),
+        ],
+    );
+    let (b, fr, be) = (
+        nums(&both, "yddot"),
+        nums(&free, "yddot"),
+        nums(&both, "yddot_error"),
+    );
+    for i in 0..5 {
+        assert!((b[i] - fr[i] - acc[i]).abs() <= be[i], "point {i}");
+    }
+}

@@ -143,9 +143,9 @@ fn every_record_message() {
         "--ground-acceleration {DIR}/bad.csv",
         "--ground-acceleration {DIR}/back.csv",
         "--force-csv {DIR}/short.csv --column f",
-        "--force-csv {DIR}/tf.csv --output yddot",
-        "--ground-acceleration {DIR}/one.csv --dt 1 --output damper",
+        "--force-csv {DIR}/tf.csv --output y,energy",
         "--ground-acceleration {DIR}/one.csv --dt 1 --output energy",
+        "--force-csv {DIR}/tf.csv --y0 1 --output yddot",
     ];
     let shown_dir = dir.display().to_string();
     let mut out = String::new();

@@ -136,9 +136,14 @@ fn unsupported_outputs_are_refused_with_exit_2() {
             "--force-csv",
             path,
             "--output",
-            "yddot",
+            "energy",
         ],
-        &["--output", "sampled force", "spring"],
+        &[
+            "--output energy",
+            "sampled force",
+            "--force-csv",
+            "yddot, damper and spring",
+        ],
     );
     // spring is available for samples
     let r = fracosc(&[
