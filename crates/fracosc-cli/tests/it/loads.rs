@@ -625,3 +625,57 @@ fn a_sampled_force_has_acceleration_and_damper_force() {
         assert!((b[i] - fr[i] - acc[i]).abs() <= be[i], "point {i}");
     }
 }
+
+#[test]
+fn a_jump_of_the_load_reaches_the_acceleration() {
+    // 8 H(1 − t): ÿ = 8 G'(t) − 8 G'(t − 1) after the jump (the jump's Dirac term in f')
+    let r = run_json(
+        "response",
+        &[
+            "--force",
+            "8*heaviside(1-t)",
+            "--output",
+            "y,yddot,damper",
+            "--t",
+            "0.5,1,1.5,2.25",
+        ],
+    );
+    let (acc, acc_e) = (nums(&r, "yddot"), nums(&r, "yddot_error"));
+    let g1 = green_shifted("0.5", "1", "0.5,1,1.5,2.25");
+    let g0 = green_shifted("0.5", "1", "0.5,1.25");
+    let want = [
+        8.0 * g1[0],
+        8.0 * g1[1],
+        8.0 * (g1[2] - g0[0]),
+        8.0 * (g1[3] - g0[1]),
+    ];
+    for i in 0..4 {
+        assert!(
+            (acc[i] - want[i]).abs() <= acc_e[i] + 1e-14,
+            "point {i}: yddot {} vs {}",
+            acc[i],
+            want[i]
+        );
+    }
+    // at t = 1 the formula is still 8 (heaviside(0) = 1): ÿ and the damper force are those
+    // of the left side, and the equation holds with f(1) = 8
+    let (y, d) = (nums(&r, "y"), nums(&r, "damper"));
+    let f = [8.0, 8.0, 0.0, 0.0];
+    for i in 0..4 {
+        assert!(
+            (2.0 * acc[i] + d[i] + 4.0 * y[i] - f[i]).abs() < 1e-12,
+            "point {i}"
+        );
+    }
+    let mut a = vec!["response"];
+    a.extend(OSC);
+    a.extend([
+        "--force",
+        "8*heaviside(1-t)",
+        "--output",
+        "energy",
+        "--t",
+        "2",
+    ]);
+    bad(&a, &["--output energy", "jumps", "t = 1"]);
+}

@@ -50,6 +50,7 @@ fn every_bad_input_message() {
         "response {OSC} --y0 1 --output damper --t 1",
         "response {OSC} --output y,energy --digits 20 --t 1",
         "response --m 1 --c 1 --k 1 --alpha 1.5 --y1 1 --output yddot --t 0,1",
+        "response {OSC} --force 8*heaviside(1-t) --output energy --t 2",
         "response {OSC} --impulse 3 --method wavelet --t 1",
         "response {OSC} --impulse 3 --y0 1 --output energy --t 1",
         "response {OSC} --impulse 3 --y1 1 --output energy --t 1",
