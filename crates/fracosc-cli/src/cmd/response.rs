@@ -100,7 +100,8 @@ pub struct ResponseArgs {
     /// combinable with the initial conditions and a force.
     #[arg(long, value_name = "I[,T0]", allow_hyphen_values = true)]
     impulse: Option<String>,
-    /// Sampled force: a CSV file with header and columns t,f (times increasing).
+    /// Sampled force: a CSV file with header and columns t,f (times increasing; `--column`
+    /// names another value column, `--dt` reads a record without a time column).
     #[arg(long = "force-csv", value_name = "FILE", group = "forcing")]
     force_csv: Option<std::path::PathBuf>,
     /// Base excitation: a CSV record of the ground acceleration a_g (columns t and a_g, or
