@@ -3,6 +3,7 @@
 //! a harmonic or samples from a CSV file.
 
 use crate::cmd::green::number;
+use crate::cmd::impulse::{self, Impulse};
 use crate::common::{self, Format, Num, OVERFLOW_HINT, OscArgs, TimeArgs, check_digits, fmt_f64};
 use crate::error::{CliError, CliResult};
 use crate::stream::{Json, Out, Progress, chunks, csv_row, format_rows};
@@ -94,9 +95,24 @@ pub struct ResponseArgs {
         group = "forcing"
     )]
     force_harmonic: Option<String>,
-    /// Sampled force: a CSV file with header and columns t,f (times increasing).
+    /// An impulse I at time T0 (default 0): adds I G(t − T0) to y and I G'(t − T0) to ydot
+    /// (0 before T0; at T0 the limits from the right), the response to the force I δ(t − T0);
+    /// combinable with the initial conditions and a force.
+    #[arg(long, value_name = "I[,T0]", allow_hyphen_values = true)]
+    impulse: Option<String>,
+    /// Sampled force: a CSV file with header and columns t,f (times increasing; `--column`
+    /// names another value column, `--dt` reads a record without a time column).
     #[arg(long = "force-csv", value_name = "FILE", group = "forcing")]
     force_csv: Option<std::path::PathBuf>,
+    /// Base excitation: a CSV record of the ground acceleration a_g (columns t and a_g, or
+    /// `a`, or `--column`; or one column with `--dt`); the force is −m a_g(t) and y is the
+    /// displacement relative to the base.
+    #[arg(long = "ground-acceleration", value_name = "FILE", group = "forcing")]
+    ground_acceleration: Option<std::path::PathBuf>,
+    /// Sample interval of a `--force-csv` or `--ground-acceleration` record without a time
+    /// column: the i-th value (from 0) is at t = i DT.
+    #[arg(long, value_name = "DT", allow_hyphen_values = true)]
+    dt: Option<String>,
     /// Solution method.
     #[arg(long, value_enum, default_value = "auto")]
     method: MethodArg,
@@ -126,6 +142,35 @@ pub struct ResponseArgs {
     times: TimeArgs,
 }
 
+impl ResponseArgs {
+    /// The sampled-load file and its flag, if any (`--force-csv`, `--ground-acceleration`).
+    fn record(&self) -> Option<(&'static str, &std::path::Path)> {
+        self.force_csv
+            .as_deref()
+            .map(|p| ("--force-csv", p))
+            .or_else(|| {
+                self.ground_acceleration
+                    .as_deref()
+                    .map(|p| ("--ground-acceleration", p))
+            })
+    }
+
+    /// The time flags, without `--column` when it names the record's value column instead
+    /// of a point file's.
+    fn time_args(&self) -> CliResult<TimeArgs> {
+        let mut t = self.times.clone();
+        if t.t_file.is_none() && t.column.column.is_some() {
+            if self.record().is_none() {
+                return Err(CliError::BadInput(
+                    "--column needs a file to read: a point file (--t-file FILE) or a record (--force-csv FILE, --ground-acceleration FILE)".into(),
+                ));
+            }
+            t.column.column = None;
+        }
+        Ok(t)
+    }
+}
+
 /// Maps a response error to the CLI's exit-code classes.
 fn map_err(e: response::Error) -> CliError {
     map_err_at(e, "--t")
@@ -149,7 +194,13 @@ fn map_err_at(e: response::Error, tflag: &str) -> CliError {
             CliError::BadInput(format!("{flag}: {e}"))
         }
         E::Time { .. } => CliError::BadInput(format!("{tflag}: {e}")),
-        E::OutputNotSupported { .. } => CliError::BadInput(format!("--output: {e}")),
+        E::OutputNotSupported { .. } => CliError::BadInput(format!(
+            "--output: {}",
+            e.to_string().replace(
+                "for --force-csv",
+                "for --force-csv and --ground-acceleration"
+            )
+        )),
         _ => CliError::BadInput(e.to_string()),
     }
 }
@@ -160,6 +211,11 @@ fn part(flag: &'static str, src: &str, digits: u32) -> CliResult<Real> {
 }
 
 fn read_force(a: &ResponseArgs, digits: u32) -> CliResult<ForcingExact> {
+    if a.dt.is_some() && a.record().is_none() {
+        return Err(CliError::BadInput(
+            "--dt is the sample interval of a --force-csv or --ground-acceleration record without a time column; neither is given".into(),
+        ));
+    }
     if let Some(text) = &a.force {
         return Force::formula(text).map(ForcingExact::F64).map_err(|e| {
             // A long formula is quoted by its start only.
@@ -215,9 +271,48 @@ fn read_force(a: &ResponseArgs, digits: u32) -> CliResult<ForcingExact> {
             amplitude,
         });
     }
+    let dt = match &a.dt {
+        Some(src) => {
+            let v = Num::new("--dt", src)?.f;
+            if v <= 0.0 {
+                return Err(CliError::flag(
+                    "--dt",
+                    src,
+                    "the sample interval must be > 0",
+                ));
+            }
+            Some(v)
+        }
+        None => None,
+    };
+    // --column names the record's value column unless a point file (--t-file) takes it
+    let column = if a.times.t_file.is_none() {
+        a.times.column.column.as_deref()
+    } else {
+        None
+    };
+    let sampled = |flag: &'static str, path: &std::path::Path, names: &[&str], scale: f64| {
+        let spec = RecordSpec {
+            flag,
+            names,
+            column,
+            dt,
+        };
+        let (t, v) = read_record(path, &spec)?;
+        let v: Vec<f64> = v.into_iter().map(|x| scale * x).collect();
+        let shown = crate::input::file_name(path);
+        let s =
+            Samples::new(t, v).map_err(|e| CliError::BadInput(format!("{flag} {shown}: {e}")))?;
+        Ok::<_, CliError>(ForcingExact::F64(Force::sampled(s)))
+    };
     if let Some(path) = &a.force_csv {
-        return read_csv(path).map(ForcingExact::F64);
+        return sampled("--force-csv", path, &["f"], 1.0);
     }
+    if let Some(path) = &a.ground_acceleration {
+        let m = Num::new("--m", &a.osc.m)?.f;
+        return sampled("--ground-acceleration", path, &["a_g", "a"], -m);
+    }
+
     Ok(ForcingExact::F64(Force::none()))
 }
 
@@ -284,43 +379,164 @@ fn read_limited(path: &std::path::Path, bad: &dyn Fn(String) -> CliError) -> Cli
     Ok(out)
 }
 
-/// Reads `--force-csv`: the columns named `t` and `f` in the header (else the first two),
-/// `#` comment lines and blank lines skipped; `-` is standard input.
+/// What a sampled-load file holds and how to read it (`--force-csv`, `--ground-acceleration`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct RecordSpec<'a> {
+    /// The flag that names the file (for messages).
+    pub flag: &'static str,
+    /// Header names of the value column, in order of preference (`f`; `a_g`, `a`).
+    pub names: &'a [&'a str],
+    /// `--column NAME`: the value column by name, overriding `names`.
+    pub column: Option<&'a str>,
+    /// `--dt DT`: the samples are `t = i DT` (no time column).
+    pub dt: Option<f64>,
+}
+
+/// Whether a cell reads as a number (a header cell does not).
+fn is_number(s: &str) -> bool {
+    s.parse::<f64>().is_ok()
+}
+
+/// Reads `--force-csv` with its defaults: the columns `t` and `f` (else the first two).
 pub(crate) fn read_csv(path: &std::path::Path) -> CliResult<Force> {
+    let spec = RecordSpec {
+        flag: "--force-csv",
+        names: &["f"],
+        column: None,
+        dt: None,
+    };
+    let (t, f) = read_record(path, &spec)?;
     let shown = crate::input::file_name(path);
-    let bad = |why: String| CliError::BadInput(format!("--force-csv {shown}: {why}"));
+    let s =
+        Samples::new(t, f).map_err(|e| CliError::BadInput(format!("--force-csv {shown}: {e}")))?;
+    Ok(Force::sampled(s))
+}
+
+/// Reads a sampled record `(t_i, v_i)`: a header of column names, then rows; `#` comment
+/// lines and blank lines skipped; `-` is standard input. The value column is `--column`,
+/// else the first of `spec.names` in the header, else the first column that is not `t`; the
+/// time column is `t`, else the first column. With `--dt` there is no time column
+/// (`t_i = i DT`, a `t` column is refused as ambiguous) and a file of one column may have no
+/// header.
+pub(crate) fn read_record(
+    path: &std::path::Path,
+    spec: &RecordSpec<'_>,
+) -> CliResult<(Vec<f64>, Vec<f64>)> {
+    let shown = crate::input::file_name(path);
+    let flag = spec.flag;
+    let bad = |why: String| CliError::BadInput(format!("{flag} {shown}: {why}"));
     let bytes = read_limited(path, &bad)?;
     let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(true)
+        .has_headers(false)
+        .flexible(true)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .from_reader(bytes.as_slice());
-    let header = rdr
-        .headers()
-        .map_err(|e| bad(format!("cannot read the header: {e}")))?
-        .clone();
-    if header.len() < 2 {
-        return Err(bad("expected a header with two columns t,f".into()));
-    }
-    if header.iter().take(2).any(|h| h.parse::<f64>().is_ok()) {
-        return Err(bad(
-            "the first line must be a header (t,f), not numbers".into()
-        ));
-    }
-    let by_name = |n: &str| header.iter().position(|h| h == n);
-    let (jt, jf) = match (by_name("t"), by_name("f")) {
-        (Some(a), Some(b)) => (a, b),
-        _ => (0, 1),
+    let mut records = rdr.records();
+    let line_of = |e: &csv::Error| e.position().map_or(0, csv::Position::line);
+    let first = loop {
+        match records.next() {
+            None => return Err(bad("no header and no data rows".into())),
+            Some(Err(e)) => return Err(bad(format!("line {}: {e}", line_of(&e)))),
+            Some(Ok(r)) if r.iter().all(str::is_empty) => continue,
+            Some(Ok(r)) => break r,
+        }
     };
-    let (mut ts, mut fs) = (Vec::new(), Vec::new());
-    for rec in rdr.records() {
-        let rec = rec.map_err(|e| {
-            let line = e.position().map_or(0, csv::Position::line);
-            bad(format!("line {line}: {e}"))
-        })?;
+    let headerless = first.iter().any(is_number);
+    let header: Vec<String> = if headerless {
+        Vec::new()
+    } else {
+        first.iter().map(str::to_string).collect()
+    };
+    let cols = header.join(",");
+    let by_name = |n: &str| header.iter().position(|h| h == n);
+    let (jt, jv) = match spec.dt {
+        Some(_) => {
+            if headerless {
+                if first.len() != 1 {
+                    return Err(bad(format!(
+                        "with --dt a file without a header must have one column, this one has {} (add a header line and name the column with --column)",
+                        first.len()
+                    )));
+                }
+                (None, 0)
+            } else {
+                if by_name("t").is_some() {
+                    return Err(bad(format!(
+                        "--dt and a t column (columns: {cols}): the times would be given twice; drop --dt or the t column"
+                    )));
+                }
+                let jv = match spec.column {
+                    Some(c) => by_name(c).ok_or_else(|| {
+                        bad(format!("--column {c}: no such column (columns: {cols})"))
+                    })?,
+                    None => match spec.names.iter().find_map(|n| by_name(n)) {
+                        Some(j) => j,
+                        None if header.len() == 1 => 0,
+                        None => {
+                            return Err(bad(format!(
+                                "which column holds the values? none is named {} (columns: {cols}); name it with --column",
+                                spec.names.join(" or ")
+                            )));
+                        }
+                    },
+                };
+                (None, jv)
+            }
+        }
+        None => {
+            if headerless {
+                return Err(bad(format!(
+                    "the first line must be a header ({}), not numbers (a single column of values needs --dt)",
+                    if spec.names.is_empty() {
+                        "t,f".to_string()
+                    } else {
+                        format!("t,{}", spec.names[0])
+                    }
+                )));
+            }
+            if header.len() < 2 {
+                return Err(bad(format!(
+                    "one column ({cols}) and no --dt: expected a time column t and a value column, or --dt DT for samples at t = i DT"
+                )));
+            }
+            let jt = by_name("t").unwrap_or(0);
+            let jv = match spec.column {
+                Some(c) => by_name(c).ok_or_else(|| {
+                    bad(format!("--column {c}: no such column (columns: {cols})"))
+                })?,
+                None => spec
+                    .names
+                    .iter()
+                    .find_map(|n| by_name(n))
+                    .unwrap_or(if jt == 0 { 1 } else { 0 }),
+            };
+            if jv == jt {
+                return Err(bad(format!(
+                    "the value column is the time column t (columns: {cols})"
+                )));
+            }
+            (Some(jt), jv)
+        }
+    };
+    let (mut ts, mut vs) = (Vec::new(), Vec::new());
+    let mut push = |rec: &csv::StringRecord| -> CliResult<()> {
         let line = rec.position().map_or(0, csv::Position::line);
-        if rec.len() <= jt.max(jf) {
-            return Err(bad(format!("line {line}: expected the columns t,f")));
+        if rec.iter().all(str::is_empty) {
+            return Ok(());
+        }
+        let need = jt.unwrap_or(0).max(jv);
+        if rec.len() <= need {
+            return Err(bad(format!(
+                "line {line}: {} cell(s), expected at least {} (the columns: {})",
+                rec.len(),
+                need + 1,
+                if headerless {
+                    "one value per line".to_string()
+                } else {
+                    cols.clone()
+                }
+            )));
         }
         let num = |s: &str, what: &str| -> CliResult<f64> {
             match s.parse::<f64>() {
@@ -330,11 +546,29 @@ pub(crate) fn read_csv(path: &std::path::Path) -> CliResult<Force> {
                 ))),
             }
         };
-        ts.push(num(&rec[jt], "t")?);
-        fs.push(num(&rec[jf], "f")?);
+        let what = if headerless { "value" } else { &header[jv] };
+        vs.push(num(&rec[jv], what)?);
+        match (jt, spec.dt) {
+            (Some(j), _) => ts.push(num(&rec[j], "t")?),
+            (None, Some(dt)) => ts.push(dt * (ts.len() as f64)),
+            (None, None) => {}
+        }
+        Ok(())
+    };
+    if headerless {
+        push(&first)?;
     }
-    let s = Samples::new(ts, fs).map_err(|e| bad(e.to_string()))?;
-    Ok(Force::sampled(s))
+    for rec in records {
+        let rec = rec.map_err(|e| bad(format!("line {}: {e}", line_of(&e))))?;
+        push(&rec)?;
+    }
+    if let Some(dt) = spec.dt
+        && let Some(&last) = ts.last()
+        && !last.is_finite()
+    {
+        return Err(bad(format!("--dt {dt}: the last time i DT is not finite")));
+    }
+    Ok((ts, vs))
 }
 
 fn read_method(a: &ResponseArgs) -> CliResult<Method> {
@@ -393,21 +627,25 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
     let y0 = Num::new("--y0", &a.y0)?;
     let y1 = Num::new("--y1", &a.y1)?;
     check_mp_force(a, digits)?;
-    if a.force_csv.as_deref().is_some_and(|p| p.as_os_str() == "-")
+    if a.record().is_some_and(|(_, p)| p.as_os_str() == "-")
         && a.times
             .t_file
             .as_deref()
             .is_some_and(|p| p.as_os_str() == "-")
     {
-        return Err(CliError::BadInput(
-            "--force-csv - and --t-file - cannot both read standard input; give one of them a file"
-                .into(),
-        ));
+        return Err(CliError::BadInput(format!(
+            "{} - and --t-file - cannot both read standard input; give one of them a file",
+            a.record().map_or("--force-csv", |r| r.0)
+        )));
     }
     let outputs = read_outputs(&a.output, digits)?;
+    let impulse = a.impulse.as_deref().map(impulse::read).transpose()?;
+    if let Some(imp) = &impulse {
+        check_impulse(a, imp, &y0, &y1, &outputs)?;
+    }
     let force = read_force(a, digits)?;
     let method = read_method(a)?;
-    let times = a.times.read_for(digits)?;
+    let times = a.time_args()?.read_for(digits)?;
     if digits > 15 && !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
         return Err(CliError::BadInput(format!(
             "--digits {digits} needs --method auto or closed-form: the {} method is computed in f64",
@@ -424,7 +662,7 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         alpha: osc_flags.alpha.real(digits)?,
     };
     let ts = times.reals(0..times.len(), digits)?;
-    let sampled_or_formula = a.force.is_some() || a.force_csv.is_some();
+    let sampled_or_formula = a.force.is_some() || a.record().is_some();
     let slow = digits > 40
         || (sampled_or_formula && !matches!(a.method, MethodArg::Convolution) && ts.len() > 20);
     let spinner = Progress::spinner(slow, "computing the response");
@@ -463,10 +701,26 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         .map_err(|e| map_err_at(e, times.flag()))?;
         let f = force_f64(&force).map_err(|e| map_err_at(e, times.flag()))?;
         let tf: Vec<f64> = ts.iter().map(Real::to_f64).collect();
-        Some(
-            response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
-                .map_err(|e| map_err_at(e, times.flag()))?,
-        )
+        let sampled = match f.kind() {
+            fracosc::ForceKind::Sampled(_) if extra.contains(&Output::Energy) => {
+                return Err(CliError::BadInput(format!(
+                    "--output energy is not computed for a sampled force ({}); y, ydot, yddot, damper and spring are",
+                    a.record().map_or("--force-csv", |r| r.0)
+                )));
+            }
+            fracosc::ForceKind::Sampled(s) => Some(s.clone()),
+            _ => None,
+        };
+        Some(match sampled {
+            Some(s) => sampled_outputs(&o, &ic, &f, &s, &tf, &r, &extra, times.flag())?,
+            None => {
+                let jumps = formula_jumps(&f, &tf, &extra, times.flag())?;
+                let d =
+                    response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
+                        .map_err(|e| map_err_at(e, times.flag()))?;
+                with_jumps(d, &o, &jumps, &tf, times.flag())?
+            }
+        })
     };
     drop(spinner);
     drop(ts);
@@ -495,6 +749,21 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             }
         }
     }
+    if let Some(imp) = &impulse {
+        let tf: Vec<f64> = times.f.clone();
+        let ts = times.reals(0..times.len(), digits)?;
+        let p = impulse::part(
+            imp,
+            &osc,
+            digits,
+            &ts,
+            &tf,
+            &extra,
+            &|e| map_facade(e, times.flag()),
+            &|e| map_err_at(e, times.flag()),
+        )?;
+        add_impulse(&mut cols, &p, digits, &tf)?;
+    }
     // below 15 digits the printed values are rounded and their error columns grow by the
     // rounding
     if digits < 15 {
@@ -507,11 +776,10 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         }
     }
     let error_names: Vec<String> = cols.iter().map(|c| format!("{}_error", c.0)).collect();
+    // the same columns at every --digits: above 15 the error columns carry the verified bounds
     let mut header: Vec<&str> = vec!["t"];
     header.extend(cols.iter().map(|c| c.0));
-    if !mp {
-        header.extend(error_names.iter().map(String::as_str));
-    }
+    header.extend(error_names.iter().map(String::as_str));
     let header = &header[..];
     let n = times.len();
     let rows = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
@@ -520,10 +788,8 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             for (_, v, _) in &cols {
                 row.push(number(&v[i], digits));
             }
-            if !mp {
-                for (_, _, e) in &cols {
-                    row.push(fmt_f64(e[i]));
-                }
+            for (_, _, e) in &cols {
+                row.push(fmt_f64(e[i]));
             }
             row
         })
@@ -552,10 +818,11 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             js.field("y0", &y0.f)?;
             js.field("y1", &y1.f)?;
             js.field("derivative", derivative_name(a.derivative))?;
-            js.field("method", if mp { "closed-form" } else { r.method.name() })?;
-            if mp {
-                js.field("digits", &digits)?;
+            if let Some(src) = &a.impulse {
+                js.field("impulse", src)?;
             }
+            js.field("method", if mp { "closed-form" } else { r.method.name() })?;
+            js.field("digits", &digits)?;
             js.open("t")?;
             for t in &times.f {
                 js.item(t)?;
@@ -566,19 +833,18 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 for v in col {
                     match v {
                         Number::F64(x) => js.item(x)?,
-                        Number::Mp(x) => js.item(&common::fmt_mp(x, digits))?,
+                        // a JSON number at every --digits, its text carrying the digits
+                        Number::Mp(x) => js.item_number_text(&common::fmt_mp(x, digits))?,
                     }
                 }
                 js.close()?;
             }
-            if !mp {
-                for ((_, _, col), key) in cols.iter().zip(&error_names) {
-                    js.open(key)?;
-                    for x in col {
-                        js.item(x)?;
-                    }
-                    js.close()?;
+            for ((_, _, col), key) in cols.iter().zip(&error_names) {
+                js.open(key)?;
+                for x in col {
+                    js.item(x)?;
                 }
+                js.close()?;
             }
             js.end()
         })(),
@@ -587,6 +853,89 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         Ok(()) => out.finish().map(|()| String::new()),
         Err(e) => Err(out.fail(e)),
     }
+}
+
+/// Refuses what `--impulse` does not combine with, naming both flags: `--method` other than
+/// auto or closed-form without a force (the method applies to a force; the impulse response
+/// is computed exactly), and `--output energy` beside initial conditions or a force (the
+/// dissipated energy is quadratic in the motion, so the parts do not add).
+fn check_impulse(
+    a: &ResponseArgs,
+    imp: &Impulse,
+    y0: &Num,
+    y1: &Num,
+    outputs: &[Output],
+) -> CliResult<()> {
+    let has_force = a.force.is_some()
+        || a.force_exp.is_some()
+        || a.force_harmonic.is_some()
+        || a.record().is_some();
+    if !has_force && !matches!(a.method, MethodArg::Auto | MethodArg::ClosedForm) {
+        return Err(CliError::BadInput(format!(
+            "--method {} with --impulse {}: the method applies to a force, and there is none; the impulse response I G(t - t0) is computed exactly from the Green's function (use --method auto, or give a force)",
+            method_name(a.method),
+            imp.size.src
+        )));
+    }
+    if outputs.contains(&Output::Energy) {
+        let other = if has_force {
+            Some("the force")
+        } else if y0.f != 0.0 {
+            Some("--y0")
+        } else if y1.f != 0.0 {
+            Some("--y1")
+        } else {
+            None
+        };
+        if let Some(other) = other {
+            return Err(CliError::BadInput(format!(
+                "--output energy with --impulse and {other}: the dissipated energy is quadratic in the motion, so the impulse's share and the rest do not add; ask for energy with --impulse alone (from rest, no force) or without --impulse"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The name of a `--method` value.
+fn method_name(m: MethodArg) -> String {
+    m.to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default()
+}
+
+/// Adds the impulse's part to the columns. Above 15 digits the sum must still carry the
+/// digits asked for (the two parts may cancel): exit 1 otherwise.
+fn add_impulse(
+    cols: &mut [(&'static str, Vec<Number>, Vec<f64>)],
+    p: &impulse::Part,
+    digits: u32,
+    tf: &[f64],
+) -> CliResult<()> {
+    for (name, v, e) in cols.iter_mut() {
+        let (pv, pe): (Vec<Number>, &[f64]) = match *name {
+            "y" => (p.y.clone(), &p.y_error),
+            "ydot" => (p.ydot.clone(), &p.ydot_error),
+            other => match p.extra.iter().find(|(o, _, _)| o.name() == other) {
+                Some((_, dv, de)) => (dv.iter().map(|x| Number::F64(*x)).collect(), de),
+                None => continue,
+            },
+        };
+        for i in 0..v.len() {
+            let before = v[i].to_f64() != 0.0 && pv[i].to_f64() != 0.0;
+            v[i] = impulse::add(&v[i], &pv[i]);
+            e[i] += pe[i];
+            if digits > 15 && before {
+                let allowed = 0.5 * 10f64.powi(1 - digits as i32) * v[i].to_f64().abs();
+                if e[i] > allowed {
+                    return Err(CliError::Compute(format!(
+                        "{name} at t = {}: the impulse's part and the rest of the response cancel, and the sum keeps fewer than {digits} verified digits (bound {:e}); ask for fewer digits",
+                        tf[i], e[i]
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Parses `--output`: names from `y,ydot,yddot,damper,spring,energy`, each once; above 15
@@ -623,6 +972,223 @@ fn read_outputs(src: &str, digits: u32) -> CliResult<Vec<Output>> {
     Ok(out)
 }
 
+/// Most `G` evaluations (time points × samples before each) for the acceleration of a
+/// sampled force.
+pub const MAX_SAMPLED_ACC_WORK: usize = 20_000_000;
+
+#[allow(clippy::too_many_arguments)]
+/// `yddot`, `damper` and `spring` for a sampled force `f` (linear between the samples):
+/// `ÿ = (ÿ of the initial conditions alone) + f(0) G'(t) + Σ_i Δs_i G(t − t_i)`, with
+/// `Δs_i` the change of slope of the interpolant at `t_i` (its derivative is a sum of steps,
+/// and `G' ∗ H(· − t_i) = G(· − t_i)`), exact for the interpolant that `y` integrates; the
+/// damper force is `f − m ÿ − k y`. The sum's error: the Green's function's accuracy
+/// (`1e-16 max|G|`, `docs/accuracy.md`) times `Σ|Δs_i|`, plus `8 eps Σ|Δs_i G|`.
+fn sampled_outputs(
+    o: &response::Oscillator,
+    ic: &response::InitialConditions,
+    f: &Force,
+    s: &Samples,
+    t: &[f64],
+    r: &fracosc::digits::SolutionExact,
+    extra: &[Output],
+    tflag: &str,
+) -> CliResult<response::Outputs> {
+    use rayon::prelude::*;
+    let (ts, fs) = (s.times(), s.values());
+    let work: usize = t
+        .iter()
+        .map(|&x| ts.partition_point(|&ti| ti < x))
+        .fold(0usize, usize::saturating_add);
+    if work > MAX_SAMPLED_ACC_WORK {
+        return Err(CliError::BadInput(format!(
+            "--output: the acceleration of a sampled force sums one Green's function value per sample before each time point: {work} here, at most {MAX_SAMPLED_ACC_WORK} (ask for fewer points or a shorter record)"
+        )));
+    }
+    // the initial conditions' share (the usual refusals apply: RL with y0 != 0, ...)
+    let free = response::solve_outputs(
+        o,
+        ic,
+        &Force::none(),
+        &Method::Auto,
+        t,
+        Parallelism::Rayon,
+        &[Output::Yddot],
+    )
+    .map_err(|e| map_err_at(e, tflag))?;
+    let (acc0, acc0_err) = free
+        .get(Output::Yddot)
+        .map(|(v, e)| (v.to_vec(), e.to_vec()))
+        .ok_or_else(|| CliError::Compute("the free acceleration was not computed".into()))?;
+    let n = ts.len();
+    let slope = |i: usize| (fs[i + 1] - fs[i]) / (ts[i + 1] - ts[i]);
+    // the change of slope at each sample (0 beyond the last interval)
+    let ds: Vec<f64> = (0..n)
+        .map(|i| {
+            let after = if i + 1 < n { slope(i) } else { 0.0 };
+            let before = if i > 0 { slope(i - 1) } else { 0.0 };
+            after - before
+        })
+        .collect();
+    let g = fracosc::green::Green::new(*o).map_err(|e| crate::cmd::green::map_err_at(e, tflag))?;
+    let forced: Vec<(f64, f64, f64)> = t
+        .par_iter()
+        .map(|&x| -> CliResult<(f64, f64, f64)> {
+            let map = |e: fracosc::green::Error| {
+                CliError::Compute(format!(
+                    "the acceleration of the sampled force at t = {x}: {e}"
+                ))
+            };
+            let mut sum = fs[0] * g.eval(x, fracosc::Kernel::DG).map_err(map)?;
+            let mut abs = sum.abs();
+            let mut mass = fs[0].abs();
+            let mut gmax = 1.0 / o.m();
+            for i in 0..ts.partition_point(|&ti| ti < x) {
+                let gi = g.eval(x - ts[i], fracosc::Kernel::G).map_err(map)?;
+                sum += ds[i] * gi;
+                abs += (ds[i] * gi).abs();
+                mass += ds[i].abs();
+                gmax = gmax.max(gi.abs());
+            }
+            Ok((sum, abs, mass * gmax))
+        })
+        .collect::<CliResult<Vec<_>>>()?;
+    let eps = f64::EPSILON;
+    let mut acc = Vec::with_capacity(t.len());
+    let mut acc_err = Vec::with_capacity(t.len());
+    for (i, &(v, abs, scale)) in forced.iter().enumerate() {
+        acc.push(acc0[i] + v);
+        acc_err
+            .push(acc0_err[i] + 8.0 * eps * abs + 2e-16 * scale + 2.0 * eps * (acc0[i] + v).abs());
+    }
+    let y: Vec<f64> = r.y.iter().map(Number::to_f64).collect();
+    let (m, k) = (o.m(), o.k());
+    let series = |values: Vec<f64>, error: Vec<f64>| response::Series { values, error };
+    let mut out = response::Outputs {
+        response: free.response,
+        yddot: None,
+        damper: None,
+        spring: None,
+        energy: None,
+    };
+    if extra.contains(&Output::Damper) {
+        let mut v = Vec::with_capacity(t.len());
+        let mut e = Vec::with_capacity(t.len());
+        for i in 0..t.len() {
+            let fi = f.eval(t[i]).map_err(|e| map_err_at(e, tflag))?;
+            let d = fi - m * acc[i] - k * y[i];
+            v.push(d);
+            e.push(
+                m * acc_err[i]
+                    + k * r.y_error[i]
+                    + 4.0 * eps * (fi.abs() + m * acc[i].abs() + k * y[i].abs()),
+            );
+        }
+        out.damper = Some(series(v, e));
+    }
+    if extra.contains(&Output::Spring) {
+        out.spring = Some(series(
+            y.iter().map(|x| k * x).collect(),
+            (0..t.len())
+                .map(|i| k * r.y_error[i] + eps * (k * y[i]).abs())
+                .collect(),
+        ));
+    }
+    if extra.contains(&Output::Yddot) {
+        out.yddot = Some(series(acc, acc_err));
+    }
+    Ok(out)
+}
+
+/// The jumps `(s, J, right_at_s)` of a formula force on `[0, max t]` when the acceleration,
+/// damper force or energy is asked for: its switching points (`Expr::breakpoints`) where the
+/// values 4 ulps to either side differ (`right_at_s`: the formula takes its right value at
+/// `s`). The energy integrates the damper force inside the solver without the jumps' share,
+/// so it is refused for a force that jumps (before any work).
+fn formula_jumps(
+    f: &Force,
+    t: &[f64],
+    extra: &[Output],
+    tflag: &str,
+) -> CliResult<Vec<(f64, f64, bool)>> {
+    if !matches!(f.kind(), fracosc::ForceKind::Formula(_))
+        || !extra
+            .iter()
+            .any(|o| matches!(o, Output::Yddot | Output::Damper | Output::Energy))
+    {
+        return Ok(Vec::new());
+    }
+    let horizon = t.iter().copied().fold(0.0, f64::max);
+    let side = |s: f64, k: i64| f64::from_bits((s.to_bits() as i64 + k) as u64);
+    let mut jumps: Vec<(f64, f64, bool)> = Vec::new();
+    for s in f.switching_points(0.0, horizon) {
+        if s <= 0.0 {
+            continue;
+        }
+        let eval = |x: f64| f.eval(x).map_err(|e| map_err_at(e, tflag));
+        let (left, right, at) = (eval(side(s, -4))?, eval(side(s, 4))?, eval(s)?);
+        let j = right - left;
+        // kinks (abs, min, max) differ by rounding only
+        if j.abs() > 64.0 * f64::EPSILON * (left.abs() + right.abs()) {
+            jumps.push((s, j, (at - right).abs() < (at - left).abs()));
+        }
+    }
+    if !jumps.is_empty() && extra.contains(&Output::Energy) {
+        return Err(CliError::BadInput(format!(
+            "--output energy: the force jumps (at t = {}{}) and the dissipated energy is not computed across a jump of the load; yddot and damper are (with the jumps' share J G'(t - s))",
+            jumps[0].0,
+            if jumps.len() > 1 { ", …" } else { "" }
+        )));
+    }
+    Ok(jumps)
+}
+
+/// Adds the jumps of a formula force ([`formula_jumps`]) to the acceleration and the damper
+/// force. A jump `J` of `f` at `s` is a Dirac term `J δ(t − s)` in `f'`, which the
+/// acceleration route `ÿ = G' ∗ f' + …` does not see (`d/dt heaviside = 0` away from its
+/// switching point): its share `J G'(t − s)` is added for `t > s` (at `t = s` when the
+/// formula takes its right value there), and `m` times it taken from the damper force
+/// `f − m ÿ − k y`.
+fn with_jumps(
+    mut d: response::Outputs,
+    o: &response::Oscillator,
+    jumps: &[(f64, f64, bool)],
+    t: &[f64],
+    tflag: &str,
+) -> CliResult<response::Outputs> {
+    if jumps.is_empty() {
+        return Ok(d);
+    }
+    let g = fracosc::green::Green::new(*o).map_err(|e| crate::cmd::green::map_err_at(e, tflag))?;
+    let m = o.m();
+    let mut corr = vec![0.0; t.len()];
+    let mut err = vec![0.0; t.len()];
+    for (i, &x) in t.iter().enumerate() {
+        for &(s, j, right_at_s) in jumps {
+            if x > s || (x == s && right_at_s) {
+                let dg = g
+                    .eval(x - s, fracosc::Kernel::DG)
+                    .map_err(|e| crate::cmd::green::map_err_at(e, tflag))?;
+                corr[i] += j * dg;
+                // G' to ~1e-16 of max|G'| (~1/m), and the jump's own rounding
+                err[i] += j.abs() * (2e-16 / m + 4.0 * f64::EPSILON * dg.abs());
+            }
+        }
+    }
+    if let Some(a) = d.yddot.as_mut() {
+        for i in 0..t.len() {
+            a.values[i] += corr[i];
+            a.error[i] += err[i];
+        }
+    }
+    if let Some(dm) = d.damper.as_mut() {
+        for i in 0..t.len() {
+            dm.values[i] -= m * corr[i];
+            dm.error[i] += m * err[i];
+        }
+    }
+    Ok(d)
+}
+
 /// The f64 force of the exact one.
 fn force_f64(f: &ForcingExact) -> Result<Force, response::Error> {
     match f {
@@ -654,11 +1220,11 @@ fn derivative_of(d: DerivativeArg) -> Derivative {
 /// More than 15 digits exist for closed-form forces only: a formula or sampled force with
 /// `--digits` > 15 is bad input (exit 2), refused before the force is read.
 fn check_mp_force(a: &ResponseArgs, digits: u32) -> CliResult<()> {
-    if digits > 15 && (a.force.is_some() || a.force_csv.is_some()) {
+    if digits > 15 && (a.force.is_some() || a.record().is_some()) {
         return Err(CliError::BadInput(format!(
             "--digits {digits}: more than 15 digits are available for closed-form forces only \
-             (none, --force-exp, --force-harmonic); --force and --force-csv are computed in f64 \
-             (use --digits 15 or less)"
+             (none, --force-exp, --force-harmonic); --force, --force-csv and \
+             --ground-acceleration are computed in f64 (use --digits 15 or less)"
         )));
     }
     Ok(())
