@@ -182,17 +182,6 @@ impl<'o> Json<'o> {
         self.value(v)
     }
 
-    /// Appends a JSON number given as its text (a decimal with more digits than an f64
-    /// carries: `-5.57049149511955747746683956881e-1`); the caller guarantees it is a finite
-    /// decimal in JSON's number grammar.
-    pub fn item_number_text(&mut self, text: &str) -> CliResult<()> {
-        if !self.first_item {
-            self.out.put(b",")?;
-        }
-        self.first_item = false;
-        self.out.put(text.as_bytes())
-    }
-
     /// Closes the open array.
     pub fn close(&mut self) -> CliResult<()> {
         self.out.put(b"]")

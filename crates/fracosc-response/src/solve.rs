@@ -188,7 +188,7 @@ pub fn solve(
                 )
             } else {
                 quadrature::check_budget(&es, t)?;
-                let set = quadrature::PanelSet::new(&es, horizon)?;
+                let set = quadrature::PanelSet::for_force(&es, horizon, &sf)?;
                 let rows = map_points(t, par, |ti| {
                     quadrature::duhamel(&es, &set, &|x| sf.eval(x), ti, opts.rtol())
                 })?;

@@ -833,8 +833,9 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
                 for v in col {
                     match v {
                         Number::F64(x) => js.item(x)?,
-                        // a JSON number at every --digits, its text carrying the digits
-                        Number::Mp(x) => js.item_number_text(&common::fmt_mp(x, digits))?,
+                        // above 15 digits a decimal string (the contract of docs/cli.md):
+                        // a JSON number would be rounded to f64 by most parsers
+                        Number::Mp(x) => js.item(&common::fmt_mp(x, digits))?,
                     }
                 }
                 js.close()?;

@@ -1,6 +1,6 @@
-//! One schema per command: the same JSON keys, in the same order, with the same value types
-//! at the default digits, at fewer and at more than 15 (`response`, `green`, `ml`), and the
-//! same CSV columns.
+//! One schema per command: the same JSON keys, in the same order, at the default digits, at
+//! fewer and at more than 15 (`response`, `green`, `ml`), the same CSV columns, and the value
+//! types docs/cli.md states (response: numbers up to 15 digits, decimal strings above).
 
 use crate::support::ok;
 use serde_json::Value;
@@ -33,7 +33,6 @@ fn schema(args: &[&str], digits: &str) -> (Vec<(String, String)>, String) {
     let mut a = args.to_vec();
     a.extend(["--digits", digits, "--format", "json"]);
     let text = ok(&a);
-    // arbitrary-precision numbers are JSON numbers with more digits than an f64: still JSON
     let v: Value = serde_json::from_str(&text).expect("valid JSON");
     let keys = v
         .as_object()
@@ -60,8 +59,29 @@ fn same_at_every_digits(args: &[&str]) -> Vec<(String, String)> {
     base
 }
 
+/// The same keys, in the same order, at 4, 15 and 30 digits; the types at 4 and 15 digits
+/// (and those at 30, returned).
+fn same_keys_at_every_digits(args: &[&str]) -> (Vec<(String, String)>, Vec<(String, String)>) {
+    let (base, head) = schema(args, "15");
+    let (four, h4) = schema(args, "4");
+    assert_eq!(
+        base, four,
+        "fracosc {args:?}: JSON keys/types at --digits 4"
+    );
+    assert_eq!(head, h4, "fracosc {args:?}: CSV columns at --digits 4");
+    let (thirty, h30) = schema(args, "30");
+    let names = |v: &[(String, String)]| v.iter().map(|(k, _)| k.clone()).collect::<Vec<_>>();
+    assert_eq!(
+        names(&base),
+        names(&thirty),
+        "fracosc {args:?}: JSON keys at --digits 30"
+    );
+    assert_eq!(head, h30, "fracosc {args:?}: CSV columns at --digits 30");
+    (base, thirty)
+}
+
 #[test]
-fn response_has_one_schema_with_json_numbers() {
+fn response_has_one_layout_and_strings_above_15_digits() {
     let osc = ["--m", "1", "--c", "20", "--k", "400", "--alpha", "pi/4"];
     for extra in [
         &["--y0", "1", "--t", "0,0.5,1"][..],
@@ -78,13 +98,26 @@ fn response_has_one_schema_with_json_numbers() {
         let mut a = vec!["response"];
         a.extend(osc);
         a.extend(extra);
-        let s = same_at_every_digits(&a);
-        let get = |k: &str| s.iter().find(|(n, _)| n == k).map(|(_, t)| t.as_str());
+        let (s, mp) = same_keys_at_every_digits(&a);
+        let get = |v: &[(String, String)], k: &str| {
+            v.iter()
+                .find(|(n, _)| n == k)
+                .map(|(_, t)| t.clone())
+                .unwrap_or_default()
+        };
         for key in ["y", "ydot", "y_error", "ydot_error", "t"] {
-            assert_eq!(get(key), Some("number[]"), "{key} in {s:?}");
+            assert_eq!(get(&s, key), "number[]", "{key} in {s:?}");
         }
-        assert_eq!(get("digits"), Some("number"));
-        assert_eq!(get("m"), Some("number"));
+        // above 15 digits the values are decimal strings (kept whole by any JSON parser),
+        // the error bounds and times numbers
+        for key in ["y", "ydot"] {
+            assert_eq!(get(&mp, key), "string[]", "{key} in {mp:?}");
+        }
+        for key in ["y_error", "ydot_error", "t"] {
+            assert_eq!(get(&mp, key), "number[]", "{key} in {mp:?}");
+        }
+        assert_eq!(get(&s, "digits"), "number");
+        assert_eq!(get(&mp, "m"), "number");
     }
 }
 
