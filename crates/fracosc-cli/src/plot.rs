@@ -53,6 +53,8 @@ pub struct Panel {
     pub ylabel: String,
     /// Logarithmic y axis (base 10).
     pub log_y: bool,
+    /// Logarithmic x axis (base 10): only positive abscissae are drawn.
+    pub log_x: bool,
     /// The curves.
     pub series: Vec<Series>,
 }
@@ -172,13 +174,14 @@ fn shown_y(y: f64, log_y: bool) -> Option<f64> {
     }
 }
 
-/// The runs of consecutive drawable points of a series (a gap splits the line).
-fn runs(s: &Series, log_y: bool) -> Vec<Vec<(f64, f64)>> {
+/// The runs of consecutive drawable points of a series (a gap splits the line), in the
+/// panel's drawn coordinates (log10 on a log axis).
+fn runs(s: &Series, log_x: bool, log_y: bool) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     let mut cur = Vec::new();
     for (&x, &y) in s.x.iter().zip(&s.y) {
-        match (x.is_finite(), shown_y(y, log_y)) {
-            (true, Some(v)) => cur.push((x, v)),
+        match (shown_y(x, log_x), shown_y(y, log_y)) {
+            (Some(u), Some(v)) => cur.push((u, v)),
             _ => {
                 if !cur.is_empty() {
                     out.push(std::mem::take(&mut cur));
@@ -198,11 +201,11 @@ fn bounds(panel: &Panel) -> (f64, f64, f64, f64) {
     let mut y0 = f64::INFINITY;
     let mut y1 = f64::NEG_INFINITY;
     for s in &panel.series {
-        for &x in s.x.iter().filter(|x| x.is_finite()) {
+        for x in s.x.iter().filter_map(|&x| shown_y(x, panel.log_x)) {
             x0 = x0.min(x);
             x1 = x1.max(x);
         }
-        for run in runs(s, panel.log_y) {
+        for run in runs(s, panel.log_x, panel.log_y) {
             for (_, y) in run {
                 y0 = y0.min(y);
                 y1 = y1.max(y);
@@ -362,8 +365,18 @@ where
             format_tick(*v, span)
         }
     };
+    let log_x = panel.log_x;
+    let xspan = x1 - x0;
+    let xticks = move |v: &f64| {
+        if log_x {
+            format_log_tick(*v)
+        } else {
+            format_tick(*v, xspan)
+        }
+    };
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(&panel.xlabel)
+        .x_label_formatter(&xticks)
         .y_desc(&panel.ylabel)
         .label_style(("sans-serif", px(16)))
         .axis_desc_style(("sans-serif", px(18)))
@@ -377,11 +390,15 @@ where
         let decades = (y1 - y0).round().max(1.0) as usize;
         mesh.y_labels(decades + 1);
     }
+    if log_x {
+        let decades = (x1 - x0).round().max(1.0) as usize;
+        mesh.x_labels(decades + 1);
+    }
     mesh.draw().map_err(e)?;
     for s in &panel.series {
         let color = palette(s.color);
         let stroke = color.stroke_width(px(2));
-        let mut pieces = runs(s, panel.log_y);
+        let mut pieces = runs(s, panel.log_x, panel.log_y);
         if pieces.is_empty() {
             // nothing to draw; keep the legend entry
             pieces.push(Vec::new());
@@ -608,6 +625,7 @@ mod tests {
             xlabel: "t".into(),
             ylabel: "y".into(),
             log_y: false,
+            log_x: false,
             series: vec![
                 Series {
                     label: "line".into(),
@@ -666,10 +684,10 @@ mod tests {
             style: Style::Line,
             color: 0,
         };
-        assert_eq!(runs(&s, true).len(), 2);
-        assert_eq!(runs(&s, true)[0], vec![(1.0, -3.0)]);
-        assert_eq!(runs(&s, false).len(), 2);
-        assert_eq!(runs(&s, false)[0].len(), 2);
+        assert_eq!(runs(&s, false, true).len(), 2);
+        assert_eq!(runs(&s, false, true)[0], vec![(1.0, -3.0)]);
+        assert_eq!(runs(&s, false, false).len(), 2);
+        assert_eq!(runs(&s, false, false)[0].len(), 2);
         assert_eq!(format_log_tick(-8.0), "1e-8");
         assert_eq!(format_log_tick(-8.5), "");
         assert_eq!(format_log_tick(0.0), "1");

@@ -106,6 +106,8 @@ pub fn figure() -> Result<Figure, Error> {
              {GRID_POINTS} points on [0, 30]"
         )],
         t,
+        x_label: "t".into(),
+        x_log: false,
         panels: vec![
             Panel {
                 title: "(a) Load".into(),

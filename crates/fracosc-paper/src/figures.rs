@@ -71,8 +71,12 @@ pub struct Figure {
     pub title: String,
     /// Lines printed under the title: the methods, the measured errors, notes.
     pub caption: Vec<String>,
-    /// The common time grid.
+    /// The common abscissae: the time grid (or the frequencies, see [`Figure::x_label`]).
     pub t: Vec<f64>,
+    /// The abscissa's name: `t`, or `omega` for frequency plots (also the CSV column).
+    pub x_label: String,
+    /// Whether the abscissa is drawn on a log scale.
+    pub x_log: bool,
     /// Panels, left to right.
     pub panels: Vec<Panel>,
 }
@@ -190,6 +194,8 @@ pub fn figure1() -> Result<Figure, Error> {
                 .into(),
         ],
         t,
+        x_label: "t".into(),
+        x_log: false,
         panels: vec![
             Panel {
                 title: "(a) Displacement".into(),
@@ -265,6 +271,8 @@ pub fn figure2() -> Result<Figure, Error> {
             ),
         ],
         t,
+        x_label: "t".into(),
+        x_log: false,
         panels: vec![
             Panel {
                 title: "(a) Displacement".into(),
@@ -358,6 +366,8 @@ pub fn figure3() -> Result<Figure, Error> {
             },
         ],
         t,
+        x_label: "t".into(),
+        x_log: false,
     })
 }
 
@@ -427,6 +437,8 @@ pub fn figure4() -> Result<Figure, Error> {
             },
         ],
         t,
+        x_label: "t".into(),
+        x_log: false,
     })
 }
 

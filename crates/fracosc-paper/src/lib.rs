@@ -34,6 +34,7 @@ pub mod bagley_torvik;
 pub mod errata;
 mod error;
 pub mod figures;
+pub mod frequency;
 
 pub use error::Error;
 pub use figures::{Curve, CurveKind, Figure, Panel, Scale, figure};

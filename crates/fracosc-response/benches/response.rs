@@ -209,6 +209,16 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
+/// A grid benchmark: name, oscillator, formula force, times, and the peers (name, force,
+/// method).
+type Case = (
+    &'static str,
+    Oscillator,
+    Force,
+    Vec<f64>,
+    Vec<(&'static str, Force, Method)>,
+);
+
 /// Formula forces on time grids: the quadrature's stepping against its per-point form and
 /// against the closed form of the same force (harmonic cases), in one run.
 fn grids(c: &mut Criterion) {
@@ -226,13 +236,7 @@ fn grids(c: &mut Criterion) {
     let light = Oscillator::new(1.0, 0.5, 39.5, 0.5).unwrap();
     let unit = Oscillator::new(1.0, 0.5, 1.0, 0.5).unwrap();
     let w15 = 3.0 * std::f64::consts::PI;
-    let cases: Vec<(
-        &str,
-        Oscillator,
-        Force,
-        Vec<f64>,
-        Vec<(&str, Force, Method)>,
-    )> = vec![
+    let cases: Vec<Case> = vec![
         (
             "fig4 201 points",
             fig4,

@@ -1,6 +1,6 @@
-//! `fracosc figure 1|2|3|4|all|bagley-torvik --out DIR`: recomputes the paper's figures
-//! (`fracosc-paper`) and writes, per figure, `NAME.svg`, `NAME.png`, `NAME.pdf` and
-//! `NAME.csv` (the plotted data) into DIR. `all` is Figures 1–4.
+//! `fracosc figure 1|2|3|4|all|bagley-torvik|frf|random --out DIR`: recomputes the paper's
+//! figures and the others of `fracosc-paper` and writes, per figure, `NAME.svg`, `NAME.png`,
+//! `NAME.pdf` and `NAME.csv` (the plotted data) into DIR. `all` is Figures 1–4.
 
 use crate::common::{Format, Table, fmt_f64};
 use crate::error::{CliError, CliResult};
@@ -13,9 +13,10 @@ use std::path::{Path, PathBuf};
 /// Flags of `fracosc figure`.
 #[derive(Debug, Clone, Args)]
 pub struct FigureArgs {
-    /// Which figure: 1, 2, 3, 4, all (Figures 1–4) or bagley-torvik (y'' + D^{3/2} y + y =
-    /// 8·(t ≤ 1), computed where the solvers accept α = 3/2).
-    #[arg(value_name = "1|2|3|4|all|bagley-torvik")]
+    /// Which figure: 1, 2, 3, 4, all (Figures 1–4), bagley-torvik (y'' + D^{3/2} y + y =
+    /// 8·(t ≤ 1)), frf (Bode plot of the paper's oscillator for α = 0.25…1.5) or random
+    /// (σ_y(t) under white noise from rest, approaching the stationary value).
+    #[arg(value_name = "1|2|3|4|all|bagley-torvik|frf|random")]
     which: String,
     /// Output directory (created if missing); each figure is written as NAME.svg, NAME.png,
     /// NAME.pdf and NAME.csv.
@@ -28,6 +29,8 @@ pub struct FigureArgs {
 enum Which {
     Paper(u32),
     BagleyTorvik,
+    Frf,
+    Random,
 }
 
 fn style(kind: CurveKind) -> Style {
@@ -47,9 +50,14 @@ fn picture(fig: &Figure) -> plot::Plot {
             .iter()
             .map(|p| plot::Panel {
                 title: p.title.clone(),
-                xlabel: "t".into(),
+                xlabel: if fig.x_label == "omega" {
+                    "ω".into()
+                } else {
+                    fig.x_label.clone()
+                },
                 ylabel: p.ylabel.clone(),
                 log_y: p.scale == Scale::Log10,
+                log_x: fig.x_log,
                 series: p
                     .curves
                     .iter()
@@ -70,7 +78,7 @@ fn picture(fig: &Figure) -> plot::Plot {
 fn table(fig: &Figure) -> Table {
     let curves: Vec<&fracosc_paper::Curve> = fig.panels.iter().flat_map(|p| &p.curves).collect();
     let mut table = Table {
-        header: std::iter::once("t".to_string())
+        header: std::iter::once(fig.x_label.clone())
             .chain(curves.iter().map(|c| c.column.clone()))
             .collect(),
         rows: Vec::new(),
@@ -98,10 +106,12 @@ fn parse(which: &str) -> CliResult<Vec<Which>> {
     match which {
         "all" => Ok((1..=4).map(Which::Paper).collect()),
         "bagley-torvik" => Ok(vec![Which::BagleyTorvik]),
+        "frf" => Ok(vec![Which::Frf]),
+        "random" => Ok(vec![Which::Random]),
         s => match s.parse::<u32>() {
             Ok(n @ 1..=4) => Ok(vec![Which::Paper(n)]),
             _ => Err(CliError::BadInput(format!(
-                "invalid figure '{}': allowed values are 1, 2, 3, 4, all and bagley-torvik",
+                "invalid figure '{}': allowed values are 1, 2, 3, 4, all, bagley-torvik, frf and random",
                 crate::error::shown(s)
             ))),
         },
@@ -122,11 +132,15 @@ pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
         let fig = match w {
             Which::Paper(n) => fracosc_paper::figure(n),
             Which::BagleyTorvik => fracosc_paper::bagley_torvik::figure(),
+            Which::Frf => fracosc_paper::frequency::frf_figure(),
+            Which::Random => fracosc_paper::frequency::random_figure(),
         }
         .map_err(|e| {
             let name = match w {
                 Which::Paper(n) => format!("figure {n}"),
                 Which::BagleyTorvik => "figure bagley-torvik".into(),
+                Which::Frf => "figure frf".into(),
+                Which::Random => "figure random".into(),
             };
             CliError::Compute(format!("{name} cannot be computed: {e}"))
         })?;

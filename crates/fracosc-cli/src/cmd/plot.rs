@@ -38,6 +38,9 @@ pub struct PlotArgs {
     /// Logarithmic y axis (values ≤ 0 leave gaps).
     #[arg(long = "log-y")]
     log_y: bool,
+    /// Logarithmic x axis (values ≤ 0 leave gaps), e.g. for `fracosc frf` output.
+    #[arg(long = "log-x")]
+    log_x: bool,
     /// Title above the plot (default: the file name).
     #[arg(long, value_name = "TEXT")]
     title: Option<String>,
@@ -211,6 +214,7 @@ pub fn run(a: &PlotArgs, format: Format) -> CliResult<String> {
                 String::new()
             },
             log_y: a.log_y,
+            log_x: a.log_x,
             series,
         }],
     };

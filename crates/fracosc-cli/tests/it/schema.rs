@@ -59,9 +59,12 @@ fn same_at_every_digits(args: &[&str]) -> Vec<(String, String)> {
     base
 }
 
+/// `(key, JSON type)` of every top-level key, in order.
+type Keys = Vec<(String, String)>;
+
 /// The same keys, in the same order, at 4, 15 and 30 digits; the types at 4 and 15 digits
 /// (and those at 30, returned).
-fn same_keys_at_every_digits(args: &[&str]) -> (Vec<(String, String)>, Vec<(String, String)>) {
+fn same_keys_at_every_digits(args: &[&str]) -> (Keys, Keys) {
     let (base, head) = schema(args, "15");
     let (four, h4) = schema(args, "4");
     assert_eq!(

@@ -5,3 +5,4 @@ mod allowance;
 mod bagley_torvik;
 mod errata;
 mod figures;
+mod frequency;
