@@ -266,6 +266,34 @@ pub(crate) fn subtraction_sigma(s: &Shape) -> f64 {
     1.0 / rs
 }
 
+/// Half-width, in `u = ln r`, of the strip around the real axis where the cut integrand
+/// `e^{−rt} W_d(e^u) e^u` is analytic: `e^{−rt}` stays bounded for `|Im u| < π/2`, and `W_d`
+/// has poles at the zeros of `Q(e^u) = P(e^{u+iπ})`, i.e. at `Im u = −(π − arg s)` for the
+/// principal-sheet zeros `s` and `Im u = arg s − π` for those of the next sheet.
+pub(crate) fn strip(z: &crate::roots::Zeros) -> f64 {
+    let mut strip = PI / 2.0;
+    for zz in &z.principal {
+        strip = strip.min(PI - zz.im);
+    }
+    for zz in &z.next_sheet {
+        strip = strip.min(zz.im - PI);
+    }
+    strip
+}
+
+/// Step `h` of the trapezoid rule in `u = ln r` whose discretisation error is below
+/// `10^{−digits}` of the integrand's scale, for an integrand analytic in `|Im u| < strip`.
+///
+/// The error of the rule is `≈ e^{−2πy/h} (1/cos y)⁴ M` for the contour at `Im u = ±y`
+/// (`y = min(0.8 strip, 1.1)`, where `e^{−rt}` is still bounded by `e^{−rt cos y}`), with
+/// `M ≲ strip^{−2}` near a zero close to the cut; `h` solves that error `= 10^{−digits}`.
+/// Shared by the cut rule of [`crate::Green`] and by [`crate::ExpSum`].
+pub(crate) fn lattice_step(strip: f64, digits: f64) -> f64 {
+    let y = (0.8 * strip).min(1.1);
+    2.0 * PI * y
+        / (digits * std::f64::consts::LN_10 - 4.0 * y.cos().ln() - 2.0 * strip.min(1.0).ln())
+}
+
 /// Precomputed data of one kernel's cut integral.
 #[derive(Debug, Clone)]
 pub(crate) struct KernelCut {
@@ -412,10 +440,7 @@ impl CutRule {
     }
 
     fn grid(s: &Shape, t_min: f64, scale: f64, strip: f64) -> (f64, f64, f64) {
-        let y = (0.8 * strip).min(1.1);
-        // error ≈ e^{−2πy/h} (1/cos y)^4 M, M ≲ strip^{-2} near a zero close to the cut; ≤ 1e-19
-        let h = 2.0 * PI * y
-            / (19.0 * std::f64::consts::LN_10 - 4.0 * y.cos().ln() - 2.0 * strip.min(1.0).ln());
+        let h = lattice_step(strip, 19.0);
         let sigma = subtraction_sigma(s);
         // reach well below the scale where the subtracted terms are switched off
         let r_lo = 1e-30 * scale.min(1.0 / sigma);

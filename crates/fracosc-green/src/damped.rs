@@ -70,6 +70,12 @@ impl Damped {
         }
     }
 
+    /// `(γ, q, μ)`: `γ = c/(2m)`, `q = γ² − k/m` rounded from 128 bits (its sign is exact for
+    /// the f64 inputs up to that rounding) and `μ = √q` for `q > 0` (0 otherwise).
+    pub(crate) fn gamma_q_mu(&self) -> (f64, f64, f64) {
+        (self.gamma, self.q, self.mu)
+    }
+
     /// The phase `ω t` (0 unless underdamped).
     pub(crate) fn phase(&self, t: f64) -> f64 {
         self.pole.im.hi * t

@@ -4,7 +4,7 @@
 use crate::cut::{CutRule, Shape};
 use crate::damped::Damped;
 use crate::pole::Pole;
-use crate::roots::{self, Zeros};
+use crate::roots;
 use crate::series::SeriesF64;
 use crate::{Error, Kernel, Oscillator, Parallelism};
 use num_complex::Complex64;
@@ -157,30 +157,8 @@ impl Green {
                 strip: PI / 2.0,
             });
         }
-        let z = if c == 0.0 {
-            Zeros {
-                principal: vec![Complex64::new(0.5 * (k / m).ln(), PI / 2.0)],
-                next_sheet: Vec::new(),
-            }
-        } else {
-            roots::find_zeros(&p)?
-        };
-        // one zero in the upper half of the principal sheet, none for k = 0 with α > 1 (its
-        // zero (ln(c/m) + iπ)/(2 − α) has left the sheet)
-        let expected = usize::from(k > 0.0 || alpha < 1.0);
-        if z.principal.len() != expected {
-            return Err(Error::RootFinding(format!(
-                "expected {expected} zero(s) in the upper half of the principal sheet, found {}",
-                z.principal.len()
-            )));
-        }
-        let mut strip = PI / 2.0;
-        for zz in &z.principal {
-            strip = strip.min(PI - zz.im);
-        }
-        for zz in &z.next_sheet {
-            strip = strip.min(zz.im - PI);
-        }
+        let z = roots::cut_zeros(&p)?;
+        let strip = crate::cut::strip(&z);
         // zeros and residues from the zero refined at 128 bits: the zero as a double-double
         // (the phase Im(s)·t is reduced in double-double), the residues correctly rounded
         let pm = crate::mp::OscillatorMp::from_f64(&p);
@@ -229,6 +207,16 @@ impl Green {
             s_plus,
             strip,
         })
+    }
+
+    /// The zero `s₁` in the upper half of the principal sheet with the residues of `1/P` and
+    /// of `s^{α−1}/P` there (`None` without a poles + cut form: `α = 1`, `c = k = 0`, or `k = 0`
+    /// with `α > 1`).
+    pub(crate) fn principal_pole(&self) -> Option<(Complex64, Complex64, Complex64)> {
+        let s1 = *self.zeros.first()?;
+        let res = *self.residues[Kernel::G.index()].first()?;
+        let res_h = *self.residues[Kernel::CaputoH.index()].first()?;
+        Some((s1, res, res_h))
     }
 
     /// The parameters.

@@ -44,6 +44,7 @@
 mod cut;
 mod damped;
 mod error;
+pub mod expsum;
 mod green;
 pub mod mp;
 mod params;
@@ -53,6 +54,7 @@ mod series;
 
 pub use cut::CutDensity;
 pub use error::Error;
+pub use expsum::ExpSum;
 pub use green::Green;
 pub use params::{Kernel, Oscillator, Parallelism};
 pub use roots::{principal_zero_count, principal_zeros, s_plus};

@@ -689,25 +689,8 @@ fn poles_cut_mp(
     kernel: Kernel,
     digits: u32,
 ) -> Result<MpValue, Error> {
-    let zeros = if ap.c() == 0.0 {
-        roots::Zeros {
-            principal: vec![num_complex::Complex64::new(
-                0.5 * (ap.k() / ap.m()).ln(),
-                std::f64::consts::FRAC_PI_2,
-            )],
-            next_sheet: Vec::new(),
-        }
-    } else {
-        roots::find_zeros(ap)?
-    };
-    let pi = std::f64::consts::PI;
-    let mut strip = pi / 2.0;
-    for z in &zeros.principal {
-        strip = strip.min(pi - z.im);
-    }
-    for z in &zeros.next_sheet {
-        strip = strip.min(z.im - pi);
-    }
+    let zeros = roots::cut_zeros(ap)?;
+    let strip = cut::strip(&zeros);
     let shape = Shape::new(ap.m(), ap.c(), ap.k(), ap.alpha());
     let tf = t.to_f64();
     let tol = 10f64.powf(-f64::from(digits) - 1.0);

@@ -274,6 +274,28 @@ pub(crate) fn find_zeros(p: &Oscillator) -> Result<Zeros, Error> {
     })
 }
 
+/// The zeros the poles + cut representation needs (`α ≠ 1`), with their count checked: one in
+/// the upper half of the principal sheet, none for `k = 0` with `α > 1` (its zero
+/// `(ln(c/m) + iπ)/(2 − α)` has left the sheet); `c = 0` gives the classical `i√(k/m)`.
+pub(crate) fn cut_zeros(p: &Oscillator) -> Result<Zeros, Error> {
+    let z = if p.c() == 0.0 {
+        Zeros {
+            principal: vec![Complex64::new(0.5 * (p.k() / p.m()).ln(), PI / 2.0)],
+            next_sheet: Vec::new(),
+        }
+    } else {
+        find_zeros(p)?
+    };
+    let expected = usize::from(p.k() > 0.0 || p.alpha() < 1.0);
+    if z.principal.len() != expected {
+        return Err(Error::RootFinding(format!(
+            "expected {expected} zero(s) in the upper half of the principal sheet, found {}",
+            z.principal.len()
+        )));
+    }
+    Ok(z)
+}
+
 /// Number of zeros of `P(s) = m s² + c s^α + k` in the upper half of the principal sheet
 /// (`0 < arg s < π`), counted by the argument principle.
 ///

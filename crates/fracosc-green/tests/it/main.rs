@@ -6,6 +6,7 @@
 mod agreement;
 mod differential;
 mod errors;
+mod expsum;
 mod properties;
 mod reference;
 mod regressions;
