@@ -6,8 +6,9 @@
 //! Caputo kernel `H = L⁻¹[s^{α−1}/P]` on the same nodes. Every integral of `G` or `H` against
 //! an exponential is then exact mode by mode (what the response paths use).
 //!
-//! The zero `s₁`, its residues and the strip are those of [`crate::Green`] (one zero finder,
-//! argument principle and 128-bit refinement). `α = 1` gives its two real modes or the double
+//! The zero `s₁` and the strip are those of [`crate::Green`] (one zero finder: argument
+//! principle and Newton); [`crate::Green::exp_sum`] also takes its 128-bit residues,
+//! [`ExpSum::new`] computes them in f64 (a tenth of the cost of the 128-bit ones). `α = 1` gives its two real modes or the double
 //! mode `t e^{−γt}/m`, `c = k = 0` the double mode `t/m`, and `k = 0` with `1 < α < 2` (no
 //! zero on the sheet, `G ~ t^{α−1}/(c Γ(α))` grows: no exponential sum) keeps a [`crate::Green`].
 //!
@@ -189,13 +190,16 @@ impl ExpSum {
             })?;
             (z1, crate::cut::strip(&z))
         };
-        let (pole, res) = crate::mp::pole_f64(&crate::mp::OscillatorMp::from_f64(osc), z1)?;
+        // the Newton-polished zero of the argument-principle search; the residues in f64 (the
+        // 128-bit ones of `Green` cost ten times the whole construction here)
+        let s1 = z1.exp();
+        let res = 1.0 / dp(osc, s1);
         ExpSum::poles_cut(
             osc,
             horizon,
-            pole.value(),
-            res[Kernel::G.index()],
-            res[Kernel::CaputoH.index()],
+            s1,
+            res,
+            s1.powf(osc.alpha() - 1.0) * res,
             strip,
         )
     }

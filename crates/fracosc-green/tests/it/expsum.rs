@@ -90,10 +90,15 @@ fn both_constructors_give_the_same_sum() {
         let p = Oscillator::new(m, c, k, a).unwrap();
         let a = ExpSum::new(&p, 5.0).unwrap();
         let b = Green::new(p).unwrap().exp_sum(5.0).unwrap();
-        assert_eq!(a.r, b.r);
-        assert_eq!(a.s1, b.s1);
+        // the same zero (f64 Newton against its 128-bit refinement) and lattice
+        assert!((a.s1 - b.s1).norm() <= 4.0 * f64::EPSILON * b.s1.norm());
+        assert_eq!(a.r.len(), b.r.len());
         for t in [0.0, 0.01, 0.3, 2.0, 5.0] {
-            assert_eq!(a.eval_pair(t), b.eval_pair(t));
+            let (x, y) = (a.eval_pair(t), b.eval_pair(t));
+            assert!(
+                (x.0 - y.0).abs() <= 1e-15 && (x.1 - y.1).abs() <= 1e-14,
+                "{p:?} {t}"
+            );
         }
     }
 }
