@@ -27,17 +27,41 @@ pub(crate) struct SeriesF64 {
     k_over_m: f64,
     /// All nonzero rows are stored (c = 0: one row).
     complete: bool,
+    /// Number of rows built ([`row_count`]).
+    max_rows: u32,
 }
 
-/// Maximum number of rows kept (plenty for `s₊ t ≤ 1`).
+/// Maximum number of rows kept (plenty for `s₊ t ≤ 1` unless `α` is near 2).
 const MAX_ROWS: u32 = 32;
+/// Maximum number of rows kept for `k = 0`, where each row is one term
+/// `(−c/m)^j t^{(2−α)j+1−d}/(m Γ(…))`: at `s₊ t ≤ 1` the terms fall below `1e-19` once
+/// `Γ((2−α)j + 2) > 1e19`, i.e. after about `19/(2−α)` rows (190 at α = 1.9); beyond this
+/// cap (α > 1.99) the rug path takes over as before.
+const MAX_ROWS_K0: u32 = 2048;
+
+/// Largest `Σ|terms| / |sum|` accepted for `k = 0` (rounding `≈ 1e-15` of the value at most);
+/// beyond it the rug path takes the value.
+const K0_CANCEL: f64 = 8.0;
+
+/// Rows needed at `s₊ t ≤ 1`: [`MAX_ROWS`], or for `k = 0` enough single-term rows for the
+/// slowest decay `1/Γ((2−α)j + 2)`.
+fn row_count(p: &Oscillator) -> u32 {
+    if p.c() == 0.0 {
+        1
+    } else if p.k() == 0.0 {
+        let need = (19.0 / (2.0 - p.alpha())).ceil() + 8.0;
+        (need.min(f64::from(MAX_ROWS_K0)) as u32).max(MAX_ROWS)
+    } else {
+        MAX_ROWS
+    }
+}
 
 impl SeriesF64 {
     /// Builds the rows of every kernel, sharing the Γ evaluations between them.
     pub(crate) fn all(p: &Oscillator) -> Vec<SeriesF64> {
         let prec = 64;
         let alpha = Float::with_val(prec, p.alpha());
-        let rows = if p.c() == 0.0 { 1 } else { MAX_ROWS };
+        let rows = row_count(p);
         // Γ((2−α)j + 1) and Γ((2−α)j + 3 − α); the other kernels' Γ differ by integer shifts
         let mut cache = Vec::new();
         for j in 0..rows {
@@ -103,6 +127,7 @@ impl SeriesF64 {
             alpha: p.alpha(),
             k_over_m: p.k() / p.m(),
             complete: p.c() == 0.0,
+            max_rows: row_count(p),
         }
     }
 
@@ -110,6 +135,7 @@ impl SeriesF64 {
     pub(crate) fn eval(&self, t: f64) -> Result<f64, Error> {
         let t2 = t * t * self.k_over_m;
         let mut total = 0.0f64;
+        let mut abs_total = 0.0f64;
         let mut small_rows = 0;
         for row in &self.rows {
             let first = row.coef * t.powf(row.expo);
@@ -119,6 +145,7 @@ impl SeriesF64 {
             let jf = f64::from(row.j);
             loop {
                 row_sum += term;
+                abs_total += term.abs();
                 let beta = 2.0 * f64::from(n) + (2.0 - self.alpha) * jf + 2.0 - self.d;
                 let ratio =
                     -(f64::from(n) + jf + 1.0) / (f64::from(n) + 1.0) * t2 / (beta * (beta + 1.0));
@@ -138,6 +165,17 @@ impl SeriesF64 {
             if first.abs() <= 1e-19 * total.abs() {
                 small_rows += 1;
                 if small_rows >= 2 {
+                    if self.k_over_m == 0.0 && abs_total > K0_CANCEL * total.abs() {
+                        // k = 0, α near 2: Σ|terms| ~ E_{2−α}(x) grows like 1/(1 − x) as
+                        // x = (c/m) t^{2−α} → 1, so the rows cancel near 1/s₊
+                        return Err(Error::NotConverged {
+                            what: "f64 double series",
+                            detail: format!(
+                                "the rows cancel {:.1e}-fold at t = {t}",
+                                abs_total / total.abs()
+                            ),
+                        });
+                    }
                     return Ok(total);
                 }
             } else {
@@ -149,7 +187,7 @@ impl SeriesF64 {
         }
         Err(Error::NotConverged {
             what: "f64 double series",
-            detail: format!("{MAX_ROWS} rows at t = {t}"),
+            detail: format!("{} rows at t = {t}", self.max_rows),
         })
     }
 }

@@ -274,3 +274,36 @@ fn k_zero_at_alpha_three_halves_has_a_pole_at_zero() {
         run(check_mp(params(1.0, 2.0, 0.0, 1.5), Kernel::G, t, 20));
     }
 }
+
+/// k = 0 with α near 2: each row of the double series is one term `∝ x^j/Γ((2−α)j + 2)`,
+/// `x = (c/m) t^{2−α} ≤ 1` below `1/s₊`, which needs about `19/(2−α)` rows (32 were kept, so
+/// every value fell through to the rug path, ~5 ms each); the f64 series against rug at 25
+/// digits (poles + cut).
+#[test]
+fn k0_alpha_near_two_series_rows_match_rug() {
+    for (c, alpha) in [(1.0, 1.9), (3.0, 1.97), (0.2, 1.6)] {
+        let p = Oscillator::new(1.0, c, 0.0, alpha).unwrap();
+        let g = Green::new(p).unwrap();
+        let pm = fracosc_green::mp::OscillatorMp::from_f64(&p);
+        for frac in [1e-6, 1e-3, 0.1, 0.5, 0.99] {
+            let t = frac * g.series_threshold();
+            for kernel in [Kernel::G, Kernel::DG, Kernel::CaputoH] {
+                let v = g.eval(t, kernel).unwrap();
+                let r = fracosc_green::mp::eval(
+                    &pm,
+                    &rug::Float::with_val(53, t),
+                    kernel,
+                    25,
+                    fracosc_green::mp::Method::PolesCut,
+                )
+                .unwrap()
+                .value
+                .to_f64();
+                assert!(
+                    (v - r).abs() <= 1e-14 * r.abs(),
+                    "c = {c}, alpha = {alpha}, t = {t}, {kernel:?}: {v:e} vs {r:e}"
+                );
+            }
+        }
+    }
+}
