@@ -32,8 +32,26 @@ pub(crate) const MAX_BASE_PANELS: usize = 8_000;
 /// Most panel evaluations over all time points (points × panels up to each point).
 pub(crate) const MAX_PANEL_WORK: f64 = 4e6;
 
+/// Largest `1/(2 − α)` the quadrature takes for `k = 0`, `1 < α < 2` (no exponential sum:
+/// each node's `G` and `G'` come from fracosc-green, through its rug path wherever the f64
+/// series cancels or does not apply). Measured for `m = c = 1`, `f = 1`, one point at t = 5 on
+/// a loaded 2-core machine: α = 1.9 in 1.9 s, 1.95 in 39 s, 1.97 over 120 s, 1.99 over 300 s.
+pub(crate) const MAX_GROWING_SLOWNESS: f64 = 20.0;
+
 /// Refuses, before any work, requests whose panel count exceeds the limits.
 pub(crate) fn check_budget(es: &ExpSum, t: &[f64]) -> Result<(), Error> {
+    if let Some(g) = es.green() {
+        let slowness = 1.0 / (2.0 - g.oscillator().alpha());
+        if slowness > MAX_GROWING_SLOWNESS {
+            return Err(Error::TooExpensive {
+                what: "the duhamel quadrature for k = 0",
+                needed: slowness,
+                unit: "1/(2 - alpha) (the slowness of the Green's function's series rows; each G value then costs a rug evaluation, minutes per time point)",
+                limit: MAX_GROWING_SLOWNESS,
+                hint: "k = 0 is computed for alpha <= 1.95 (seconds per point); for alpha closer to 2 no response method is fast",
+            });
+        }
+    }
     let h = 3.0 / es.rate;
     let horizon = t.iter().copied().fold(0.0, f64::max);
     let base = horizon / h;

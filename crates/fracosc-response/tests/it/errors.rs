@@ -93,3 +93,45 @@ fn bad_parameters_are_rejected() {
     .unwrap_err();
     assert!(matches!(e, Error::MethodNotApplicable { .. }));
 }
+
+/// k = 0 with α close to 2 would take minutes per point (each G value through rug): refused
+/// before any work, naming the range that runs; α = 1.9 runs.
+#[test]
+fn k0_alpha_near_two_is_refused_up_front() {
+    let t = [0.0, 2.0];
+    let f = Force::formula("1").unwrap();
+    let q = Method::Quadrature(QuadratureOptions::new(1e-10).unwrap());
+    let start = std::time::Instant::now();
+    let osc = Oscillator::new(1.0, 1.0, 0.0, 1.99).unwrap();
+    let e = solve(
+        &osc,
+        &InitialConditions::rest(),
+        &f,
+        &q,
+        &t,
+        Parallelism::Sequential,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::TooExpensive { .. }), "{e}");
+    assert!(e.to_string().contains("alpha <= 1.95"), "{e}");
+    assert!(start.elapsed().as_secs() < 10);
+    let ok = Oscillator::new(1.0, 1.0, 0.0, 1.9).unwrap();
+    let r = solve(
+        &ok,
+        &InitialConditions::rest(),
+        &f,
+        &q,
+        &t,
+        Parallelism::Sequential,
+    )
+    .unwrap();
+    // y = ∫_0^t G, ẏ = G(t) for f = 1; G(2) from fracosc-green
+    let g = fracosc_green::Green::new(ok).unwrap();
+    let g2 = g.eval(2.0, Kernel::G).unwrap();
+    assert!(
+        (r.ydot[1] - g2).abs() <= 1e-12 * g2.abs(),
+        "{} vs {g2}",
+        r.ydot[1]
+    );
+    assert!((r.y[1] - g.eval(2.0, Kernel::IntegralG).unwrap()).abs() <= 1e-12 * r.y[1].abs());
+}
