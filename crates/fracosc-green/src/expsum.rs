@@ -469,6 +469,22 @@ impl ExpSum {
     }
 
     /// Evaluates `G^{(d)}(t)`.
+    ///
+    /// # Accuracy
+    /// Within [`ExpSum::eval_bound`] of the representation, which is within `1e-13·max|G|` of
+    /// `G` (module docs); `G''` extends the lattice upward until its terms fall below `1e-19`.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{ExpSum, Oscillator, expsum::Deriv};
+    /// // over-damped α = 1: G = e^{−t} − e^{−2t}
+    /// let es = ExpSum::new(&Oscillator::new(1.0, 3.0, 2.0, 1.0)?, 10.0)?;
+    /// let exact = (-1f64).exp() - (-2f64).exp();
+    /// assert!((es.eval(1.0, Deriv::G) - exact).abs() < 1e-16);
+    /// assert!(es.eval_bound(1.0, Deriv::G) < 1e-13);
+    /// assert_eq!(es.eval(0.0, Deriv::D1), 1.0);
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
     pub fn eval(&self, t: f64, d: Deriv) -> f64 {
         if t == 0.0 {
             // exact: G(0) = 0, G'(0) = 1/m, G''(0) = 0 (paper Eq. 20)
@@ -532,7 +548,16 @@ impl ExpSum {
     }
 }
 
-/// `(e^z − 1)/z`, accurate near `z = 0`.
+/// `(e^z − 1)/z`, accurate near `z = 0` (Taylor series for `|z| < 0.5`).
+///
+/// # Examples
+/// ```
+/// use fracosc_green::expsum::exprel;
+/// use num_complex::Complex64;
+/// assert_eq!(exprel(Complex64::new(0.0, 0.0)), Complex64::new(1.0, 0.0));
+/// let z = Complex64::new(1e-9, 2e-9);
+/// assert!((exprel(z) - (1.0 + z / 2.0)).norm() < 1e-17);
+/// ```
 pub fn exprel(z: Complex64) -> Complex64 {
     if z.norm() < 0.5 {
         // Taylor: Σ z^n/(n+1)!
@@ -551,7 +576,13 @@ pub fn exprel(z: Complex64) -> Complex64 {
     }
 }
 
-/// Real `(e^x − 1)/x`.
+/// Real `(e^x − 1)/x` (1 at `x = 0`, through `exp_m1`).
+///
+/// # Examples
+/// ```
+/// assert_eq!(fracosc_green::expsum::exprel_real(0.0), 1.0);
+/// assert!((fracosc_green::expsum::exprel_real(1.0) - (std::f64::consts::E - 1.0)).abs() < 1e-15);
+/// ```
 pub fn exprel_real(x: f64) -> f64 {
     if x == 0.0 { 1.0 } else { x.exp_m1() / x }
 }
@@ -589,6 +620,15 @@ impl ExpSum {
     }
 
     /// The Caputo kernel `H(t) = L⁻¹[s^{α−1}/P](t)` (`c > 0`; `H(0) = 0`).
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{Green, Kernel, Oscillator};
+    /// let g = Green::new(Oscillator::new(1.0, 1.0, 1.0, 0.5)?)?;
+    /// let es = g.exp_sum(5.0)?;
+    /// assert!((es.eval_h(2.0) - g.eval(2.0, Kernel::CaputoH)?).abs() < 1e-14);
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
     pub fn eval_h(&self, t: f64) -> f64 {
         if t == 0.0 {
             return 0.0;
@@ -608,6 +648,17 @@ impl ExpSum {
     /// `∫_0^t H = L⁻¹[s^{α−2}/P](t)` and a bound of its error: each mode integrated exactly,
     /// `2 Re[R_H (e^{s₁t} − 1)/s₁] + lump_H t + Σ w_H (1 − e^{−rt})/r` (the Caputo `y1` term
     /// for `α > 1`).
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_green::{ExpSum, Oscillator};
+    /// // α = 1: H = G = e^{−t} − e^{−2t}, ∫_0^t H = (1 − e^{−t}) − (1 − e^{−2t})/2
+    /// let es = ExpSum::new(&Oscillator::new(1.0, 3.0, 2.0, 1.0)?, 10.0)?;
+    /// let (v, err) = es.eval_ih(1.0);
+    /// let exact = (1.0 - (-1f64).exp()) - (1.0 - (-2f64).exp()) / 2.0;
+    /// assert!((v - exact).abs() < 1e-15 && err < 1e-13);
+    /// # Ok::<(), fracosc_green::Error>(())
+    /// ```
     pub fn eval_ih(&self, t: f64) -> (f64, f64) {
         let eps = f64::EPSILON;
         if t == 0.0 {
