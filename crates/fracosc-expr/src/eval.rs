@@ -4,7 +4,7 @@
 //! platform's (IEEE arithmetic, `powf`, `exp`, …); in arbitrary precision each operation is
 //! correctly rounded at the working precision, a decimal literal is rounded once from its
 //! text, and `pi`, `e` are the constants at that precision. `e^x` is evaluated as `exp(x)`
-//! in both.
+//! in both, and `x^2` as `x·x` in f64 (correctly rounded, where `powf` may be an ulp off).
 
 use crate::error::Error;
 use crate::expr::{CmpOp, Expr, Func, Node};
@@ -82,6 +82,9 @@ fn step_f64(nodes: &[Node], v: &[f64], i: usize, t: f64) -> f64 {
         Node::Pow(a, b) => {
             if matches!(nodes[a], Node::E) {
                 v[b].exp()
+            } else if v[b] == 2.0 {
+                // correctly rounded, where `powf` may be an ulp off
+                v[a] * v[a]
             } else {
                 v[a].powf(v[b])
             }
