@@ -6,7 +6,8 @@ use crate::matrix::{MatrixGreen, MatrixKernel};
 use crate::{Error, Model, Modes, sdof};
 use faer::Mat;
 use fracosc_response::{
-    Derivative, Force, ForceKind, HarmonicKind, InitialConditions, Method, Parallelism,
+    Derivative, Force, ForceKind, HarmonicKind, InitialConditions, Method, Parallelism, StepMode,
+    step_duhamel,
 };
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -180,7 +181,10 @@ fn modal(model: &Model, modes: &Modes, t: &[f64], par: Parallelism) -> Result<Md
                 &[q0[i]],
                 &[q1[i]],
                 model.derivative(),
-                &fi,
+                Loads {
+                    closed: &fi,
+                    stepped: &[],
+                },
                 t,
                 Parallelism::Sequential,
             )?;
@@ -394,21 +398,84 @@ fn exponential_forces(model: &Model) -> Result<Vec<(Complex64, Vec<Complex64>)>,
 }
 
 fn matrix(model: &Model, t: &[f64], par: Parallelism) -> Result<MdofResponse, Error> {
-    let forces = exponential_forces(model)?;
+    // exponential and harmonic forces in closed form; any formula or sampled force: every
+    // force by exact stepping of the Duhamel integral over G's exponentials
+    let (forces, stepped) = match exponential_forces(model) {
+        Ok(f) => (f, &[][..]),
+        Err(Error::MethodNotApplicable { .. }) => (Vec::new(), model.forces()),
+        Err(e) => return Err(e),
+    };
     let [y, yd, ye, yde] = matrix_core(
         model.system(),
         model.y0(),
         model.y1(),
         model.derivative(),
-        &forces,
+        Loads {
+            closed: &forces,
+            stepped,
+        },
         t,
         par,
     )?;
     finish(t, y, yd, ye, yde, MdofMethod::Matrix)
 }
 
+/// Interpolation tolerance of the stepped Duhamel integrals (relative to each force's
+/// largest value), the accurate choice of fracosc-response's quadrature.
+pub(crate) const STEP_RTOL: f64 = 1e-15;
+
+/// `G∗F` and `G'∗F` for any forces by [`fracosc_response::step_duhamel`] over the
+/// exponentials of `G` (a conjugate pair as one mode of twice the weight): `[y, ẏ, err y,
+/// err ẏ]`, each `[dof][time]`.
+fn stepped_part(
+    g: &MatrixGreen,
+    forces: &[Force],
+    t: &[f64],
+    par: Parallelism,
+) -> Result<[Vec<Vec<f64>>; 4], Error> {
+    let n = g.n();
+    let forced: Vec<usize> = (0..n)
+        .filter(|&j| !matches!(forces[j].kind(), ForceKind::None))
+        .collect();
+    if forced.is_empty() {
+        return Ok(std::array::from_fn(|_| vec![vec![0.0; t.len()]; n]));
+    }
+    // each weight's error: rounding of the residue or node weight, and the cut rule's
+    // estimate relative to max|G|
+    let weight_rtol = 8.0 * f64::EPSILON + g.cut_error();
+    let modes: Vec<StepMode> = g
+        .exponentials()
+        .into_iter()
+        .filter(|(mu, _)| mu.im >= 0.0)
+        .map(|(mu, w)| {
+            let scale = if mu.im > 0.0 { 2.0 } else { 1.0 };
+            let weights = (0..n)
+                .flat_map(|i| forced.iter().map(move |&j| (i, j)))
+                .map(|(i, j)| w[(i, j)] * scale)
+                .collect();
+            StepMode::new(mu, weights, weight_rtol)
+        })
+        .collect::<Result<_, _>>()?;
+    let force = |x: f64, out: &mut [f64]| -> Result<(), fracosc_response::Error> {
+        for (o, &j) in out.iter_mut().zip(&forced) {
+            *o = forces[j].eval(x)?;
+        }
+        Ok(())
+    };
+    let r = step_duhamel(&modes, n, forced.len(), &force, t, STEP_RTOL, par)?;
+    Ok([r.value, r.rate_value, r.value_error, r.rate_value_error])
+}
+
 /// Forces as `Re Σ b e^{λt}`.
 type ExpForces = [(Complex64, Vec<Complex64>)];
+
+/// The forces of the matrix route: in closed form, or (one force per degree of freedom)
+/// stepped.
+#[derive(Clone, Copy)]
+struct Loads<'a> {
+    closed: &'a ExpForces,
+    stepped: &'a [Force],
+}
 
 /// The matrix route: `[y, ẏ, err y, err ẏ]`, each `[dof][time]`.
 fn matrix_core(
@@ -416,10 +483,14 @@ fn matrix_core(
     y0: &[f64],
     y1: &[f64],
     derivative: Derivative,
-    forces: &ExpForces,
+    loads: Loads<'_>,
     t: &[f64],
     par: Parallelism,
 ) -> Result<[Vec<Vec<f64>>; 4], Error> {
+    let Loads {
+        closed: forces,
+        stepped,
+    } = loads;
     let n = sys.n();
     let alpha = sys.alpha();
     let caputo = derivative == Derivative::Caputo;
@@ -561,6 +632,16 @@ fn matrix_core(
         for q in 0..4 {
             for i in 0..n {
                 out[q][i][k] = r[q][i];
+            }
+        }
+    }
+    if !stepped.is_empty() {
+        let part = stepped_part(&g, stepped, t, par)?;
+        for (o, p) in out.iter_mut().zip(&part) {
+            for (a, b) in o.iter_mut().zip(p) {
+                for (x, v) in a.iter_mut().zip(b) {
+                    *x += v;
+                }
             }
         }
     }

@@ -73,3 +73,4 @@ pub use options::{
 };
 pub use outputs::{MAX_ENERGY_PANELS, Output, Outputs, Series, solve_outputs};
 pub use solve::{Response, solve};
+pub use stepping::{ComponentForce, DuhamelSums, MAX_STEP_COMPONENTS, StepMode, step_duhamel};

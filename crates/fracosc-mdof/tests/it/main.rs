@@ -10,5 +10,6 @@ mod frf;
 mod model;
 mod modes;
 mod reference;
+mod stepped;
 mod support;
 mod zeros;

@@ -13,5 +13,6 @@ mod mp_diff;
 mod outputs;
 mod reference;
 mod regressions;
+mod step_duhamel;
 mod stepping;
 mod wide;
