@@ -1,7 +1,8 @@
 //! Benchmarks: a proportional 200-DOF chain under a harmonic top force at 10³ times (modal
 //! route) and the matrix Green's function of a non-proportional 20-DOF chain at 10³ times,
 //! each against a per-time baseline (everything rebuilt for each time point) in the same
-//! run. Throughput is per time point, so the ratio is the gain of sharing the exponential
+//! run; the non-proportional 20-DOF chain under the formula `sin(0.7 t)` at the top (matrix
+//! route, stepped) against the closed form of the same harmonic load. Throughput is per time point, so the ratio is the gain of sharing the exponential
 //! sums over the times.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -10,8 +11,9 @@ use fracosc_response::Parallelism;
 use std::hint::black_box;
 
 /// A chain of `n` unit masses and unit springs, fixed at the ground; Rayleigh damping
-/// `0.02 M + 0.05 K` (proportional) or dampers at the base and mid-height (not).
-fn chain(n: usize, proportional: bool) -> Model {
+/// `0.02 M + 0.05 K` (proportional) or dampers at the base and mid-height (not); `top` is
+/// the force on the last mass.
+fn chain(n: usize, proportional: bool, top: &str) -> Model {
     let mut m = vec![vec![0.0; n]; n];
     let mut k = vec![vec![0.0; n]; n];
     let mut c = vec![vec![0.0; n]; n];
@@ -38,13 +40,15 @@ fn chain(n: usize, proportional: bool) -> Model {
         c[h + 1][h + 1] = 0.3;
     }
     let mut f = vec!["null".to_string(); n];
-    f[n - 1] = r#"{"harmonic": ["sin", 0.7, 1]}"#.into();
+    f[n - 1] = top.into();
     let text = format!(
         r#"{{"alpha": 0.6, "M": {m:?}, "C": {c:?}, "K": {k:?}, "force": [{}]}}"#,
         f.join(",")
     );
     Model::from_json(&text, &|_| Err("no csv".into())).expect("valid chain")
 }
+
+const HARMONIC: &str = r#"{"harmonic": ["sin", 0.7, 1]}"#;
 
 fn times() -> Vec<f64> {
     (1..=1000).map(|i| 0.05 * i as f64).collect()
@@ -54,7 +58,7 @@ fn bench(c: &mut Criterion) {
     let t = times();
     let mut g = c.benchmark_group("chain200_harmonic");
     g.sample_size(10);
-    let model = chain(200, true);
+    let model = chain(200, true, HARMONIC);
     g.throughput(Throughput::Elements(t.len() as u64));
     g.bench_function("modal_1000t", |b| {
         b.iter(|| {
@@ -85,7 +89,7 @@ fn bench(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("chain20_green");
     g.sample_size(10);
-    let model = chain(20, false);
+    let model = chain(20, false, HARMONIC);
     g.throughput(Throughput::Elements(t.len() as u64));
     g.bench_function("matrix_1000t", |b| {
         b.iter(|| {
@@ -109,6 +113,29 @@ fn bench(c: &mut Criterion) {
             black_box(s)
         })
     });
+    g.finish();
+
+    let mut g = c.benchmark_group("chain20_formula");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(t.len() as u64));
+    for (name, top) in [
+        ("stepped_1000t", r#""sin(0.7*t)""#),
+        ("closed_form_1000t", HARMONIC),
+    ] {
+        let model = chain(20, false, top);
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let r = solve(
+                    &model,
+                    MdofMethod::Matrix,
+                    black_box(&t),
+                    Parallelism::Rayon,
+                )
+                .expect("matrix");
+                black_box(r.y[19].iter().sum::<f64>())
+            })
+        });
+    }
     g.finish();
 }
 

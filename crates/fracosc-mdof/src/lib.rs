@@ -13,13 +13,17 @@
 //!   `det P` on the principal sheet certified by the argument principle, rank-one residues
 //!   `R_p = u uᵀ / (uᵀ P'(s_p) u)`, the cut by a trapezoidal rule in `ln r` with one complex
 //!   LU per node.
-//! - [`solve`]: responses by either route ([`MdofMethod`]); [`receptance`]: `H(iω)`.
+//! - [`solve`]: responses by either route ([`MdofMethod`]); on the matrix route exponential
+//!   and harmonic forces in closed form, formula and sampled forces by exact stepping of the
+//!   Duhamel integral over `G`'s exponentials ([`fracosc_response::step_duhamel`]);
+//!   [`receptance`]: `H(iω)`.
 //!
 //! # Accuracy
 //! Matrix route against mpmath (tests/data/, Talbot at 45 and 60 digits): ≤ 1.7e-15 of
 //! max|y| and ≤ 1.2e-15 of max|G| on 2- and 3-DOF non-proportional systems (α = 0.5, 0.6,
 //! 1.5 and 1; allowance 1e-12); modal and matrix routes agree to ≤ 1e-12 of max|y| on
-//! proportional systems; n = 1 is fracosc-response's solver. The error estimates of
+//! proportional systems; formula forces on the matrix route within 4.9e-15 of max|y| of
+//! the closed forms of the same loads; n = 1 is fracosc-response's solver. The error estimates of
 //! [`MdofResponse`] bound the measured errors on the reference systems.
 //!
 //! # Examples

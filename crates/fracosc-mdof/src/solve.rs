@@ -1,6 +1,8 @@
 //! Responses `y(t)`, `ẏ(t)` of a [`Model`]: the modal path (proportional damping, one
 //! fracosc-response solve per mode and force) and the matrix path (the matrix Green's
-//! function as a sum of exponentials, closed-form convolutions).
+//! function as a sum of exponentials: closed-form convolutions for exponential and harmonic
+//! forces, exact stepping by [`fracosc_response::step_duhamel`] for formula and sampled
+//! forces).
 
 use crate::matrix::{MatrixGreen, MatrixKernel};
 use crate::{Error, Model, Modes, sdof};
@@ -19,7 +21,7 @@ pub enum MdofMethod {
     Auto,
     /// Uncoupled modes solved by fracosc-response (proportional damping only).
     Modal,
-    /// The matrix Green's function (any damping; exponential, harmonic or no forces).
+    /// The matrix Green's function (any damping, any force).
     Matrix,
 }
 
@@ -63,17 +65,26 @@ pub struct MdofResponse {
 /// Matrix: Riemann–Liouville `y = G' M y0 + G M y1 + G∗F`, `ẏ = G'' M y0 + G' M y1 + G'∗F`;
 /// Caputo `y = G' M y0 + H C y0 + G M y1 (+ H₂ C y1 for α > 1) + G∗F`,
 /// `ẏ = −G K y0 + G' M y1 (+ H C y1 for α > 1) + G'∗F`, with `G∗F` in closed form per
-/// exponential of `G` for exponential and harmonic forces.
+/// exponential of `G` for exponential and harmonic forces. With any formula or sampled
+/// force, every force goes through [`fracosc_response::step_duhamel`]: `G = Re Σ W_μ e^{μt}`
+/// (a conjugate pair of zeros as one mode of weight `2 R_p`, each cut node as a real mode),
+/// one force component per forced degree of freedom, the states
+/// `∫_0^t e^{μ(t−τ)} f_j(τ) dτ` advanced exactly between output times with the force
+/// interpolated at 16 Gauss points on bisected pieces (to `1e-15` of each force's largest
+/// value), `G∗F = Re Σ W_μ z_μ`, `G'∗F = Re Σ μ W_μ z_μ`.
 ///
 /// # Errors
-/// [`Error::Time`]; [`Error::MethodNotApplicable`] for `modal` on non-proportional damping
-/// or `matrix` with a formula or sampled force; the errors of [`MatrixGreen::new`] and of
-/// fracosc-response.
+/// [`Error::Time`]; [`Error::MethodNotApplicable`] for `modal` on non-proportional damping;
+/// the errors of [`MatrixGreen::new`] and of fracosc-response (a stepped force beyond its
+/// piece budget is [`fracosc_response::Error::TooExpensive`]).
 ///
 /// # Accuracy
 /// Modal: the single-oscillator solver's error per mode (its estimates are carried). Matrix:
 /// ≤ 1e-12 of max|y| against mpmath on the 2- and 3-DOF reference systems; both routes agree
-/// to ≤ 1e-12 of max|y| on proportional systems (tests/it).
+/// to ≤ 1e-12 of max|y| on proportional systems; formula forces by stepping within 4.9e-15
+/// of max|y| of the closed forms of the same harmonic and exponential loads on 2- and 3-DOF
+/// non-proportional systems, formula and sampled forces within 2.2e-15 of the modal route on
+/// a proportional one (tests/it).
 ///
 /// # Examples
 /// ```
@@ -374,7 +385,7 @@ fn exponential_forces(model: &Model) -> Result<Vec<(Complex64, Vec<Complex64>)>,
                 return Err(Error::MethodNotApplicable {
                     method: "matrix",
                     reason: format!(
-                        "the force of degree of freedom {} is a formula or sampled data; the matrix method takes exponential, harmonic or no forces (formula and sampled forces need proportional damping and the modal method)",
+                        "the force of degree of freedom {} is a formula or sampled data: no closed form (the matrix route steps it)",
                         j + 1
                     ),
                 });

@@ -15,10 +15,11 @@ pub const MODES: f64 = 1e-13;
 /// n = 1 matrix route vs fracosc-response, relative to `max(|y|, |ẏ|)` (measured: ≤ 3e-15).
 pub const MATRIX_VS_SDOF: f64 = 1e-14;
 /// Matrix route, formula force by stepping vs the closed form of the same harmonic or
-/// exponential load, relative to `max|y|` (and `max|ẏ|`) (measured: see the test's output).
+/// exponential load, relative to `max|y|` (and `max|ẏ|`) (measured: ≤ 4.9e-15 on the 2- and
+/// 3-DOF systems, 7.2e-15 on the 20-DOF chain).
 pub const STEPPED_VS_CLOSED_FORM: f64 = 1e-12;
 /// Stepped matrix route vs the modal route, formula forces on a proportional system,
-/// relative to `max|y|` (measured: see the test's output).
+/// relative to `max|y|` (measured: ≤ 1.7e-15 formula, ≤ 2.2e-15 sampled).
 pub const STEPPED_VS_MODAL: f64 = 1e-12;
 /// Largest error estimate of the stepped route, relative to `max|y|`.
 pub const STEPPED_ESTIMATE: f64 = 1e-12;

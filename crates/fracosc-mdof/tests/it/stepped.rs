@@ -207,3 +207,55 @@ fn a_sampled_force_matches_the_modal_route_on_a_proportional_system() {
         "y {dy:e}, ydot {dyd:e}"
     );
 }
+
+#[test]
+fn a_twenty_storey_chain_under_a_formula_load_matches_the_closed_form() {
+    // unit masses and springs, dampers at the base and mid-height (non-proportional)
+    let n = 20;
+    let mut m = vec![vec![0.0; n]; n];
+    let mut k = vec![vec![0.0; n]; n];
+    let mut c = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        m[i][i] = 1.0;
+        k[i][i] = if i + 1 < n { 2.0 } else { 1.0 };
+        if i + 1 < n {
+            k[i][i + 1] = -1.0;
+            k[i + 1][i] = -1.0;
+        }
+    }
+    c[0][0] = 0.5;
+    c[10][10] = 0.3;
+    c[10][11] = -0.3;
+    c[11][10] = -0.3;
+    c[11][11] = 0.3;
+    let text = |top: &str| {
+        let mut f = vec!["null".to_string(); n];
+        f[n - 1] = top.into();
+        format!(
+            r#"{{"alpha": 0.6, "M": {m:?}, "C": {c:?}, "K": {k:?}, "force": [{}]}}"#,
+            f.join(",")
+        )
+    };
+    let t: Vec<f64> = (1..=200).map(|i| 0.25 * i as f64).collect();
+    let a = solve(
+        &model(&text(r#"{"harmonic": ["sin", 0.7, 1]}"#)),
+        MdofMethod::Matrix,
+        &t,
+        Parallelism::Rayon,
+    )
+    .expect("closed form");
+    let b = solve(
+        &model(&text(r#""sin(0.7*t)""#)),
+        MdofMethod::Matrix,
+        &t,
+        Parallelism::Rayon,
+    )
+    .expect("stepped");
+    let dy = max_diff(&a.y, &b.y) / max_abs(&a.y);
+    let dyd = max_diff(&a.ydot, &b.ydot) / max_abs(&a.ydot);
+    eprintln!("20-DOF chain, stepped vs closed form: y {dy:e}, ydot {dyd:e}");
+    assert!(
+        dy <= STEPPED_VS_CLOSED_FORM && dyd <= STEPPED_VS_CLOSED_FORM,
+        "y {dy:e}, ydot {dyd:e}"
+    );
+}
