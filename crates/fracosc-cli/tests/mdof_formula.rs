@@ -1,7 +1,7 @@
 //! `fracosc mdof` with a formula force on a non-proportional model: the matrix route steps
 //! the Duhamel integral, and agrees with mpmath and with the closed form of the same load.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Writes `text` to a fresh file under the target's temporary folder.
@@ -15,7 +15,7 @@ fn model_file(name: &str, text: &str) -> PathBuf {
 }
 
 /// The CSV rows of `fracosc mdof --model FILE --t-range RANGE` (header checked).
-fn rows(model: &PathBuf, range: &str) -> Vec<Vec<f64>> {
+fn rows(model: &Path, range: &str) -> Vec<Vec<f64>> {
     let out = Command::new(env!("CARGO_BIN_EXE_fracosc"))
         .args([
             "mdof",
@@ -58,9 +58,9 @@ fn a_formula_force_on_a_non_proportional_model_matches_mpmath_and_the_closed_for
     // mpmath (crates/fracosc-mdof/tests/data/matrix_green.json): y at t = 1 (row 5)
     assert_eq!(a[5][0], 1.0);
     for (got, want) in [
-        (a[5][1], 0.07013457746126165065),
-        (a[5][2], 0.08895280513841828613),
-        (a[5][3], 0.07155953376586469028),
+        (a[5][1], 0.070_134_577_461_261_65),
+        (a[5][2], 0.088_952_805_138_418_29),
+        (a[5][3], 0.071_559_533_765_864_69),
     ] {
         assert!((got - want).abs() < 1e-14, "{got} vs {want}");
     }

@@ -16,7 +16,9 @@ fn num(v: &Value) -> f64 {
     v.as_str().expect("decimal string").parse().expect("number")
 }
 
-fn model_text(s: &Value, deriv: &str) -> String {
+/// The reference system as a model file; its harmonic forces as `{"harmonic": ..}` or, with
+/// `formula`, as the formula `A*sin(W*t)` (the matrix route then steps them).
+fn model_text_with(s: &Value, deriv: &str, formula: bool) -> String {
     let nums = |v: &Value| -> Value {
         match v {
             Value::Array(a) => Value::Array(
@@ -39,6 +41,12 @@ fn model_text(s: &Value, deriv: &str) -> String {
         .iter()
         .map(|f| match f {
             Value::Null => Value::Null,
+            Value::Array(a) if formula => json!(format!(
+                "{:?}*{}({:?}*t)",
+                num(&a[2]),
+                a[0].as_str().expect("sin or cos"),
+                num(&a[1])
+            )),
             Value::Array(a) => json!({"harmonic": [a[0], num(&a[1]), num(&a[2])]}),
             _ => panic!("force"),
         })
@@ -48,6 +56,10 @@ fn model_text(s: &Value, deriv: &str) -> String {
         "y0": nums(&s["y0"]), "y1": nums(&s["y1"]), "derivative": deriv, "force": force,
     })
     .to_string()
+}
+
+fn model_text(s: &Value, deriv: &str) -> String {
+    model_text_with(s, deriv, false)
 }
 
 #[test]
@@ -87,11 +99,20 @@ fn the_matrix_green_function_matches_mpmath() {
 
 #[test]
 fn responses_match_mpmath() {
+    check_responses(false);
+}
+
+#[test]
+fn responses_to_the_same_loads_as_formulas_match_mpmath() {
+    check_responses(true);
+}
+
+fn check_responses(formula: bool) {
     for s in data()["systems"].as_array().expect("systems") {
         let name = s["name"].as_str().expect("name");
         let t: Vec<f64> = s["t"].as_array().expect("t").iter().map(num).collect();
         for deriv in ["rl", "caputo"] {
-            let m = model(&model_text(s, deriv));
+            let m = model(&model_text_with(s, deriv, formula));
             let r = solve(&m, MdofMethod::Matrix, &t, Parallelism::Sequential).expect("solve");
             let want: Vec<Vec<f64>> = s[format!("y_{deriv}")]
                 .as_array()
@@ -115,7 +136,10 @@ fn responses_match_mpmath() {
                     );
                 }
             }
-            eprintln!("{name} {deriv}: y off by {:e} of max|y|", worst / scale);
+            eprintln!(
+                "{name} {deriv} (formula: {formula}): y off by {:e} of max|y|",
+                worst / scale
+            );
             assert!(
                 worst <= Y_VS_MPMATH * scale,
                 "{name} {deriv}: y off by {:e} of max|y|",
