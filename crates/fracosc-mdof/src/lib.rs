@@ -22,8 +22,8 @@
 //! Matrix route against mpmath (tests/data/, Talbot at 45 and 60 digits): ≤ 1.7e-15 of
 //! max|y| and ≤ 1.2e-15 of max|G| on 2- and 3-DOF non-proportional systems (α = 0.5, 0.6,
 //! 1.5 and 1; allowance 1e-12); modal and matrix routes agree to ≤ 1e-12 of max|y| on
-//! proportional systems; formula forces on the matrix route within 4.9e-15 of max|y| of
-//! the closed forms of the same loads; n = 1 is fracosc-response's solver. The error estimates of
+//! proportional systems; formula forces on the matrix route (stepped) within 2.0e-15 of
+//! max|y| of mpmath and within 4.9e-15 of the closed forms of the same loads; n = 1 is fracosc-response's solver. The error estimates of
 //! [`MdofResponse`] bound the measured errors on the reference systems.
 //!
 //! # Examples

@@ -81,8 +81,8 @@ pub struct MdofResponse {
 /// # Accuracy
 /// Modal: the single-oscillator solver's error per mode (its estimates are carried). Matrix:
 /// ≤ 1e-12 of max|y| against mpmath on the 2- and 3-DOF reference systems; both routes agree
-/// to ≤ 1e-12 of max|y| on proportional systems; formula forces by stepping within 4.9e-15
-/// of max|y| of the closed forms of the same harmonic and exponential loads on 2- and 3-DOF
+/// to ≤ 1e-12 of max|y| on proportional systems; formula forces by stepping within 2.0e-15
+/// of max|y| of mpmath on the same reference systems and within 4.9e-15 of the closed forms of the same harmonic and exponential loads on 2- and 3-DOF
 /// non-proportional systems, formula and sampled forces within 2.2e-15 of the modal route on
 /// a proportional one (tests/it).
 ///
