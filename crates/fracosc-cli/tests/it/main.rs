@@ -8,6 +8,7 @@ mod green;
 mod inputs;
 mod loads;
 mod mdof;
+mod mdof_formula;
 mod messages;
 mod ml;
 mod outputs;

@@ -224,14 +224,15 @@ fn bad_model_files_name_the_matrix_and_entry() {
         &["--digits", "15"],
     );
     bad(&["mdof", "--model", p.to_str().expect("path")], &["--t"]);
-    // formula forces on non-proportional damping: the matrix method does not take them
+    // formula forces on non-proportional damping: the matrix method steps them (checked
+    // against mpmath and the closed form in mdof_formula.rs); a bad formula names its entry
     let q = model_file(
-        "formula-np",
-        r#"{"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0.3,0],[0,0]], "K": [[2,-1],[-1,1]], "force": [{"expr": "sin(t)"}, null]}"#,
+        "formula-np-bad",
+        r#"{"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0.3,0],[0,0]], "K": [[2,-1],[-1,1]], "force": [{"expr": "sin(t"}, null]}"#,
     );
     bad(
         &["mdof", "--model", q.to_str().expect("path"), "--t", "1"],
-        &["matrix", "formula"],
+        &["force"],
     );
 }
 
