@@ -14,8 +14,8 @@ pub enum Format {
     Json,
 }
 
-/// Largest number of digits the CLI accepts.
-pub const MAX_DIGITS: u32 = 1000;
+/// Largest number of digits the CLI accepts (the shared request limit).
+pub use fracosc_precision::MAX_REQUEST_DIGITS as MAX_DIGITS;
 
 /// Reads `--digits`.
 pub fn check_digits(d: u32) -> CliResult<u32> {
@@ -32,7 +32,7 @@ pub fn check_digits(d: u32) -> CliResult<u32> {
 
 /// Working precision in bits used to read numeric flags exactly when `digits > 15`.
 pub fn flag_precision(digits: u32) -> u32 {
-    ((f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32) + 128
+    fracosc_precision::digits_to_bits(f64::from(digits), 128)
 }
 
 /// Parses a numeric flag value in f64 (the grammar of `fracosc-expr`, see `docs/cli.md`).

@@ -46,7 +46,7 @@ impl Precision {
     /// # Errors
     /// [`Error::PrecisionOutOfRange`] when that many bits is outside the supported range.
     pub fn from_digits(digits: u32) -> Result<Self> {
-        let bits = (f64::from(digits) * std::f64::consts::LOG2_10).ceil() + 4.0;
+        let bits = f64::from(fracosc_precision::digits_to_bits(f64::from(digits), 4));
         if bits > f64::from(Self::MAX_BITS) {
             return Err(Error::PrecisionOutOfRange {
                 bits: bits as u64,

@@ -4,8 +4,9 @@
 use crate::{Error, OscillatorMp};
 use rug::Float;
 
-/// Largest number of digits accepted by the arbitrary-precision functions of this crate.
-pub const MAX_DIGITS: u32 = 1000;
+/// Largest number of digits accepted by the arbitrary-precision functions of this crate (the
+/// shared request limit).
+pub use fracosc_precision::MAX_REQUEST_DIGITS as MAX_DIGITS;
 
 /// Largest working precision the precision ladder may reach (bits).
 const MAX_BITS: u32 = 1 << 17;
@@ -123,7 +124,7 @@ pub(crate) fn check_digits(digits: u32) -> Result<(), Error> {
 
 /// Bits needed for `digits` decimal digits.
 pub(crate) fn bits_for(digits: u32) -> u32 {
-    (f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32
+    fracosc_precision::digits_to_bits(f64::from(digits), 0)
 }
 
 /// Runs `f` at two precisions and raises the precision until every value agrees to

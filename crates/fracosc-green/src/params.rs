@@ -181,12 +181,5 @@ impl Kernel {
     }
 }
 
-/// How a batch is evaluated. Results are bit-identical either way.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Parallelism {
-    /// One thread.
-    Sequential,
-    /// rayon's global pool (each `t` is computed independently, so the thread count does not
-    /// change any result).
-    Rayon,
-}
+/// How a batch is evaluated (the shared switch of `fracosc-precision`).
+pub use fracosc_precision::Parallelism;

@@ -11,14 +11,14 @@ use rug::{Complex, Float};
 
 /// Largest derivative order of the Mittag-Leffler function (the command line's limit).
 pub const MAX_DERIV: u32 = 50;
-/// Largest number of digits (the command line's limit).
-pub const MAX_DIGITS: u32 = 1000;
+/// Largest number of digits (the shared request limit, as on the command line).
+pub use fracosc_precision::MAX_REQUEST_DIGITS as MAX_DIGITS;
 /// Digits of the arbitrary-precision fallback that is rounded to f64.
 const FALLBACK_DIGITS: u32 = 17;
 
 /// Working bits for parameters read at `digits`: exact for every f64.
 fn prec(digits: u32) -> u32 {
-    ((f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32) + 128
+    fracosc_precision::digits_to_bits(f64::from(digits), 128)
 }
 
 /// A decimal string with `digits` significant digits (`0` for zero).

@@ -22,7 +22,7 @@ use rug::Float;
 use rug::ops::Pow;
 
 /// Largest number of digits the arbitrary-precision path accepts.
-pub const MAX_DIGITS: u32 = 10_000;
+pub use fracosc_precision::MAX_DIGITS;
 
 pub use fracosc_green::mp::OscillatorMp;
 

@@ -116,18 +116,7 @@ fn check_float(name: &'static str, x: &Float) -> Result<(), Error> {
     }
 }
 
-/// log2|x| of a nonzero Float (−∞ for 0).
-fn log2_abs(x: &Float) -> f64 {
-    if x.is_zero() {
-        return f64::NEG_INFINITY;
-    }
-    let (m, e) = x.to_f64_exp();
-    m.abs().log2() + f64::from(e)
-}
-
-fn log2_abs_c(x: &Complex) -> f64 {
-    log2_abs(x.real()).max(log2_abs(x.imag()))
-}
+use fracosc_precision::{log2_abs, log2_abs_complex as log2_abs_c};
 
 /// Relative difference |a − b| / |b| as f64 (∞ if b = 0 ≠ a).
 fn rel_diff(a: &Complex, b: &Complex) -> f64 {

@@ -2,13 +2,8 @@
 
 use crate::Error;
 
-/// Smallest number of significant decimal digits the arbitrary-precision path accepts.
-pub const MIN_DIGITS: u32 = 1;
-/// Largest number of significant decimal digits the arbitrary-precision path accepts.
-pub const MAX_DIGITS: u32 = 10_000;
-
-/// log2(10).
-pub(crate) const LOG2_10: f64 = std::f64::consts::LOG2_10;
+/// The digit limits of the arbitrary-precision path (the shared ones).
+pub use fracosc_precision::{MAX_DIGITS, MIN_DIGITS};
 
 /// A binary working precision in bits, always inside the range rug/MPFR supports
 /// (rug panics outside it).
@@ -52,7 +47,10 @@ impl Precision {
     /// [`Error::DigitsOutOfRange`] unless `MIN_DIGITS <= digits <= MAX_DIGITS`.
     pub fn from_digits(digits: u32) -> Result<Self, Error> {
         check_digits(digits)?;
-        Self::new((f64::from(digits) * LOG2_10).ceil() as u64 + 1)
+        Self::new(u64::from(fracosc_precision::digits_to_bits(
+            f64::from(digits),
+            1,
+        )))
     }
 
     /// Number of bits.

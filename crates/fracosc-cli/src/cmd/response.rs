@@ -821,6 +821,25 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
             if let Some(src) = &a.impulse {
                 js.field("impulse", src)?;
             }
+            // the inputs as written (the numbers above are the f64 read from them)
+            let mut given = serde_json::Map::new();
+            for n in [
+                &osc_flags.m,
+                &osc_flags.c,
+                &osc_flags.k,
+                &osc_flags.alpha,
+                &y0,
+                &y1,
+            ] {
+                given.insert(
+                    n.flag.trim_start_matches('-').to_string(),
+                    n.src.clone().into(),
+                );
+            }
+            js.field("given", &given)?;
+            if let Some(f) = force_given(a) {
+                js.field("force", &f)?;
+            }
             js.field("method", if mp { "closed-form" } else { r.method.name() })?;
             js.field("digits", &digits)?;
             js.open("t")?;
@@ -1236,4 +1255,23 @@ fn derivative_name(d: DerivativeArg) -> &'static str {
         DerivativeArg::Rl => "rl",
         DerivativeArg::Caputo => "caputo",
     }
+}
+
+/// The force as given: the flag and its text (`{"flag":"--force","value":"sin(2*t)"}`), or
+/// `None` without a force.
+fn force_given(a: &ResponseArgs) -> Option<serde_json::Value> {
+    let (flag, value) = if let Some(v) = &a.force {
+        ("--force", v.clone())
+    } else if let Some(v) = &a.force_exp {
+        ("--force-exp", v.clone())
+    } else if let Some(v) = &a.force_harmonic {
+        ("--force-harmonic", v.clone())
+    } else if let Some(v) = &a.force_csv {
+        ("--force-csv", v.display().to_string())
+    } else if let Some(v) = &a.ground_acceleration {
+        ("--ground-acceleration", v.display().to_string())
+    } else {
+        return None;
+    };
+    Some(serde_json::json!({ "flag": flag, "value": value }))
 }

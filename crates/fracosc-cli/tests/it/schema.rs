@@ -139,3 +139,27 @@ fn green_and_ml_have_one_schema_with_json_strings() {
         "{m:?}"
     );
 }
+
+#[test]
+fn response_echoes_its_inputs_and_force_as_given() {
+    // formula forces are f64 only; above 15 digits a closed-form force
+    for (digits, flag, value) in [
+        ("15", "--force", "sin(2*t)"),
+        ("30", "--force-harmonic", "sin,2"),
+    ] {
+        let text = ok(&[
+            "response", "--m", "1", "--c", "2e1", "--k", "400", "--alpha", "pi/4", "--y0", "1/3",
+            flag, value, "--t", "0.5", "--digits", digits, "--format", "json",
+        ]);
+        let v: Value = serde_json::from_str(&text).expect("valid JSON");
+        assert_eq!(v["given"]["alpha"], "pi/4", "{text}");
+        assert_eq!(v["given"]["c"], "2e1");
+        assert_eq!(v["given"]["y0"], "1/3");
+        assert_eq!(v["given"]["y1"], "0");
+        assert_eq!(v["force"]["flag"], flag);
+        assert_eq!(v["force"]["value"], value);
+        // the numbers read from them stay beside
+        let alpha = v["alpha"].as_f64().expect("number");
+        assert!((alpha - std::f64::consts::FRAC_PI_4).abs() < 1e-16);
+    }
+}

@@ -22,10 +22,9 @@ pub(crate) use poles_cut::pole_f64;
 use poles_cut::*;
 use series::*;
 
-/// log2(10).
-const LOG2_10: f64 = std::f64::consts::LOG2_10;
+use fracosc_precision::LOG2_10;
 /// Largest number of digits accepted.
-pub const MAX_DIGITS: u32 = 10_000;
+pub use fracosc_precision::MAX_DIGITS;
 /// Largest working precision in bits (the series at large `t` needs `≈ 1.44 s₊ t` extra bits).
 pub const MAX_BITS: u64 = 1 << 20;
 
@@ -98,12 +97,7 @@ impl MpValue {
 /// assert_eq!(fracosc_green::mp::bits_for(30.0), 116);
 /// ```
 pub fn bits_for(digits: f64) -> u32 {
-    let b = (digits * LOG2_10).ceil() + 16.0;
-    if b.is_nan() || b >= f64::from(u32::MAX) {
-        u32::MAX
-    } else {
-        b.max(16.0) as u32
-    }
+    fracosc_precision::digits_to_bits(digits, 16)
 }
 
 fn fl<T>(prec: u32, v: T) -> Float

@@ -111,13 +111,7 @@ pub(super) struct SeriesSum {
     pub(super) trunc_rel: f64,
 }
 
-pub(super) fn log2_abs(x: &Float) -> f64 {
-    if x.is_zero() {
-        return f64::NEG_INFINITY;
-    }
-    let (mant, exp) = x.to_f64_exp();
-    mant.abs().log2() + f64::from(exp)
-}
+pub(super) use fracosc_precision::log2_abs;
 
 pub(super) fn log2_add(a: f64, b: f64) -> f64 {
     if a == f64::NEG_INFINITY {
