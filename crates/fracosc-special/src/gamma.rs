@@ -6,6 +6,8 @@
 
 use crate::Error;
 use crate::error::finite;
+use crate::memo;
+use std::cell::RefCell;
 use std::f64::consts::PI;
 
 /// Taylor coefficients of 1/Γ(1+t) about t = 0.
@@ -168,7 +170,17 @@ pub fn rgamma(x: f64) -> Result<f64, Error> {
     Ok(rgamma_unchecked(x))
 }
 
+thread_local! {
+    static RGAMMA: RefCell<memo::Table<f64>> = RefCell::new(memo::Table::new());
+}
+
+/// 1/Γ(x) through the thread's memo (bit-identical to [`rgamma_raw`]).
 pub(crate) fn rgamma_unchecked(x: f64) -> f64 {
+    memo::get(&RGAMMA, x, rgamma_raw)
+}
+
+/// 1/Γ(x), computed.
+fn rgamma_raw(x: f64) -> f64 {
     if (0.5..1.5).contains(&x) {
         return rgamma1p(x - 1.0);
     }

@@ -31,6 +31,7 @@
 mod error;
 mod gamma;
 mod hyp;
+mod memo;
 mod ml;
 pub mod mp;
 mod precision;

@@ -13,7 +13,9 @@
 use crate::Error;
 use crate::error::finite;
 use crate::gamma::{lgamma_abs, rgamma_unchecked};
+use crate::memo;
 use num_complex::Complex64;
+use std::cell::RefCell;
 use std::f64::consts::PI;
 
 const EPS: f64 = f64::EPSILON;
@@ -586,6 +588,41 @@ fn exp_part(alpha: f64, beta: f64, gamma: f64, x0: f64, s: Complex64) -> (Comple
     (v, if ve.is_finite() { ve } else { 0.0 })
 }
 
+/// The parts of an asymptotic term that depend only on its argument x = β − αγ − αk.
+#[derive(Debug, Clone, Copy, Default)]
+struct AsyTerm {
+    /// 1/Γ(x).
+    rg: f64,
+    /// A smooth envelope of |1/Γ(x)| (1/Γ near its poles would fake a minimum).
+    env: f64,
+    /// A bound on |d(1/Γ)/dx| for the rounding of the argument.
+    d_rg: f64,
+}
+
+thread_local! {
+    static ASY_TERMS: RefCell<memo::Table<AsyTerm>> = RefCell::new(memo::Table::new());
+}
+
+/// [`AsyTerm`] at x, through the thread's memo (the same for every point of a batch).
+fn asy_term(x: f64) -> AsyTerm {
+    memo::get(&ASY_TERMS, x, |x| {
+        let rg = rgamma_unchecked(x);
+        let env = if x > 0.5 {
+            rg.abs()
+        } else {
+            (lgamma_abs(1.0 - x) - PI.ln()).exp()
+        };
+        // rounding: the term's own (z^{−k}, (γ)_k/k!, 1/Γ) and that of its argument x, formed
+        // with two roundings from β − αγ (|δx| ≤ ε(|x| + |x0|)/2)
+        let d_rg = if x > 0.5 {
+            env * 0.74f64.mul_add(x.sqrt(), 2.0)
+        } else {
+            env * (PI + 0.74f64.mul_add((1.0 - x).sqrt(), 2.0))
+        };
+        AsyTerm { rg, env, d_rg }
+    })
+}
+
 /// Asymptotic expansion for large |z|; `None` unless its error estimate is below ε|E|.
 fn asymptotic(
     alpha: f64,
@@ -655,22 +692,9 @@ fn asymptotic(
             zp *= zi;
         }
         let x = (-alpha).mul_add(kf, x0);
-        let rg = rgamma_unchecked(x);
+        let AsyTerm { rg, env, d_rg } = asy_term(x);
         let t = zp * (c * rg);
-        // smooth envelope of |t| (1/Γ near its poles would fake a minimum)
-        let env = if x > 0.5 {
-            rg.abs()
-        } else {
-            (lgamma_abs(1.0 - x) - PI.ln()).exp()
-        };
         let tn = zp.norm() * c.abs() * env;
-        // rounding: the term's own (z^{−k}, (γ)_k/k!, 1/Γ) and that of its argument x, formed
-        // with two roundings from β − αγ (|δx| ≤ ε(|x| + |x0|)/2)
-        let d_rg = if x > 0.5 {
-            env * 0.74f64.mul_add(x.sqrt(), 2.0)
-        } else {
-            env * (PI + 0.74f64.mul_add((1.0 - x).sqrt(), 2.0))
-        };
         let dx = if exact {
             0.0
         } else {
@@ -792,6 +816,7 @@ fn contour(
             cands.push((q / (1.0 - c)).powi(2));
         }
     }
+    let lg_gamma = if int_gamma { lgamma_abs(gamma) } else { 0.0 };
     for &mu in &cands {
         if !(mu.is_finite() && mu > 0.0) {
             continue;
@@ -816,7 +841,7 @@ fn contour(
             }
             let mag = if int_gamma {
                 // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
-                res[i].norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lgamma_abs(gamma)
+                res[i].norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lg_gamma
             } else {
                 s.re
             };
