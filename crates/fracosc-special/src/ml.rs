@@ -816,7 +816,18 @@ fn contour(
             cands.push((q / (1.0 - c)).powi(2));
         }
     }
-    let lg_gamma = if int_gamma { lgamma_abs(gamma) } else { 0.0 };
+    // the per-root magnitude of each singularity, the same for every μ
+    let mags: Vec<f64> = if int_gamma {
+        // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
+        let lg_gamma = lgamma_abs(gamma);
+        res.iter()
+            .map(|r| r.norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lg_gamma)
+            .collect()
+    } else {
+        rs.iter().map(|s| s.re).collect()
+    };
+    let laz = az.ln();
+    let mut sing_mag: Vec<(f64, f64)> = Vec::with_capacity(rs.len());
     for &mu in &cands {
         if !(mu.is_finite() && mu > 0.0) {
             continue;
@@ -825,7 +836,7 @@ fn contour(
         let mut ok = true;
         let mut y_in = 1.0f64; // nearest inside (0 < y < 1)
         let mut y_out = f64::INFINITY; // nearest outside (y < 0), as |y|
-        let mut sing_mag: Vec<(f64, f64)> = Vec::new();
+        sing_mag.clear();
         for (i, &s) in rs.iter().enumerate() {
             let y = 1.0 - (s / mu).sqrt().re;
             if !int_gamma && y <= 0.15 {
@@ -839,13 +850,7 @@ fn contour(
             } else {
                 y_out = y_out.min(-y);
             }
-            let mag = if int_gamma {
-                // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
-                res[i].norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lg_gamma
-            } else {
-                s.re
-            };
-            sing_mag.push((y.abs(), mag));
+            sing_mag.push((y.abs(), mags[i]));
         }
         if !ok {
             continue;
@@ -853,7 +858,7 @@ fn contour(
         // F(μ) size for the roundoff estimate
         let lmu = mu.ln();
         let base = Complex64::new(1.0, 0.0) - z * (-alpha * lmu).exp();
-        let lg = -beta * lmu - gamma * base.norm().ln() + f64::from(ksub) * (alpha * lmu - az.ln());
+        let lg = -beta * lmu - gamma * base.norm().ln() + f64::from(ksub) * (alpha * lmu - laz);
         let gn = lg.exp(); // |G(μ)|
         let amp = (mu + lg).exp() * mu.sqrt() / scale;
         if !amp.is_finite() || amp > AMP_MAX {
