@@ -804,8 +804,9 @@ fn contour(
     let mut best: Option<(f64, f64, f64, usize)> = None; // (cost, mu, h, n)
     let mut second: Option<(f64, f64, f64, usize)> = None;
     let mut cands: Vec<f64> = vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0];
-    for &s in &rs {
-        let q = s.sqrt().re;
+    // Re √s_m, so that Re √(s_m/μ) = Re √s_m / √μ for every candidate μ > 0
+    let sq: Vec<f64> = rs.iter().map(|s| s.sqrt().re).collect();
+    for &q in &sq {
         if q <= 0.0 {
             continue;
         }
@@ -837,8 +838,9 @@ fn contour(
         let mut y_in = 1.0f64; // nearest inside (0 < y < 1)
         let mut y_out = f64::INFINITY; // nearest outside (y < 0), as |y|
         sing_mag.clear();
-        for (i, &s) in rs.iter().enumerate() {
-            let y = 1.0 - (s / mu).sqrt().re;
+        let smu = mu.sqrt();
+        for (i, &q) in sq.iter().enumerate() {
+            let y = 1.0 - q / smu;
             if !int_gamma && y <= 0.15 {
                 ok = false;
             }
