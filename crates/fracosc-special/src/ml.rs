@@ -631,7 +631,8 @@ fn asymptotic(
     x0: f64,
     z: Complex64,
 ) -> Option<(Complex64, Method)> {
-    let r = (z.norm().ln() / alpha).exp();
+    let az = z.norm();
+    let r = (az.ln() / alpha).exp();
     // α = 1 with integer β, γ: a rational transform, the expansion is exact (finite).
     let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
     let rs = roots(alpha, z, exact);
@@ -663,14 +664,17 @@ fn asymptotic(
     // Cheap rejection before summing: the result is at least about the leading terms.
     if !exact {
         let mut lead = v.norm();
+        let pre_n = pre.norm();
         let mut c = 1.0;
         for k in 0..3 {
             let kf = f64::from(k);
             if k > 0 {
                 c *= (gamma + kf - 1.0) / kf;
             }
-            let t = c * rgamma_unchecked((-alpha).mul_add(kf, x0)).abs() * z.norm().powf(-kf);
-            lead = lead.max(t * pre.norm());
+            // |z|^{−k}, with pow(x, −0) = 1 exactly
+            let azk = if k == 0 { 1.0 } else { az.powf(-kf) };
+            let t = c * rgamma_unchecked((-alpha).mul_add(kf, x0)).abs() * azk;
+            lead = lead.max(t * pre_n);
         }
         if stokes > 0.5 * EPS * lead {
             return None;
@@ -694,13 +698,14 @@ fn asymptotic(
         let x = (-alpha).mul_add(kf, x0);
         let AsyTerm { rg, env, d_rg } = asy_term(x);
         let t = zp * (c * rg);
-        let tn = zp.norm() * c.abs() * env;
+        let zpn = zp.norm();
+        let tn = zpn * c.abs() * env;
         let dx = if exact {
             0.0
         } else {
             0.5 * EPS * (x.abs() + x0.abs())
         };
-        round += zp.norm() * c.abs() * (2.7f64.mul_add(kf, 12.0) * EPS * rg.abs() + d_rg * dx);
+        round += zpn * c.abs() * (2.7f64.mul_add(kf, 12.0) * EPS * rg.abs() + d_rg * dx);
         if rg == 0.0 {
             zero_run += 1;
             if exact && zero_run > 0 && x <= 0.0 {
@@ -716,7 +721,8 @@ fn asymptotic(
         }
         a += t;
         last = tn;
-        if tn <= 0.01 * EPS * a.norm() {
+        // |a| ≤ |Re a| + |Im a|: the norm is needed only when that bound admits the test
+        if tn <= 0.01 * EPS * (a.re.abs() + a.im.abs()) && tn <= 0.01 * EPS * a.norm() {
             trunc = tn;
             terminated = true;
             break;

@@ -8,7 +8,7 @@ use crate::error::{CliError, CliResult};
 use crate::stream::{Json, Out, Progress, chunks, csv_row, expect_slow, format_rows};
 use clap::Args;
 use fracosc::Parallelism;
-use fracosc::digits::{ComplexReal, MlParams, Real};
+use fracosc::digits::{ComplexReal, MlParams, Number, Real};
 use fracosc::special;
 use num_complex::Complex64;
 use serde_json::json;
@@ -202,22 +202,49 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     let progress = Progress::new(n, expect_slow(n, digits));
     let mut out = Out::new();
     let header = ["z_re", "z_im", "re", "im"];
+    let eval = |range: std::ops::Range<usize>| -> CliResult<Vec<(Number, Number)>> {
+        let zs = points.chunk(range);
+        fracosc::digits::ml_to(&params, &zs, digits, Parallelism::Rayon).map_err(map_facade)
+    };
+    let rows =
+        |range: std::ops::Range<usize>, vs: &[(Number, Number)]| -> CliResult<Vec<Vec<String>>> {
+            let start = range.start;
+            format_rows(&header, range, OVERFLOW_HINT, |i| {
+                let (zr, zi) = points.shown(i, digits);
+                let (re, im) = &vs[i - start];
+                vec![zr, zi, number(re, digits), number(im, digits)]
+            })
+        };
     let values = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
-        let zs = points.chunk(range.clone());
-        let vs =
-            fracosc::digits::ml_to(&params, &zs, digits, Parallelism::Rayon).map_err(map_facade)?;
-        let start = range.start;
-        format_rows(&header, range, OVERFLOW_HINT, |i| {
-            let (zr, zi) = points.shown(i, digits);
-            let (re, im) = &vs[i - start];
-            vec![zr, zi, number(re, digits), number(im, digits)]
-        })
+        let vs = eval(range.clone())?;
+        rows(range, &vs)
     };
     let r = match format {
         Format::Csv => (|| {
             csv_row(&mut out, &header)?;
+            let mut line = String::with_capacity(128);
             chunks(n, &progress, |range| {
-                for row in values(range)? {
+                let vs = eval(range.clone())?;
+                // f64 points and values at the default digits: each row formatted straight
+                // into one buffer (the cells `fmt_f64` gives, without a string per cell)
+                if let (Points::F64(zs), true) = (&points, digits == fracosc::digits::F64_DIGITS) {
+                    if let Some(fs) = finite_f64(&vs) {
+                        for (z, (re, im)) in zs[range].iter().zip(fs) {
+                            line.clear();
+                            for (k, x) in [z.re, z.im, re, im].into_iter().enumerate() {
+                                if k > 0 {
+                                    line.push(',');
+                                }
+                                push_f64(&mut line, x);
+                            }
+                            line.push('\n');
+                            out.put(line.as_bytes())?;
+                            out.row_done();
+                        }
+                        return Ok(());
+                    }
+                }
+                for row in rows(range, &vs)? {
                     csv_row(&mut out, &row)?;
                     out.row_done();
                 }
@@ -256,6 +283,30 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     }
 }
 
+/// The values as f64 pairs when every one is a finite f64 (`None` otherwise: the general
+/// path formats and checks them).
+fn finite_f64(vs: &[(Number, Number)]) -> Option<Vec<(f64, f64)>> {
+    vs.iter()
+        .map(|v| match v {
+            (Number::F64(re), Number::F64(im)) if re.is_finite() && im.is_finite() => {
+                Some((*re, *im))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// Appends the cell [`fmt_f64`] gives for a finite `x` (`0e0` for ±0, else the shortest
+/// round-trip form with an exponent).
+fn push_f64(s: &mut String, x: f64) {
+    use std::fmt::Write;
+    if x == 0.0 {
+        s.push_str("0e0");
+    } else {
+        let _ = write!(s, "{x:e}");
+    }
+}
+
 fn map_err(e: special::Error) -> CliError {
     use special::Error as E;
     match e {
@@ -272,6 +323,30 @@ fn map_err(e: special::Error) -> CliError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_direct_cells_are_the_cells_of_fmt_f64() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut s = String::new();
+        for k in 0..20_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let x = match k % 4 {
+                0 => f64::from_bits(seed),
+                1 => (seed % 2_000_001) as f64 - 1e6,
+                2 => (seed as f64 / u64::MAX as f64 - 0.5) * 1e-3,
+                _ => [0.0, -0.0, 1.0, -1.0, f64::MIN_POSITIVE, f64::MAX, 5e-324][(k / 4) % 7],
+            };
+            if !x.is_finite() {
+                continue;
+            }
+            s.clear();
+            push_f64(&mut s, x);
+            assert_eq!(s, fmt_f64(x), "{x:?}");
+            assert_eq!(s.parse::<f64>().map(f64::abs), Ok(x.abs()), "{x:?}");
+        }
+    }
 
     #[test]
     fn the_fast_complex_reader_gives_the_grammars_value() {
