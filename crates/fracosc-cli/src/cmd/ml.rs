@@ -224,11 +224,12 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
             csv_row(&mut out, &header)?;
             let mut line = String::with_capacity(128);
             chunks(n, &progress, |range| {
-                let vs = eval(range.clone())?;
-                // f64 points and values at the default digits: each row formatted straight
-                // into one buffer (the cells `fmt_f64` gives, without a string per cell)
+                // f64 points at the default digits: the f64 functions called directly (the
+                // calls `ml_to` makes) and each row formatted straight into one buffer (the
+                // cells `fmt_f64` gives, without a string per cell); a chunk with any error or
+                // non-finite value goes the general way, which reports it
                 if let (Points::F64(zs), true) = (&points, digits == fracosc::digits::F64_DIGITS) {
-                    if let Some(fs) = finite_f64(&vs) {
+                    if let Some(fs) = direct_f64(&params, &zs[range.clone()]) {
                         for (z, (re, im)) in zs[range].iter().zip(fs) {
                             line.clear();
                             for (k, x) in [z.re, z.im, re, im].into_iter().enumerate() {
@@ -244,6 +245,7 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
                         return Ok(());
                     }
                 }
+                let vs = eval(range.clone())?;
                 for row in rows(range, &vs)? {
                     csv_row(&mut out, &row)?;
                     out.row_done();
@@ -283,15 +285,22 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     }
 }
 
-/// The values as f64 pairs when every one is a finite f64 (`None` otherwise: the general
-/// path formats and checks them).
-fn finite_f64(vs: &[(Number, Number)]) -> Option<Vec<(f64, f64)>> {
-    vs.iter()
-        .map(|v| match v {
-            (Number::F64(re), Number::F64(im)) if re.is_finite() && im.is_finite() => {
-                Some((*re, *im))
+/// The f64 values at `zs` by the calls `fracosc::digits::ml_to` makes at 15 digits
+/// (`ml_deriv`, or `prabhakar_deriv` with γ), in parallel; `None` when any point fails or is
+/// not finite (the general path then reports it, or reaches it by the rug route).
+fn direct_f64(p: &MlParams, zs: &[Complex64]) -> Option<Vec<(f64, f64)>> {
+    use rayon::prelude::*;
+    let (a, b, j) = (p.alpha.to_f64(), p.beta.to_f64(), p.deriv);
+    let g = p.gamma.as_ref().map(Real::to_f64);
+    zs.par_iter()
+        .with_min_len(16)
+        .map(|&z| {
+            let v = match g {
+                None => special::ml_deriv(a, b, j, z),
+                Some(g) => special::prabhakar_deriv(a, b, g, j, z),
             }
-            _ => None,
+            .ok()?;
+            (v.re.is_finite() && v.im.is_finite()).then_some((v.re, v.im))
         })
         .collect()
 }
