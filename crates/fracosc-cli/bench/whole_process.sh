@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Whole-process timings of `fracosc green` and `fracosc ml`, a baseline binary against a new
 # one in the same run (alternating, best of R runs; peak RSS from GNU time).
-# usage: whole_process.sh BASELINE_BINARY NEW_BINARY [RUNS] [PEER]
-# PEER: the `ml_peer` example (the `mittagleffler` crate's whole process), optional.
+# usage: whole_process.sh BASELINE_BINARY NEW_BINARY [RUNS] [PEER] [ONLY]
+# PEER: the `ml_peer` example (the `mittagleffler` crate's whole process), optional; with it,
+# each α also gets the peer against the baseline binary (the ratio before) and against the new
+# one (after), in the same run. ONLY=ml skips the green rows.
 set -euo pipefail
-BASE=$1 NEW=$2 R=${3:-5} PEER=${4:-}
+BASE=$1 NEW=$2 R=${3:-5} PEER=${4:-} ONLY=${5:-}
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 OSC="--m 1 --c 20 --k 400 --alpha pi/4"
@@ -28,17 +30,27 @@ for k in range(8):
     open(f"{w}/z{k}.txt", "w").write("\n".join(pts[k * 2500:(k + 1) * 2500]) + "\n")
 PY
 
-# best of R runs of "$@": wall time (s), CPU time user+sys (s), peak RSS (KiB); "best" is the
-# run with the least CPU time (on a shared machine wall time mostly measures the queue)
+# best of R runs of "$@": wall time (s), CPU time user+sys of the command and its children
+# (s, from getrusage: microseconds, not the 10 ms of GNU time's output), peak RSS (KiB, one
+# more run under GNU time: a child forked from python would carry python's RSS); "best" is
+# the run with the least CPU time (on a shared machine wall time mostly measures the queue)
 best() {
-  local b=999999 w=0 m=0
-  for _ in $(seq "$R"); do
-    /usr/bin/time -f "%e %U %S %M" -o "$W/t" "$@" > /dev/null
-    read -r e u s k < "$W/t"
-    c=$(awk "BEGIN{print $u + $s}")
-    if awk "BEGIN{exit !($c < $b)}"; then b=$c; w=$e; m=$k; fi
-  done
-  echo "$w $b $m"
+  /usr/bin/time -f "%M" -o "$W/m" "$@" > /dev/null
+  python3 - "$R" "$(cat "$W/m")" "$@" <<'PY'
+import resource, subprocess, sys, time
+runs, rss, cmd = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+best = None
+for _ in range(runs):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True)
+    w = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    c = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    if best is None or c < best[1]:
+        best = (w, c)
+print(f"{best[0]:.4f} {best[1]:.4f} {rss}")
+PY
 }
 ml_chunks() { # BIN ALPHA: 8 processes of 2,500 points each, through --z
   for k in $(seq 0 7); do "$1" ml --alpha "$2" --beta 1 "--z=$(cat "$W/z$k.arg")"; done
@@ -60,18 +72,21 @@ row() { # NAME then the base and new commands as two strings
   a=$(best bash -c "$2"); b=$(best bash -c "$3")
   read -r wa ca ma <<< "$a"; read -r wb cb mb <<< "$b"
   awk -v n="$name" -v wa="$wa" -v wb="$wb" -v ca="$ca" -v cb="$cb" -v ma="$ma" -v mb="$mb" 'BEGIN{
-    printf "| %s | %.2f s / %.2f s / %.1f MB | %.2f s / %.2f s / %.1f MB | %.2f× | %.2f× | %.1f× |\n",
+    printf "| %s | %.3f s / %.3f s / %.1f MB | %.3f s / %.3f s / %.1f MB | %.2f× | %.2f× | %.1f× |\n",
       n, ca, wa, ma/1024, cb, wb, mb/1024, ca/(cb > 0 ? cb : 0.005), wa/(wb > 0 ? wb : 0.005), ma/mb }'
 }
 echo "| case | baseline: CPU / wall / peak RSS | new: CPU / wall / peak RSS | CPU ratio | wall ratio | memory ratio |"
 echo "|---|---|---|---|---|---|"
-row "green, 10^4 t in [0.01, 50], 10 processes" "green_small $BASE" "green_small $NEW"
-row "green, 10^6 t in [0.01, 50]" "$BASE green $OSC --t-range 0.01:50:1000000" "$NEW green $OSC --t-range 0.01:50:1000000"
-row "green, 10^6 t, JSON" "$BASE green $OSC --t-range 0.01:50:1000000 --format json" "$NEW green $OSC --t-range 0.01:50:1000000 --format json"
+if [ "$ONLY" != ml ]; then
+  row "green, 10^4 t in [0.01, 50], 10 processes" "green_small $BASE" "green_small $NEW"
+  row "green, 10^6 t in [0.01, 50]" "$BASE green $OSC --t-range 0.01:50:1000000" "$NEW green $OSC --t-range 0.01:50:1000000"
+  row "green, 10^6 t, JSON" "$BASE green $OSC --t-range 0.01:50:1000000 --format json" "$NEW green $OSC --t-range 0.01:50:1000000 --format json"
+fi
 for a in 0.5 0.9 1.5; do
   row "ml α = $a, 8 × 2,500 points (--z)" "ml_chunks $BASE $a" "ml_chunks $NEW $a"
   row "ml α = $a, 20,000 points: 8 × 2,500 (--z) vs one --z-file" "ml_chunks $BASE $a" "$NEW ml --alpha $a --beta 1 --z-file $W/z.txt"
   if [ -n "$PEER" ]; then
+    row "ml α = $a, 8 × 2,500 points on stdin: \`mittagleffler\` (baseline column) vs the baseline binary" "peer_chunks $PEER $a" "ml_chunks_stdin $BASE $a"
     row "ml α = $a, 8 × 2,500 points on stdin: \`mittagleffler\` (baseline column) vs fracosc" "peer_chunks $PEER $a" "ml_chunks_stdin $NEW $a"
   fi
 done
