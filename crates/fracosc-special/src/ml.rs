@@ -970,12 +970,14 @@ fn contour_sum(
         (sa, Complex64::new(mb * cs, mb * sn) * w)
     };
     let integrand = |sa: Complex64, we: Complex64| -> Complex64 {
-        let base = one - z * sa;
+        let w = z * sa;
+        let base = one - w;
         let pw = if gamma == 1.0 {
             if ksub == 0 {
                 1.0 / base
             } else {
-                (1.0 / (z * sa)).powi(ksub) / base
+                // (s^α/z)^K / (1 − z s^{−α}) with one division
+                1.0 / (w.powi(ksub) * base)
             }
         } else if int_gamma {
             1.0 / base.powi(gamma as i32)
