@@ -246,6 +246,25 @@ mod tests {
     }
 
     #[test]
+    fn the_memo_returns_the_computed_value() {
+        // repeated and colliding arguments, in an order that revisits each several times
+        let xs: Vec<f64> = (0..3000)
+            .map(|k| -30.0 + 0.0731 * f64::from(k % 2000) + 1e-3 * f64::from(k % 7))
+            .collect();
+        for _ in 0..3 {
+            for &x in &xs {
+                assert_eq!(
+                    rgamma_unchecked(x).to_bits(),
+                    rgamma_raw(x).to_bits(),
+                    "{x}"
+                );
+            }
+        }
+        assert_eq!(rgamma_unchecked(-3.0), 0.0);
+        assert!(rgamma_unchecked(f64::NAN).is_nan());
+    }
+
+    #[test]
     fn lgamma_matches_gamma() {
         for &x in &[0.3, 1.7, 9.9, 10.1, 50.5, 150.0] {
             let a = lgamma_pos(x);

@@ -334,6 +334,59 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_direct_values_are_those_of_ml_to() {
+        let zs: Vec<Complex64> = (0..400)
+            .map(|k| {
+                let r = 1e-4 * f64::from(k * k); // |z| ≤ 16: every value finite
+                let th = 0.37 * f64::from(k);
+                Complex64::from_polar(r, th)
+            })
+            .chain([Complex64::new(-7.5, 0.0), Complex64::new(0.0, 0.0)])
+            .collect();
+        let exact: Vec<ComplexReal> = zs
+            .iter()
+            .map(|z| ComplexReal {
+                re: Real::from_f64(z.re),
+                im: Real::from_f64(z.im),
+            })
+            .collect();
+        for (alpha, beta, gamma, deriv) in [
+            (0.5, 1.0, None, 0),
+            (1.5, 1.0, None, 0),
+            (0.9, 2.0, None, 1),
+            (0.7, 1.2, Some(1.5), 0),
+        ] {
+            let p = MlParams {
+                alpha: Real::from_f64(alpha),
+                beta: Real::from_f64(beta),
+                gamma: gamma.map(Real::from_f64),
+                deriv,
+            };
+            let want = fracosc::digits::ml_to(&p, &exact, 15, Parallelism::Sequential)
+                .expect("in the f64 domain");
+            let got = direct_f64(&p, &zs).expect("every point finite");
+            for ((g, w), z) in got.iter().zip(&want).zip(&zs) {
+                let (Number::F64(re), Number::F64(im)) = w else {
+                    panic!("f64 values at 15 digits");
+                };
+                assert_eq!(
+                    (g.0.to_bits(), g.1.to_bits()),
+                    (re.to_bits(), im.to_bits()),
+                    "alpha {alpha} z {z}"
+                );
+            }
+        }
+        // a value beyond the f64 range: no direct values, the general path reports it
+        let p = MlParams {
+            alpha: Real::from_f64(0.5),
+            beta: Real::from_f64(1.0),
+            gamma: None,
+            deriv: 0,
+        };
+        assert!(direct_f64(&p, &[Complex64::new(1.0, 0.0), Complex64::new(1e4, 0.0)]).is_none());
+    }
+
+    #[test]
     fn the_direct_cells_are_the_cells_of_fmt_f64() {
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
         let mut s = String::new();
