@@ -6,6 +6,8 @@
 
 use crate::Error;
 use crate::error::finite;
+use crate::memo;
+use std::cell::RefCell;
 use std::f64::consts::PI;
 
 /// Taylor coefficients of 1/Γ(1+t) about t = 0.
@@ -168,7 +170,17 @@ pub fn rgamma(x: f64) -> Result<f64, Error> {
     Ok(rgamma_unchecked(x))
 }
 
+thread_local! {
+    static RGAMMA: RefCell<memo::Table<f64>> = RefCell::new(memo::Table::new());
+}
+
+/// 1/Γ(x) through the thread's memo (bit-identical to [`rgamma_raw`]).
 pub(crate) fn rgamma_unchecked(x: f64) -> f64 {
+    memo::get(&RGAMMA, x, rgamma_raw)
+}
+
+/// 1/Γ(x), computed.
+fn rgamma_raw(x: f64) -> f64 {
     if (0.5..1.5).contains(&x) {
         return rgamma1p(x - 1.0);
     }
@@ -231,6 +243,25 @@ mod tests {
             assert!((g - f).abs() <= 4.0 * f64::EPSILON * f, "n={n} {g} {f}");
             f *= f64::from(n);
         }
+    }
+
+    #[test]
+    fn the_memo_returns_the_computed_value() {
+        // repeated and colliding arguments, in an order that revisits each several times
+        let xs: Vec<f64> = (0..3000)
+            .map(|k| -30.0 + 0.0731 * f64::from(k % 2000) + 1e-3 * f64::from(k % 7))
+            .collect();
+        for _ in 0..3 {
+            for &x in &xs {
+                assert_eq!(
+                    rgamma_unchecked(x).to_bits(),
+                    rgamma_raw(x).to_bits(),
+                    "{x}"
+                );
+            }
+        }
+        assert_eq!(rgamma_unchecked(-3.0), 0.0);
+        assert!(rgamma_unchecked(f64::NAN).is_nan());
     }
 
     #[test]

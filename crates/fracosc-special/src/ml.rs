@@ -13,7 +13,9 @@
 use crate::Error;
 use crate::error::finite;
 use crate::gamma::{lgamma_abs, rgamma_unchecked};
+use crate::memo;
 use num_complex::Complex64;
+use std::cell::RefCell;
 use std::f64::consts::PI;
 
 const EPS: f64 = f64::EPSILON;
@@ -586,6 +588,41 @@ fn exp_part(alpha: f64, beta: f64, gamma: f64, x0: f64, s: Complex64) -> (Comple
     (v, if ve.is_finite() { ve } else { 0.0 })
 }
 
+/// The parts of an asymptotic term that depend only on its argument x = β − αγ − αk.
+#[derive(Debug, Clone, Copy, Default)]
+struct AsyTerm {
+    /// 1/Γ(x).
+    rg: f64,
+    /// A smooth envelope of |1/Γ(x)| (1/Γ near its poles would fake a minimum).
+    env: f64,
+    /// A bound on |d(1/Γ)/dx| for the rounding of the argument.
+    d_rg: f64,
+}
+
+thread_local! {
+    static ASY_TERMS: RefCell<memo::Table<AsyTerm>> = RefCell::new(memo::Table::new());
+}
+
+/// [`AsyTerm`] at x, through the thread's memo (the same for every point of a batch).
+fn asy_term(x: f64) -> AsyTerm {
+    memo::get(&ASY_TERMS, x, |x| {
+        let rg = rgamma_unchecked(x);
+        let env = if x > 0.5 {
+            rg.abs()
+        } else {
+            (lgamma_abs(1.0 - x) - PI.ln()).exp()
+        };
+        // rounding: the term's own (z^{−k}, (γ)_k/k!, 1/Γ) and that of its argument x, formed
+        // with two roundings from β − αγ (|δx| ≤ ε(|x| + |x0|)/2)
+        let d_rg = if x > 0.5 {
+            env * 0.74f64.mul_add(x.sqrt(), 2.0)
+        } else {
+            env * (PI + 0.74f64.mul_add((1.0 - x).sqrt(), 2.0))
+        };
+        AsyTerm { rg, env, d_rg }
+    })
+}
+
 /// Asymptotic expansion for large |z|; `None` unless its error estimate is below ε|E|.
 fn asymptotic(
     alpha: f64,
@@ -594,7 +631,8 @@ fn asymptotic(
     x0: f64,
     z: Complex64,
 ) -> Option<(Complex64, Method)> {
-    let r = (z.norm().ln() / alpha).exp();
+    let az = z.norm();
+    let r = (az.ln() / alpha).exp();
     // α = 1 with integer β, γ: a rational transform, the expansion is exact (finite).
     let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
     let rs = roots(alpha, z, exact);
@@ -626,14 +664,17 @@ fn asymptotic(
     // Cheap rejection before summing: the result is at least about the leading terms.
     if !exact {
         let mut lead = v.norm();
+        let pre_n = pre.norm();
         let mut c = 1.0;
         for k in 0..3 {
             let kf = f64::from(k);
             if k > 0 {
                 c *= (gamma + kf - 1.0) / kf;
             }
-            let t = c * rgamma_unchecked((-alpha).mul_add(kf, x0)).abs() * z.norm().powf(-kf);
-            lead = lead.max(t * pre.norm());
+            // |z|^{−k}, with pow(x, −0) = 1 exactly
+            let azk = if k == 0 { 1.0 } else { az.powf(-kf) };
+            let t = c * rgamma_unchecked((-alpha).mul_add(kf, x0)).abs() * azk;
+            lead = lead.max(t * pre_n);
         }
         if stokes > 0.5 * EPS * lead {
             return None;
@@ -655,28 +696,16 @@ fn asymptotic(
             zp *= zi;
         }
         let x = (-alpha).mul_add(kf, x0);
-        let rg = rgamma_unchecked(x);
+        let AsyTerm { rg, env, d_rg } = asy_term(x);
         let t = zp * (c * rg);
-        // smooth envelope of |t| (1/Γ near its poles would fake a minimum)
-        let env = if x > 0.5 {
-            rg.abs()
-        } else {
-            (lgamma_abs(1.0 - x) - PI.ln()).exp()
-        };
-        let tn = zp.norm() * c.abs() * env;
-        // rounding: the term's own (z^{−k}, (γ)_k/k!, 1/Γ) and that of its argument x, formed
-        // with two roundings from β − αγ (|δx| ≤ ε(|x| + |x0|)/2)
-        let d_rg = if x > 0.5 {
-            env * 0.74f64.mul_add(x.sqrt(), 2.0)
-        } else {
-            env * (PI + 0.74f64.mul_add((1.0 - x).sqrt(), 2.0))
-        };
+        let zpn = zp.norm();
+        let tn = zpn * c.abs() * env;
         let dx = if exact {
             0.0
         } else {
             0.5 * EPS * (x.abs() + x0.abs())
         };
-        round += zp.norm() * c.abs() * (2.7f64.mul_add(kf, 12.0) * EPS * rg.abs() + d_rg * dx);
+        round += zpn * c.abs() * (2.7f64.mul_add(kf, 12.0) * EPS * rg.abs() + d_rg * dx);
         if rg == 0.0 {
             zero_run += 1;
             if exact && zero_run > 0 && x <= 0.0 {
@@ -692,7 +721,8 @@ fn asymptotic(
         }
         a += t;
         last = tn;
-        if tn <= 0.01 * EPS * a.norm() {
+        // |a| ≤ |Re a| + |Im a|: the norm is needed only when that bound admits the test
+        if tn <= 0.01 * EPS * (a.re.abs() + a.im.abs()) && tn <= 0.01 * EPS * a.norm() {
             trunc = tn;
             terminated = true;
             break;
@@ -780,8 +810,9 @@ fn contour(
     let mut best: Option<(f64, f64, f64, usize)> = None; // (cost, mu, h, n)
     let mut second: Option<(f64, f64, f64, usize)> = None;
     let mut cands: Vec<f64> = vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0];
-    for &s in &rs {
-        let q = s.sqrt().re;
+    // Re √s_m, so that Re √(s_m/μ) = Re √s_m / √μ for every candidate μ > 0
+    let sq: Vec<f64> = rs.iter().map(|s| s.sqrt().re).collect();
+    for &q in &sq {
         if q <= 0.0 {
             continue;
         }
@@ -792,6 +823,18 @@ fn contour(
             cands.push((q / (1.0 - c)).powi(2));
         }
     }
+    // the per-root magnitude of each singularity, the same for every μ
+    let mags: Vec<f64> = if int_gamma {
+        // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
+        let lg_gamma = lgamma_abs(gamma);
+        res.iter()
+            .map(|r| r.norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lg_gamma)
+            .collect()
+    } else {
+        rs.iter().map(|s| s.re).collect()
+    };
+    let laz = az.ln();
+    let mut sing_mag: Vec<(f64, f64)> = Vec::with_capacity(rs.len());
     for &mu in &cands {
         if !(mu.is_finite() && mu > 0.0) {
             continue;
@@ -800,9 +843,10 @@ fn contour(
         let mut ok = true;
         let mut y_in = 1.0f64; // nearest inside (0 < y < 1)
         let mut y_out = f64::INFINITY; // nearest outside (y < 0), as |y|
-        let mut sing_mag: Vec<(f64, f64)> = Vec::new();
-        for (i, &s) in rs.iter().enumerate() {
-            let y = 1.0 - (s / mu).sqrt().re;
+        sing_mag.clear();
+        let smu = mu.sqrt();
+        for (i, &q) in sq.iter().enumerate() {
+            let y = 1.0 - q / smu;
             if !int_gamma && y <= 0.15 {
                 ok = false;
             }
@@ -814,13 +858,7 @@ fn contour(
             } else {
                 y_out = y_out.min(-y);
             }
-            let mag = if int_gamma {
-                // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
-                res[i].norm().max(1e-300).ln() + (gamma - 1.0) * 3.7 - lgamma_abs(gamma)
-            } else {
-                s.re
-            };
-            sing_mag.push((y.abs(), mag));
+            sing_mag.push((y.abs(), mags[i]));
         }
         if !ok {
             continue;
@@ -828,7 +866,7 @@ fn contour(
         // F(μ) size for the roundoff estimate
         let lmu = mu.ln();
         let base = Complex64::new(1.0, 0.0) - z * (-alpha * lmu).exp();
-        let lg = -beta * lmu - gamma * base.norm().ln() + f64::from(ksub) * (alpha * lmu - az.ln());
+        let lg = -beta * lmu - gamma * base.norm().ln() + f64::from(ksub) * (alpha * lmu - laz);
         let gn = lg.exp(); // |G(μ)|
         let amp = (mu + lg).exp() * mu.sqrt() / scale;
         if !amp.is_finite() || amp > AMP_MAX {
@@ -932,12 +970,14 @@ fn contour_sum(
         (sa, Complex64::new(mb * cs, mb * sn) * w)
     };
     let integrand = |sa: Complex64, we: Complex64| -> Complex64 {
-        let base = one - z * sa;
+        let w = z * sa;
+        let base = one - w;
         let pw = if gamma == 1.0 {
             if ksub == 0 {
                 1.0 / base
             } else {
-                (1.0 / (z * sa)).powi(ksub) / base
+                // (s^α/z)^K / (1 − z s^{−α}) with one division
+                1.0 / (w.powi(ksub) * base)
             }
         } else if int_gamma {
             1.0 / base.powi(gamma as i32)

@@ -8,7 +8,7 @@ use crate::error::{CliError, CliResult};
 use crate::stream::{Json, Out, Progress, chunks, csv_row, expect_slow, format_rows};
 use clap::Args;
 use fracosc::Parallelism;
-use fracosc::digits::{ComplexReal, MlParams, Real};
+use fracosc::digits::{ComplexReal, MlParams, Number, Real};
 use fracosc::special;
 use num_complex::Complex64;
 use serde_json::json;
@@ -202,22 +202,51 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     let progress = Progress::new(n, expect_slow(n, digits));
     let mut out = Out::new();
     let header = ["z_re", "z_im", "re", "im"];
+    let eval = |range: std::ops::Range<usize>| -> CliResult<Vec<(Number, Number)>> {
+        let zs = points.chunk(range);
+        fracosc::digits::ml_to(&params, &zs, digits, Parallelism::Rayon).map_err(map_facade)
+    };
+    let rows =
+        |range: std::ops::Range<usize>, vs: &[(Number, Number)]| -> CliResult<Vec<Vec<String>>> {
+            let start = range.start;
+            format_rows(&header, range, OVERFLOW_HINT, |i| {
+                let (zr, zi) = points.shown(i, digits);
+                let (re, im) = &vs[i - start];
+                vec![zr, zi, number(re, digits), number(im, digits)]
+            })
+        };
     let values = |range: std::ops::Range<usize>| -> CliResult<Vec<Vec<String>>> {
-        let zs = points.chunk(range.clone());
-        let vs =
-            fracosc::digits::ml_to(&params, &zs, digits, Parallelism::Rayon).map_err(map_facade)?;
-        let start = range.start;
-        format_rows(&header, range, OVERFLOW_HINT, |i| {
-            let (zr, zi) = points.shown(i, digits);
-            let (re, im) = &vs[i - start];
-            vec![zr, zi, number(re, digits), number(im, digits)]
-        })
+        let vs = eval(range.clone())?;
+        rows(range, &vs)
     };
     let r = match format {
         Format::Csv => (|| {
             csv_row(&mut out, &header)?;
+            let mut line = String::with_capacity(128);
             chunks(n, &progress, |range| {
-                for row in values(range)? {
+                // f64 points at the default digits: the f64 functions called directly (the
+                // calls `ml_to` makes) and each row formatted straight into one buffer (the
+                // cells `fmt_f64` gives, without a string per cell); a chunk with any error or
+                // non-finite value goes the general way, which reports it
+                if let (Points::F64(zs), true) = (&points, digits == fracosc::digits::F64_DIGITS) {
+                    if let Some(fs) = direct_f64(&params, &zs[range.clone()]) {
+                        for (z, (re, im)) in zs[range].iter().zip(fs) {
+                            line.clear();
+                            for (k, x) in [z.re, z.im, re, im].into_iter().enumerate() {
+                                if k > 0 {
+                                    line.push(',');
+                                }
+                                push_f64(&mut line, x);
+                            }
+                            line.push('\n');
+                            out.put(line.as_bytes())?;
+                            out.row_done();
+                        }
+                        return Ok(());
+                    }
+                }
+                let vs = eval(range.clone())?;
+                for row in rows(range, &vs)? {
                     csv_row(&mut out, &row)?;
                     out.row_done();
                 }
@@ -256,6 +285,37 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     }
 }
 
+/// The f64 values at `zs` by the calls `fracosc::digits::ml_to` makes at 15 digits
+/// (`ml_deriv`, or `prabhakar_deriv` with γ), in parallel; `None` when any point fails or is
+/// not finite (the general path then reports it, or reaches it by the rug route).
+fn direct_f64(p: &MlParams, zs: &[Complex64]) -> Option<Vec<(f64, f64)>> {
+    use rayon::prelude::*;
+    let (a, b, j) = (p.alpha.to_f64(), p.beta.to_f64(), p.deriv);
+    let g = p.gamma.as_ref().map(Real::to_f64);
+    zs.par_iter()
+        .with_min_len(16)
+        .map(|&z| {
+            let v = match g {
+                None => special::ml_deriv(a, b, j, z),
+                Some(g) => special::prabhakar_deriv(a, b, g, j, z),
+            }
+            .ok()?;
+            (v.re.is_finite() && v.im.is_finite()).then_some((v.re, v.im))
+        })
+        .collect()
+}
+
+/// Appends the cell [`fmt_f64`] gives for a finite `x` (`0e0` for ±0, else the shortest
+/// round-trip form with an exponent).
+fn push_f64(s: &mut String, x: f64) {
+    use std::fmt::Write;
+    if x == 0.0 {
+        s.push_str("0e0");
+    } else {
+        let _ = write!(s, "{x:e}");
+    }
+}
+
 fn map_err(e: special::Error) -> CliError {
     use special::Error as E;
     match e {
@@ -272,6 +332,83 @@ fn map_err(e: special::Error) -> CliError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_direct_values_are_those_of_ml_to() {
+        let zs: Vec<Complex64> = (0..400)
+            .map(|k| {
+                let r = 1e-4 * f64::from(k * k); // |z| ≤ 16: every value finite
+                let th = 0.37 * f64::from(k);
+                Complex64::from_polar(r, th)
+            })
+            .chain([Complex64::new(-7.5, 0.0), Complex64::new(0.0, 0.0)])
+            .collect();
+        let exact: Vec<ComplexReal> = zs
+            .iter()
+            .map(|z| ComplexReal {
+                re: Real::from_f64(z.re),
+                im: Real::from_f64(z.im),
+            })
+            .collect();
+        for (alpha, beta, gamma, deriv) in [
+            (0.5, 1.0, None, 0),
+            (1.5, 1.0, None, 0),
+            (0.9, 2.0, None, 1),
+            (0.7, 1.2, Some(1.5), 0),
+        ] {
+            let p = MlParams {
+                alpha: Real::from_f64(alpha),
+                beta: Real::from_f64(beta),
+                gamma: gamma.map(Real::from_f64),
+                deriv,
+            };
+            let want = fracosc::digits::ml_to(&p, &exact, 15, Parallelism::Sequential)
+                .expect("in the f64 domain");
+            let got = direct_f64(&p, &zs).expect("every point finite");
+            for ((g, w), z) in got.iter().zip(&want).zip(&zs) {
+                let (Number::F64(re), Number::F64(im)) = w else {
+                    panic!("f64 values at 15 digits");
+                };
+                assert_eq!(
+                    (g.0.to_bits(), g.1.to_bits()),
+                    (re.to_bits(), im.to_bits()),
+                    "alpha {alpha} z {z}"
+                );
+            }
+        }
+        // a value beyond the f64 range: no direct values, the general path reports it
+        let p = MlParams {
+            alpha: Real::from_f64(0.5),
+            beta: Real::from_f64(1.0),
+            gamma: None,
+            deriv: 0,
+        };
+        assert!(direct_f64(&p, &[Complex64::new(1.0, 0.0), Complex64::new(1e4, 0.0)]).is_none());
+    }
+
+    #[test]
+    fn the_direct_cells_are_the_cells_of_fmt_f64() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut s = String::new();
+        for k in 0..20_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let x = match k % 4 {
+                0 => f64::from_bits(seed),
+                1 => (seed % 2_000_001) as f64 - 1e6,
+                2 => (seed as f64 / u64::MAX as f64 - 0.5) * 1e-3,
+                _ => [0.0, -0.0, 1.0, -1.0, f64::MIN_POSITIVE, f64::MAX, 5e-324][(k / 4) % 7],
+            };
+            if !x.is_finite() {
+                continue;
+            }
+            s.clear();
+            push_f64(&mut s, x);
+            assert_eq!(s, fmt_f64(x), "{x:?}");
+            assert_eq!(s.parse::<f64>().map(f64::abs), Ok(x.abs()), "{x:?}");
+        }
+    }
 
     #[test]
     fn the_fast_complex_reader_gives_the_grammars_value() {
