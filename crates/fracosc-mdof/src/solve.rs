@@ -339,21 +339,11 @@ fn finish(
     })
 }
 
-/// `∫_0^t e^{μ(t−τ)} e^{λτ} dτ`, stable for `μ ≈ λ`.
+/// `∫_0^t e^{μ(t−τ)} e^{λτ} dτ`, stable for `μ ≈ λ` (green's `exprel` near `μ = λ`).
 pub(crate) fn exp_conv(mu: Complex64, lambda: Complex64, t: f64) -> Complex64 {
     let z = (mu - lambda) * t;
     if z.norm() < 0.5 {
-        // t e^{λt} Σ z^k/(k+1)!
-        let mut term = Complex64::new(1.0, 0.0);
-        let mut sum = term;
-        for k in 1..30 {
-            term *= z / (k as f64 + 1.0);
-            sum += term;
-            if term.norm() < 1e-17 * sum.norm() {
-                break;
-            }
-        }
-        (lambda * t).exp() * sum * t
+        (lambda * t).exp() * fracosc_green::expsum::exprel(z) * t
     } else {
         ((mu * t).exp() - (lambda * t).exp()) / (mu - lambda)
     }

@@ -762,38 +762,7 @@ pub(crate) fn solve(
             }
         }
     };
-    // fixed chunks of modes, summed in order: the result does not depend on the threads
-    const CHUNK: usize = 16;
-    let chunk = |c: usize| -> [Vec<f64>; 4] {
-        let mut acc = [
-            vec![0.0; n_out],
-            vec![0.0; n_out],
-            vec![0.0; n_out],
-            vec![0.0; n_out],
-        ];
-        for j in c * CHUNK..((c + 1) * CHUNK).min(all_modes.len()) {
-            sweep(j, &mut acc);
-        }
-        acc
-    };
-    let n_chunks = all_modes.len().div_ceil(CHUNK);
-    let parts: Vec<[Vec<f64>; 4]> = match par {
-        Parallelism::Sequential => (0..n_chunks).map(chunk).collect(),
-        Parallelism::Rayon => (0..n_chunks).into_par_iter().map(chunk).collect(),
-    };
-    let mut sum = [
-        vec![0.0; n_out],
-        vec![0.0; n_out],
-        vec![0.0; n_out],
-        vec![0.0; n_out],
-    ];
-    for p in &parts {
-        for (a, v) in sum.iter_mut().zip(p) {
-            for (x, y) in a.iter_mut().zip(v) {
-                *x += y;
-            }
-        }
-    }
+    let sum = chunked_sum(all_modes.len(), n_out, par, &sweep);
     let [sy, syd, sey, seyd] = sum;
     // back to the caller's order (t = 0: no forced part)
     let mut out = Stepped {
@@ -1110,39 +1079,7 @@ pub fn step_duhamel(
             }
         }
     };
-    // fixed chunks of modes, summed in order: the result does not depend on the threads
-    const CHUNK: usize = 16;
-    let size = no * n_out;
-    let chunk = |c: usize| -> [Vec<f64>; 4] {
-        let mut acc = [
-            vec![0.0; size],
-            vec![0.0; size],
-            vec![0.0; size],
-            vec![0.0; size],
-        ];
-        for m in c * CHUNK..((c + 1) * CHUNK).min(modes.len()) {
-            sweep(m, &mut acc);
-        }
-        acc
-    };
-    let n_chunks = modes.len().div_ceil(CHUNK);
-    let parts: Vec<[Vec<f64>; 4]> = match par {
-        Parallelism::Sequential => (0..n_chunks).map(chunk).collect(),
-        Parallelism::Rayon => (0..n_chunks).into_par_iter().map(chunk).collect(),
-    };
-    let mut sum = [
-        vec![0.0; size],
-        vec![0.0; size],
-        vec![0.0; size],
-        vec![0.0; size],
-    ];
-    for p in &parts {
-        for (a, v) in sum.iter_mut().zip(p) {
-            for (x, y) in a.iter_mut().zip(v) {
-                *x += y;
-            }
-        }
-    }
+    let sum = chunked_sum(modes.len(), no * n_out, par, &sweep);
     // back to the caller's order (t = 0: no forced part)
     let pick = |a: &[f64]| -> Vec<Vec<f64>> {
         (0..no)
@@ -1176,6 +1113,47 @@ fn too_expensive(needed: f64, unit: &'static str, limit: f64) -> Error {
         limit,
         hint: "ask for fewer or evenly spaced time points, or use the convolution method (--method convolution)",
     }
+}
+
+/// Runs `sweep(mode, acc)` over fixed chunks of 16 modes, each chunk into its own four
+/// accumulators of `size` values, and sums the chunks in order: the result does not depend on
+/// the threads.
+fn chunked_sum(
+    modes: usize,
+    size: usize,
+    par: Parallelism,
+    sweep: &(dyn Fn(usize, &mut [Vec<f64>; 4]) + Sync),
+) -> [Vec<f64>; 4] {
+    const CHUNK: usize = 16;
+    let zeros = || {
+        [
+            vec![0.0; size],
+            vec![0.0; size],
+            vec![0.0; size],
+            vec![0.0; size],
+        ]
+    };
+    let chunk = |c: usize| -> [Vec<f64>; 4] {
+        let mut acc = zeros();
+        for m in c * CHUNK..((c + 1) * CHUNK).min(modes) {
+            sweep(m, &mut acc);
+        }
+        acc
+    };
+    let n_chunks = modes.div_ceil(CHUNK);
+    let parts: Vec<[Vec<f64>; 4]> = match par {
+        Parallelism::Sequential => (0..n_chunks).map(chunk).collect(),
+        Parallelism::Rayon => (0..n_chunks).into_par_iter().map(chunk).collect(),
+    };
+    let mut sum = zeros();
+    for p in &parts {
+        for (a, v) in sum.iter_mut().zip(p) {
+            for (x, y) in a.iter_mut().zip(v) {
+                *x += y;
+            }
+        }
+    }
+    sum
 }
 
 #[cfg(test)]
