@@ -349,7 +349,7 @@ pub fn figure3() -> Result<Figure, Error> {
             .into(),
         caption: vec![
             format!(
-                "accurate: graded Gauss quadrature of the Duhamel integral (tolerance 1e-13); {WAVELET_NOTE}, j = 10"
+                "accurate: the Duhamel quadrature stepped over the grid (each kernel mode advanced exactly, the force interpolated on bisected pieces to 1e-13); {WAVELET_NOTE}, j = 10"
             ),
             format!(
                 "max error of the wavelet curves relative to max|y| on 201 points of [0, 2]: {}",
@@ -414,7 +414,7 @@ pub fn figure4() -> Result<Figure, Error> {
         title: "Fig. 4: y'' + 40 D^α y + 100 y = f(t), α = π/4, m = 1, at rest at t = 0".into(),
         caption: vec![
             format!(
-                "accurate: graded Gauss quadrature of the Duhamel integral (tolerance 1e-13); {WAVELET_NOTE}"
+                "accurate: the Duhamel quadrature stepped over the grid (each kernel mode advanced exactly, the force interpolated on bisected pieces to 1e-13); {WAVELET_NOTE}"
             ),
             format!(
                 "max error of the wavelet curves relative to max|y| on 401 points of [0, 2]: {}",
