@@ -1,17 +1,17 @@
 //! `cargo xtask figures`: regenerates `docs/figures/` (SVG, PNG, PDF and CSV of the paper's
 //! Figures 1–4, of the Bagley–Torvik figure and of the frequency and random figures, drawn
-//! from `fracosc-paper`'s data) by running `fracosc figure all`, `bagley-torvik`, `frf` and
-//! `random`.
+//! from `fracosc-paper`'s data) by running `fracosc figure all`, `bagley-torvik`, `frf`,
+//! `transient` and `random`.
 
 use std::process::Command;
 
-/// Runs `fracosc figure all --out docs/figures`, then `bagley-torvik`, `frf` and `random`,
+/// Runs `fracosc figure all --out docs/figures`, then `bagley-torvik`, `frf`, `transient` and `random`,
 /// through cargo.
 pub fn run() -> Result<(), String> {
     let root = crate::project_root();
     let out = root.join("docs").join("figures");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    for which in ["all", "bagley-torvik", "frf", "random"] {
+    for which in ["all", "bagley-torvik", "frf", "transient", "random"] {
         let status = Command::new(&cargo)
             .current_dir(&root)
             .args([

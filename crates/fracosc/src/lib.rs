@@ -54,7 +54,7 @@ pub use fracosc_special as special;
 pub use fracosc_green::Kernel;
 pub use fracosc_response::{
     CoifletFamily, ConvolutionOptions, Derivative, Force as Forcing, ForceKind, Formula,
-    HarmonicKind, InitialConditions, Method, MethodUsed, Oscillator, Parallelism,
+    HarmonicKind, InitialConditions, Method, MethodUsed, Oscillator, Parallelism, QuadratureGrid,
     QuadratureOptions, Response, Samples, WaveletOptions,
 };
 

@@ -1,4 +1,4 @@
-//! `fracosc figure 1|2|3|4|all|bagley-torvik|frf|random --out DIR`: recomputes the paper's
+//! `fracosc figure 1|2|3|4|all|bagley-torvik|frf|transient|random --out DIR`: recomputes the paper's
 //! figures and the others of `fracosc-paper` and writes, per figure, `NAME.svg`, `NAME.png`,
 //! `NAME.pdf` and `NAME.csv` (the plotted data) into DIR. `all` is Figures 1–4.
 
@@ -14,9 +14,10 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone, Args)]
 pub struct FigureArgs {
     /// Which figure: 1, 2, 3, 4, all (Figures 1–4), bagley-torvik (y'' + D^{3/2} y + y =
-    /// 8·(t ≤ 1)), frf (Bode plot of the paper's oscillator for α = 0.25…1.5) or random
+    /// 8·(t ≤ 1)), frf (Bode plot of the paper's oscillator for α = 0.25…1.5), transient
+    /// (the harmonic response minus its steady state, decaying like t^(−1−α)) or random
     /// (σ_y(t) under white noise from rest, approaching the stationary value).
-    #[arg(value_name = "1|2|3|4|all|bagley-torvik|frf|random")]
+    #[arg(value_name = "1|2|3|4|all|bagley-torvik|frf|transient|random")]
     which: String,
     /// Output directory (created if missing); each figure is written as NAME.svg, NAME.png,
     /// NAME.pdf and NAME.csv.
@@ -30,6 +31,7 @@ enum Which {
     Paper(u32),
     BagleyTorvik,
     Frf,
+    Transient,
     Random,
 }
 
@@ -107,11 +109,12 @@ fn parse(which: &str) -> CliResult<Vec<Which>> {
         "all" => Ok((1..=4).map(Which::Paper).collect()),
         "bagley-torvik" => Ok(vec![Which::BagleyTorvik]),
         "frf" => Ok(vec![Which::Frf]),
+        "transient" => Ok(vec![Which::Transient]),
         "random" => Ok(vec![Which::Random]),
         s => match s.parse::<u32>() {
             Ok(n @ 1..=4) => Ok(vec![Which::Paper(n)]),
             _ => Err(CliError::BadInput(format!(
-                "invalid figure '{}': allowed values are 1, 2, 3, 4, all, bagley-torvik, frf and random",
+                "invalid figure '{}': allowed values are 1, 2, 3, 4, all, bagley-torvik, frf, transient and random",
                 crate::error::shown(s)
             ))),
         },
@@ -133,6 +136,7 @@ pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
             Which::Paper(n) => fracosc_paper::figure(n),
             Which::BagleyTorvik => fracosc_paper::bagley_torvik::figure(),
             Which::Frf => fracosc_paper::frequency::frf_figure(),
+            Which::Transient => fracosc_paper::frequency::transient_figure(),
             Which::Random => fracosc_paper::frequency::random_figure(),
         }
         .map_err(|e| {
@@ -140,6 +144,7 @@ pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
                 Which::Paper(n) => format!("figure {n}"),
                 Which::BagleyTorvik => "figure bagley-torvik".into(),
                 Which::Frf => "figure frf".into(),
+                Which::Transient => "figure transient".into(),
                 Which::Random => "figure random".into(),
             };
             CliError::Compute(format!("{name} cannot be computed: {e}"))

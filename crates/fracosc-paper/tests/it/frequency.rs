@@ -59,3 +59,40 @@ fn the_random_figure_approaches_the_stationary_variance() {
         }
     }
 }
+
+#[test]
+fn the_transient_decays_like_t_to_the_minus_one_minus_alpha() {
+    use fracosc_paper::frequency::{transient_figure, transient_slope};
+    let fig = transient_figure().expect("fixed parameters");
+    assert!(fig.x_log);
+    for (g, &alpha) in ALPHAS.iter().enumerate() {
+        let tr = &fig.panels[1].curves[g].values;
+        match transient_slope(&fig.t, tr) {
+            // algebraic tail: slope −1−α over [50, 100]
+            Some(s) if alpha != 1.0 => {
+                assert!((s + 1.0 + alpha).abs() < 0.05, "alpha {alpha}: slope {s}");
+            }
+            // α = 1: exponential, gone below rounding long before t = 50
+            None if alpha == 1.0 => {}
+            other => panic!("alpha {alpha}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_transient_follows_its_leading_term_g_over_omega() {
+    use fracosc_paper::frequency::{TRANSIENT_OMEGA, transient_figure};
+    let fig = transient_figure().expect("fixed parameters");
+    let tr = &fig.panels[0].curves[0].values;
+    let g = &fig.panels[0].curves[1].values;
+    // y − y_ss = −G(t)/ω + O(G'/ω²), G'/G ≈ −(1 + α)/t: within 1 % beyond t = 50
+    for (i, &t) in fig.t.iter().enumerate().filter(|(_, t)| **t >= 50.0) {
+        assert!(
+            (tr[i] - g[i]).abs() <= 0.01 * g[i],
+            "t = {t}: {} vs {}",
+            tr[i],
+            g[i]
+        );
+    }
+    assert!(TRANSIENT_OMEGA > 0.0);
+}
