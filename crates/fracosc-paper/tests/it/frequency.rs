@@ -81,7 +81,7 @@ fn the_transient_decays_like_t_to_the_minus_one_minus_alpha() {
 
 #[test]
 fn the_transient_follows_its_leading_term_g_over_omega() {
-    use fracosc_paper::frequency::{TRANSIENT_OMEGA, transient_figure};
+    use fracosc_paper::frequency::transient_figure;
     let fig = transient_figure().expect("fixed parameters");
     let tr = &fig.panels[0].curves[0].values;
     let g = &fig.panels[0].curves[1].values;
@@ -94,5 +94,4 @@ fn the_transient_follows_its_leading_term_g_over_omega() {
             g[i]
         );
     }
-    assert!(TRANSIENT_OMEGA > 0.0);
 }
