@@ -39,17 +39,29 @@ pub fn s_plus(p: &Oscillator) -> f64 {
     bisect_log(g)
 }
 
-/// Root `ρ_min` of `m ρ² + c ρ^α = k` (0 when k = 0).
-pub(crate) fn rho_min(p: &Oscillator) -> f64 {
+/// `ln ρ_min` of the root `ρ_min` of `m ρ² + c ρ^α = k` (−∞ when k = 0), finite even where `ρ_min` itself underflows (small α, small
+/// k/c: `ρ_min ≈ (k/c)^{1/α}`).
+pub(crate) fn ln_rho_min(p: &Oscillator) -> f64 {
     if p.k() == 0.0 {
-        return 0.0;
+        return f64::NEG_INFINITY;
     }
     let g = |x: f64| p.m() * (2.0 * x).exp() + p.c() * (p.alpha() * x).exp() - p.k();
-    bisect_log(g)
+    bisect_x(g)
+}
+
+/// `ln s₊`, finite even where `s₊` itself overflows (α near 2: `s₊ ≈ (c/m)^{1/(2−α)}`).
+pub(crate) fn ln_s_plus(p: &Oscillator) -> f64 {
+    let g = |x: f64| p.m() * (2.0 * x).exp() - p.c() * (p.alpha() * x).exp() - p.k();
+    bisect_x(g)
 }
 
 /// Bisection for the sign change of an increasing-at-root function of `x = ln s`.
 fn bisect_log(g: impl Fn(f64) -> f64) -> f64 {
+    bisect_x(g).exp()
+}
+
+/// The same, returning `x = ln s`.
+fn bisect_x(g: impl Fn(f64) -> f64) -> f64 {
     let (mut lo, mut hi) = (-1.0f64, 1.0f64);
     while g(lo) > 0.0 && lo > -700.0 {
         lo *= 2.0;
@@ -68,7 +80,7 @@ fn bisect_log(g: impl Fn(f64) -> f64) -> f64 {
             break;
         }
     }
-    (0.5 * (lo + hi)).exp()
+    0.5 * (lo + hi)
 }
 
 /// A rectangle `[x1, x2] × [y1, y2]` of the z-plane.
@@ -78,6 +90,15 @@ pub(crate) struct Rect {
     pub x2: f64,
     pub y1: f64,
     pub y2: f64,
+}
+
+/// `f(z)` times the positive factor `e^{−2 max(Re z, 0)}`: the same argument, and no overflow
+/// where `|s| = e^{Re z}` is far beyond `1` (e.g. `s₊ ≈ c^{1/(2−α)}` for α near 2).
+fn f_scaled(p: &Oscillator, z: Complex64) -> Complex64 {
+    let sh = z.re.max(0.0);
+    let e2 = (2.0 * z - 2.0 * sh).exp();
+    let ea = (p.alpha() * z - 2.0 * sh).exp();
+    p.m() * e2 + p.c() * ea + p.k() * (-2.0 * sh).exp()
 }
 
 /// Change of `arg f` from `za` to `zb`, refined until each step turns by less than 0.25 rad.
@@ -91,7 +112,7 @@ fn arg_change(
 ) -> Result<f64, Error> {
     let d = (fb / fa).arg();
     let zm = 0.5 * (za + zb);
-    let fm = fz(p, zm).0;
+    let fm = f_scaled(p, zm);
     let d1 = (fm / fa).arg();
     let d2 = (fb / fm).arg();
     if d.abs() < 0.25 && (d1 + d2 - d).abs() < 1e-9 {
@@ -119,10 +140,10 @@ pub(crate) fn count_zeros(p: &Oscillator, r: Rect) -> Result<usize, Error> {
         let b = corners[(side + 1) % 4];
         let n = 32;
         let mut za = a;
-        let mut fa = fz(p, za).0;
+        let mut fa = f_scaled(p, za);
         for i in 1..=n {
             let zb = a + (b - a) * (i as f64 / n as f64);
-            let fb = fz(p, zb).0;
+            let fb = f_scaled(p, zb);
             total += arg_change(p, za, zb, fa, fb, 0)?;
             za = zb;
             fa = fb;
@@ -248,8 +269,8 @@ pub(crate) fn find_zeros(p: &Oscillator) -> Result<Zeros, Error> {
             next_sheet,
         });
     }
-    let x1 = rho_min(p).ln() - 0.37;
-    let x2 = s_plus(p).ln() + 0.41;
+    let x1 = ln_rho_min(p) - 0.37;
+    let x2 = ln_s_plus(p) + 0.41;
     let principal = zeros_in_rect(
         p,
         Rect {
@@ -332,12 +353,12 @@ pub fn principal_zero_count(p: &Oscillator) -> Result<usize, Error> {
     let x1 = if p.k() == 0.0 {
         (p.c() / p.m()).ln() / (2.0 - p.alpha()) - 2.0
     } else {
-        rho_min(p).ln() - 0.37
+        ln_rho_min(p) - 0.37
     };
     let x2 = if p.k() == 0.0 {
         (p.c() / p.m()).ln() / (2.0 - p.alpha()) + 2.0
     } else {
-        s_plus(p).ln() + 0.41
+        ln_s_plus(p) + 0.41
     };
     count_zeros(
         p,
@@ -388,8 +409,8 @@ pub fn principal_zeros(p: &Oscillator) -> Result<Vec<Complex64>, Error> {
         zeros_in_rect(
             p,
             Rect {
-                x1: rho_min(p).ln() - 0.37,
-                x2: s_plus(p).ln() + 0.41,
+                x1: ln_rho_min(p) - 0.37,
+                x2: ln_s_plus(p) + 0.41,
                 y1: 0.0,
                 y2: PI,
             },

@@ -79,7 +79,6 @@ fn is_refusal(e: &Error) -> bool {
     matches!(
         e,
         Error::NotConverged { .. }
-            | Error::RootFinding(_)
             | Error::TimeTooLarge { .. }
             | Error::PrecisionCap { .. }
             | Error::TooExpensive { .. }

@@ -34,6 +34,31 @@ fn k_zero_zero_near_the_cut() {
 }
 
 #[test]
+fn huge_s_plus_near_alpha_two_does_not_overflow_the_zero_count() {
+    // α = 1.989, c = 29.3: s₊ = c^(1/(2−α)) ≈ e^307, and f(z) = m e^{2z} + … along the
+    // argument-principle contour overflowed at Re z ≈ 350 ("a zero lies on or too near the
+    // contour"); the contour now evaluates f scaled by a positive factor
+    for kernel in [Kernel::G, Kernel::DG] {
+        run(check_f64(
+            params(1.0, 29.27356007185178, 1.0, 1.98900171871053),
+            kernel,
+            5.0,
+        ));
+    }
+    let p = params(1.0, 29.27356007185178, 1.0, 1.98900171871053);
+    let g = Green::new(p).expect("constructs");
+    let pm = OscillatorMp::from_f64(&p);
+    for t in [1.0, 5.0] {
+        let v = g.eval(t, Kernel::G).expect("f64");
+        let r = mp::eval(&pm, &Float::with_val(53, t), Kernel::G, 20, Method::Auto)
+            .expect("rug")
+            .value
+            .to_f64();
+        assert!(((v - r) / r).abs() <= F64_CONTRACT, "t={t}: {v:e} vs {r:e}");
+    }
+}
+
+#[test]
 fn heavy_damping_alpha_near_one() {
     // f64 G' was 6.6e-14 off at t = 0.22 (zero 3e-3 from the cut)
     // (relative to |G(t)| itself, stricter than the contract: no grid search for max|G|)
