@@ -387,25 +387,38 @@ pub(crate) fn worthwhile(es: &ExpSum, t: &[f64]) -> bool {
     if !applies(es) {
         return false;
     }
-    let mut v: Vec<f64> = t.iter().copied().filter(|&x| x > 0.0).collect();
-    v.sort_by(f64::total_cmp);
-    v.dedup();
-    if v.len() < MIN_TIMES {
-        return false;
-    }
-    let mut widths: Vec<f64> = std::iter::once(v[0])
-        .chain(v.windows(2).map(|p| p[1] - p[0]))
+    let (ends, widths) = grid(t);
+    ends.len() >= MIN_TIMES && width_classes(&widths).len() <= AUTO_CLASSES
+}
+
+/// The distinct positive output times, ascending, and the widths of the intervals between
+/// them (the first from 0).
+fn grid(t: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut ends: Vec<f64> = t.iter().copied().filter(|&x| x > 0.0).collect();
+    ends.sort_by(f64::total_cmp);
+    ends.dedup();
+    let widths = std::iter::once(0.0)
+        .chain(ends.iter().copied())
+        .zip(&ends)
+        .map(|(a, b)| b - a)
         .collect();
-    widths.sort_by(f64::total_cmp);
-    let mut classes = 0usize;
-    let mut last = f64::NEG_INFINITY;
-    for w in widths {
-        if w > last * (1.0 + CLUSTER) || classes == 0 {
-            classes += 1;
-            last = w;
+    (ends, widths)
+}
+
+/// Width classes: the smallest width of each group of widths within [`CLUSTER`] of it,
+/// ascending.
+fn width_classes(widths: &[f64]) -> Vec<f64> {
+    let mut sorted = widths.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    let mut classes: Vec<f64> = Vec::new();
+    for w in sorted {
+        match classes.last() {
+            Some(&c) if w <= c * (1.0 + CLUSTER) => {}
+            _ => classes.push(w),
         }
     }
-    classes <= AUTO_CLASSES
+    classes
 }
 
 /// The pieces of every output interval and the piece widths in use.
@@ -433,27 +446,13 @@ fn plan(
     rate: f64,
     par: Parallelism,
 ) -> Result<Plan, Error> {
-    // the distinct output times, ascending, and the intervals between them (from 0)
-    let mut times: Vec<f64> = t.to_vec();
-    times.sort_by(f64::total_cmp);
-    times.dedup();
-    let ends: Vec<f64> = times.iter().copied().filter(|&x| x > 0.0).collect();
+    // the distinct output times and the intervals between them (from 0)
+    let (ends, widths) = grid(t);
     let starts: Vec<f64> = std::iter::once(0.0)
         .chain(ends.iter().copied())
         .take(ends.len())
         .collect();
-    let widths: Vec<f64> = ends.iter().zip(&starts).map(|(b, a)| b - a).collect();
-    // width classes: the smallest width of each group within CLUSTER of it
-    let mut sorted = widths.clone();
-    sorted.sort_by(f64::total_cmp);
-    sorted.dedup();
-    let mut classes: Vec<f64> = Vec::new();
-    for &w in &sorted {
-        match classes.last() {
-            Some(&c) if w <= c * (1.0 + CLUSTER) => {}
-            _ => classes.push(w),
-        }
-    }
+    let classes = width_classes(&widths);
     if classes.len() > MAX_SETS {
         return Err(too_expensive(
             classes.len() as f64,
