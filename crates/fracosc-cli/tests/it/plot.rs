@@ -232,6 +232,43 @@ fn plot_reads_stdin_comments_and_gaps_with_defaults() {
 }
 
 #[test]
+fn plot_log_x_draws_decades_and_skips_nonpositive_abscissae() {
+    let d = dir("logx");
+    let out = d.join("x.svg");
+    // ω from 0 (not drawable on a log axis: a gap) over four decades
+    let input = "omega,abs\n0,1\n0.1,1\n1,0.9\n10,0.1\n100,0.01\n1000,0.001\n";
+    let (code, _, stderr) = run_stdin(
+        &[
+            "plot",
+            "-",
+            "--x",
+            "omega",
+            "--log-x",
+            "--log-y",
+            "--out",
+            s(&out),
+        ],
+        input,
+    );
+    assert_eq!(code, 0, "{stderr}");
+    let svg = std::fs::read_to_string(&out).expect("svg");
+    // x ticks at whole decades 1e-1 … 1e3, as on the log y axis
+    for tick in ["1e-1", "1e2", "1e3"] {
+        assert!(
+            svg.contains(&format!(">\n{tick}\n<")),
+            "{tick} missing: {svg:.400}"
+        );
+    }
+    // without --log-x the same data has plain ticks and no decade labels on x
+    let lin = d.join("lin.svg");
+    let (code, _, stderr) = run_stdin(&["plot", "-", "--x", "omega", "--out", s(&lin)], input);
+    assert_eq!(code, 0, "{stderr}");
+    let svg = std::fs::read_to_string(&lin).expect("svg");
+    assert!(!svg.contains(">\n1e3\n<"));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
 fn plot_bad_inputs_name_their_flag() {
     let d = dir("bad");
     let data = d.join("d.csv");
