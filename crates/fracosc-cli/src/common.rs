@@ -432,11 +432,184 @@ pub fn fmt_f64(x: f64) -> String {
         // no `-0e0`: a signed zero carries no information a reader of a table wants
         "0e0".into()
     } else {
-        use std::fmt::Write;
-        // room for the longest form (`-1.2345678901234567e-308`), so no reallocation
-        let mut s = String::with_capacity(24);
-        let _ = write!(s, "{x:e}");
-        s
+        let mut b = Vec::with_capacity(24);
+        push_exp(&mut b, x);
+        // push_exp writes ASCII only
+        String::from_utf8(b).unwrap_or_default()
+    }
+}
+
+/// Appends the finite, non-zero `x` in the form of `format!("{x:e}")` (shortest round-trip
+/// digits, one before the point, `e` and the decimal exponent), with the digits from `ryu`
+/// below 1e15: several times faster than `core::fmt`, the same text (a test compares the
+/// two).
+pub fn push_exp(out: &mut Vec<u8>, x: f64) {
+    if may_tie(x) {
+        // the exact value may lie halfway between two shortest candidates, where ryu rounds
+        // to even and core::fmt does not: core::fmt decides
+        use std::io::Write;
+        let _ = write!(out, "{x:e}");
+        return;
+    }
+    let mut buf = ryu::Buffer::new();
+    let s = buf.format_finite(x).as_bytes();
+    if s.iter().rev().take(6).any(|&c| c == b'e') {
+        // ryu's scientific form, `d.ddde±x` (at most `e-324` at the end), is already the
+        // form of core::fmt
+        out.extend_from_slice(s);
+        return;
+    }
+    let (neg, s) = match s.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, s),
+    };
+    if neg {
+        out.push(b'-');
+    }
+    // ryu's decimal forms: `0.000ddd` or `ddd.ddd` (`ddd.0` for an integer)
+    let point = s.iter().position(|&c| c == b'.').unwrap_or(s.len());
+    let (int, frac) = (&s[..point], s.get(point + 1..).unwrap_or(&[]));
+    if int == b"0" {
+        let zeros = frac.iter().take_while(|&&c| c == b'0').count();
+        let d = &frac[zeros..];
+        out.push(d[0]);
+        if d.len() > 1 {
+            out.push(b'.');
+            out.extend_from_slice(&d[1..]);
+        }
+        out.push(b'e');
+        push_i32(out, -(zeros as i32) - 1);
+    } else {
+        let frac = if frac == b"0" { &[][..] } else { frac };
+        // significant digits: int then frac, trailing zeros dropped
+        let mut digits = [0u8; 40];
+        let n = int.len() + frac.len();
+        digits[..int.len()].copy_from_slice(int);
+        digits[int.len()..n].copy_from_slice(frac);
+        let mut n = n;
+        while n > 1 && digits[n - 1] == b'0' {
+            n -= 1;
+        }
+        out.push(digits[0]);
+        if n > 1 {
+            out.push(b'.');
+            out.extend_from_slice(&digits[1..n]);
+        }
+        out.push(b'e');
+        push_i32(out, int.len() as i32 - 1);
+    }
+}
+
+/// Whether the exact decimal value of `x` has at most 18 significant digits, or `x` is an
+/// integer beyond 2^53 — the only values whose shortest round-trip digits can be a tie
+/// between two candidates (an exact value of n + 1 digits ending in 5).
+fn may_tie(x: f64) -> bool {
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    let frac = bits & ((1u64 << 52) - 1);
+    let (mut m, mut e) = if biased == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), biased - 1075)
+    };
+    if m == 0 {
+        return false;
+    }
+    let tz = m.trailing_zeros();
+    m >>= tz;
+    e += tz as i32;
+    if e >= 0 {
+        // below 2^53 the rounding interval of an integer holds no other integer
+        return x.abs() >= 9e15;
+    }
+    // x = m·5^(−e)·10^e: its significant digits are those of m·5^(−e)
+    let j = e.unsigned_abs();
+    j <= 27 && u128::from(m) * 5u128.pow(j) < 1_000_000_000_000_000_000u128
+}
+
+/// Appends the decimal digits of `v` (the exponent).
+fn push_i32(out: &mut Vec<u8>, v: i32) {
+    if v < 0 {
+        out.push(b'-');
+    }
+    let mut buf = [0u8; 10];
+    let mut u = v.unsigned_abs();
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (u % 10) as u8;
+        u /= 10;
+        if u == 0 {
+            break;
+        }
+    }
+    out.extend_from_slice(&buf[i..]);
+}
+
+#[cfg(test)]
+mod exp_form {
+    use super::*;
+
+    fn fast(x: f64) -> String {
+        let mut b = Vec::new();
+        push_exp(&mut b, x);
+        String::from_utf8(b).unwrap()
+    }
+
+    #[test]
+    fn same_text_as_core_fmt() {
+        let fixed = [
+            1.0,
+            -1.0,
+            0.1,
+            1e-2,
+            1234.5,
+            1e16,
+            1e15,
+            123456789012345680.0,
+            5e-324,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            2.4988863701908494e-3,
+            1e21,
+            1e22,
+            0.000123,
+            9.5e-7,
+        ];
+        for x in fixed {
+            assert_eq!(fast(x), format!("{x:e}"), "{x:?}");
+        }
+        // around the switch to core::fmt, where halfway cases begin
+        let mut x = 1e13f64;
+        while x < 1e17 {
+            for k in 0..2000u64 {
+                let y = f64::from_bits(x.to_bits() + k * 7919);
+                assert_eq!(fast(y), format!("{y:e}"), "{y:?}");
+            }
+            x *= 1.37;
+        }
+        // values of few significant bits (exact decimals of few digits: the halfway cases)
+        for odd in (1..4000u64).step_by(2) {
+            for k in -90..90 {
+                let y = odd as f64 * 2f64.powi(k);
+                assert_eq!(fast(y), format!("{y:e}"), "{y:?}");
+            }
+        }
+        // every binade and random mantissas (seeded)
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let x = f64::from_bits(state);
+            // and the same with the low mantissa bits cleared
+            let y = f64::from_bits(state & !((1u64 << (state % 52)) - 1));
+            for v in [x, y] {
+                if v.is_finite() && v != 0.0 {
+                    assert_eq!(fast(v), format!("{v:e}"), "{v:?}");
+                }
+            }
+        }
     }
 }
 

@@ -70,6 +70,11 @@ impl Out {
         self.rows += 1;
     }
 
+    /// Counts `n` finished rows of data.
+    pub fn rows_done(&mut self, n: usize) {
+        self.rows += n;
+    }
+
     /// Writes what is left (success).
     ///
     /// # Errors

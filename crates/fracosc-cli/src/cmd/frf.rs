@@ -4,6 +4,7 @@
 
 use crate::common::{self, Format, Num, OscArgs, check_digits, fmt_f64, fmt_mp, num_f64, num_mp};
 use crate::error::{CliError, CliResult};
+use crate::stream::{Json, Out, Progress, chunks, csv_row, expect_slow};
 use clap::Args;
 use fracosc::frequency::{self as freq, Frf, Oscillator, OscillatorMp, Response, mp};
 use rug::Float;
@@ -369,8 +370,7 @@ pub fn run(a: &FrfArgs, format: Format) -> CliResult<String> {
     }
     let om = read_omegas(a)?;
     if digits <= 15 {
-        let rows = rows_f64(&fo, &om)?;
-        return render_f64(format, &FRF_HEADER, &rows, base);
+        return stream_f64(&fo, &om, format, base).map(|()| String::new());
     }
     let rows = rows_mp(&fo, &om, digits)?;
     let mut js = base;
@@ -392,111 +392,155 @@ fn unbounded_at(flag: &str, w: &str, e: freq::Error) -> CliError {
     }
 }
 
-fn rows_f64(fo: &FreqOsc, om: &Omegas) -> CliResult<Vec<[Option<f64>; 8]>> {
-    let frf = Frf::new(&fo.osc);
-    let mut rows = Vec::with_capacity(om.f.len());
-    for (i, &w) in om.f.iter().enumerate() {
-        let h = match frf.eval(w) {
-            Ok(h) => [h.re, h.im, h.abs, h.phase],
-            Err(freq::Error::OutOfRange { .. }) => {
-                // beyond the f64 range of an intermediate: the verified rug path at 17 digits
-                let prec = common::flag_precision(17);
-                let wm = om.mp_at(i, prec)?;
-                let r = mp::receptance(&fo.mp(prec)?, &wm, 17).map_err(map_err)?;
-                let abs = r.abs.to_f64();
-                if !(abs.is_normal()) {
-                    return Err(CliError::Compute(format!(
-                        "|H| at omega = {} is outside the f64 range; --digits 16 or more prints it",
-                        fmt_f64(w)
-                    )));
-                }
-                [r.re, r.im, r.abs, r.phase].map(|x| x.to_f64())
+/// One f64 row: `omega, re, im, abs, phase, loss_factor, k_eq, c_eq` (`None`: an empty
+/// cell), every value checked finite.
+fn row_f64(frf: &Frf, fo: &FreqOsc, om: &Omegas, i: usize) -> CliResult<[Option<f64>; 8]> {
+    let w = om.f[i];
+    let h = match frf.eval(w) {
+        Ok(h) => [h.re, h.im, h.abs, h.phase],
+        Err(freq::Error::OutOfRange { .. }) => {
+            // beyond the f64 range of an intermediate: the verified rug path at 17 digits
+            let prec = common::flag_precision(17);
+            let wm = om.mp_at(i, prec)?;
+            let r = mp::receptance(&fo.mp(prec)?, &wm, 17).map_err(map_err)?;
+            let abs = r.abs.to_f64();
+            if !(abs.is_normal()) {
+                return Err(CliError::Compute(format!(
+                    "|H| at omega = {} is outside the f64 range; --digits 16 or more prints it",
+                    fmt_f64(w)
+                )));
             }
-            Err(e) => return Err(unbounded_at(om.flag, &fmt_f64(w), e)),
-        };
-        let e = frf.element(w).map_err(map_err)?;
-        let [re, im, abs, phase] = h;
-        rows.push([
-            Some(w),
-            Some(re),
-            Some(im),
-            Some(abs),
-            Some(phase),
-            e.loss_factor,
-            Some(e.k_eq),
-            e.c_eq,
-        ]);
-    }
-    Ok(rows)
-}
-
-/// Appends `x` as [`fmt_f64`] formats it, without an intermediate string.
-fn push_f64(out: &mut String, x: f64) {
-    use std::fmt::Write;
-    if x == 0.0 {
-        out.push_str("0e0");
-    } else {
-        let _ = write!(out, "{x:e}");
-    }
-}
-
-/// CSV of f64 rows (empty cell for `None`), or the JSON of their decimal strings; a
-/// non-finite value is exit 1 as for every command.
-fn render_f64(
-    format: Format,
-    header: &[&str],
-    rows: &[[Option<f64>; 8]],
-    base: Value,
-) -> CliResult<String> {
-    for row in rows {
-        for (j, x) in row.iter().enumerate() {
-            if let Some(x) = x {
-                if !x.is_finite() {
-                    return Err(CliError::Compute(format!(
-                        "{} is not a finite number in f64 ({x}) at omega = {}: {}",
-                        header[j],
-                        row[0].map_or(String::new(), fmt_f64),
-                        common::OVERFLOW_HINT
-                    )));
-                }
+            [r.re, r.im, r.abs, r.phase].map(|x| x.to_f64())
+        }
+        Err(e) => return Err(unbounded_at(om.flag, &fmt_f64(w), e)),
+    };
+    let e = frf.element(w).map_err(map_err)?;
+    let [re, im, abs, phase] = h;
+    let row = [
+        Some(w),
+        Some(re),
+        Some(im),
+        Some(abs),
+        Some(phase),
+        e.loss_factor,
+        Some(e.k_eq),
+        e.c_eq,
+    ];
+    for (j, x) in row.iter().enumerate() {
+        if let Some(x) = x {
+            if !x.is_finite() {
+                return Err(CliError::Compute(format!(
+                    "{} is not a finite number in f64 ({x}) at omega = {}: {}",
+                    FRF_HEADER[j],
+                    fmt_f64(w),
+                    common::OVERFLOW_HINT
+                )));
             }
         }
     }
-    match format {
-        Format::Csv => {
-            let mut out = String::with_capacity(rows.len() * 8 * 24 + 64);
-            out.push_str(&header.join(","));
-            out.push('\n');
-            for row in rows {
+    Ok(row)
+}
+
+/// The rows of `range`, computed in parallel; the first error in row order.
+fn chunk_f64(
+    frf: &Frf,
+    fo: &FreqOsc,
+    om: &Omegas,
+    range: std::ops::Range<usize>,
+) -> CliResult<Vec<[Option<f64>; 8]>> {
+    use rayon::prelude::*;
+    let rows: Vec<CliResult<[Option<f64>; 8]>> = range
+        .into_par_iter()
+        .with_min_len(512)
+        .map(|i| row_f64(frf, fo, om, i))
+        .collect();
+    rows.into_iter().collect()
+}
+
+/// Appends an f64 cell as [`fmt_f64`] formats it.
+fn push_f64(out: &mut Vec<u8>, x: f64) {
+    if x == 0.0 {
+        out.extend_from_slice(b"0e0");
+    } else {
+        common::push_exp(out, x);
+    }
+}
+
+/// The CSV text of `rows` (empty cell for `None`), formatted in parallel pieces.
+fn csv_text(rows: &[[Option<f64>; 8]]) -> Vec<Vec<u8>> {
+    use rayon::prelude::*;
+    rows.par_chunks(512)
+        .map(|part| {
+            let mut b = Vec::with_capacity(part.len() * 8 * 24);
+            for row in part {
                 for (j, x) in row.iter().enumerate() {
                     if j > 0 {
-                        out.push(',');
+                        b.push(b',');
                     }
                     if let Some(x) = x {
-                        push_f64(&mut out, *x);
+                        push_f64(&mut b, *x);
                     }
                 }
-                out.push('\n');
+                b.push(b'\n');
             }
-            Ok(out)
-        }
-        Format::Json => {
-            let cells: Vec<Vec<Option<String>>> = rows
-                .iter()
-                .map(|r| r.iter().map(|x| x.map(fmt_f64)).collect())
-                .collect();
-            let mut js = base;
-            if let Value::Object(map) = &mut js {
-                map.insert(
-                    "omega".into(),
-                    json!(rows.iter().map(|r| r[0]).collect::<Vec<_>>()),
-                );
-                for (j, name) in header.iter().enumerate().skip(1) {
-                    map.insert((*name).into(), column(&cells, j));
+            b
+        })
+        .collect()
+}
+
+/// The f64 frequency response, streamed: CSV chunk by chunk; JSON (column-major) from the
+/// rows held as numbers, written column by column.
+fn stream_f64(fo: &FreqOsc, om: &Omegas, format: Format, base: Value) -> CliResult<()> {
+    let frf = Frf::new(&fo.osc);
+    let n = om.f.len();
+    let progress = Progress::new(n, expect_slow(n, 15));
+    let mut out = Out::new();
+    let r = match format {
+        Format::Csv => (|| {
+            csv_row(&mut out, &FRF_HEADER)?;
+            chunks(n, &progress, |range| {
+                let rows = chunk_f64(&frf, fo, om, range)?;
+                for piece in csv_text(&rows) {
+                    out.put(&piece)?;
+                }
+                out.rows_done(rows.len());
+                Ok(())
+            })
+        })(),
+        Format::Json => (|| {
+            let mut rows = Vec::with_capacity(n);
+            chunks(n, &progress, |range| {
+                rows.extend(chunk_f64(&frf, fo, om, range)?);
+                Ok(())
+            })?;
+            let mut js = Json::begin(&mut out)?;
+            if let Value::Object(map) = &base {
+                for (k, v) in map {
+                    js.field(k, v)?;
                 }
             }
-            Ok(format!("{js}\n"))
-        }
+            js.open("omega")?;
+            for w in &om.f {
+                js.item(w)?;
+            }
+            js.close()?;
+            for (j, name) in FRF_HEADER.iter().enumerate().skip(1) {
+                js.open(name)?;
+                for row in &rows {
+                    match row[j] {
+                        Some(x) => js.item(&fmt_f64(x))?,
+                        None => js.item(&Value::Null)?,
+                    }
+                }
+                js.close()?;
+            }
+            js.end()
+        })(),
+    };
+    drop(progress);
+    match r {
+        Ok(()) => out.finish(),
+        Err(e) => Err(out.fail(e)),
     }
 }
 

@@ -286,3 +286,37 @@ fn omega_file_refuses_bad_lines_by_number() {
         &["--omega", "--omega-file"],
     );
 }
+
+#[test]
+fn streamed_rows_equal_the_rows_of_single_frequencies() {
+    // 10^5 rows (~17 MB of CSV, beyond the held first 4 MB: written while computing)
+    let big = ok(&args(&["--omega-range", "0.01:1000:100000", "--log"]));
+    let lines: Vec<&str> = big.lines().collect();
+    assert_eq!(lines.len(), 100_001);
+    assert_eq!(lines[0], "omega,re,im,abs,phase,loss_factor,k_eq,c_eq");
+    // rows spread over every chunk, each recomputed alone from its printed ω
+    for i in (1..lines.len()).step_by(4_999).chain([lines.len() - 1]) {
+        let w = lines[i].split(',').next().expect("omega");
+        let one = ok(&args(&["--omega", w]));
+        assert_eq!(one.lines().nth(1), Some(lines[i]), "row {i}");
+    }
+    // the same rows with one thread, and the JSON columns of the same values
+    let one_thread = {
+        let mut a = vec!["--threads", "1"];
+        a.extend(args(&["--omega-range", "0.01:1000:100000", "--log"]));
+        ok(&a)
+    };
+    assert!(one_thread == big, "--threads 1 changes the output");
+    let v = json(&args(&["--omega-range", "0.01:1000:100000", "--log"]));
+    for (j, key) in ["re", "im", "abs", "phase", "loss_factor", "k_eq", "c_eq"]
+        .iter()
+        .enumerate()
+    {
+        let col = v[key].as_array().expect(key);
+        assert_eq!(col.len(), 100_000);
+        for i in (0..100_000).step_by(9_973) {
+            let cell = lines[i + 1].split(',').nth(j + 1).expect("cell");
+            assert_eq!(col[i].as_str().unwrap_or(""), cell, "{key} row {i}");
+        }
+    }
+}
