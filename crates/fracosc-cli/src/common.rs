@@ -553,7 +553,7 @@ mod exp_form {
     fn fast(x: f64) -> String {
         let mut b = Vec::new();
         push_exp(&mut b, x);
-        String::from_utf8(b).unwrap()
+        String::from_utf8(b).expect("ASCII")
     }
 
     #[test]
