@@ -1,6 +1,6 @@
 //! Derived outputs of a response: the acceleration `ÿ`, the damper force `c D^α y`, the
-//! spring force `k y` and the energy dissipated by the damper `∫_0^t c D^α y ẏ dτ`, each with
-//! an error estimate.
+//! spring force `k y`, the energy dissipated by the damper `∫_0^t c D^α y ẏ dτ`, and for a
+//! harmonic load the steady state and the transient, each with an error estimate.
 //!
 //! `ÿ` comes from the same representation as `y`, not from differencing. In the Laplace
 //! domain `L[ÿ] = s² Y − s y0 − y1`; with `s F = L[f'] + f(0)` and `m s² + c s^α = P − k` this is
@@ -44,20 +44,28 @@ pub enum Output {
     Spring,
     /// energy dissipated by the damper, `∫_0^t c D^α y · ẏ dτ`
     Energy,
+    /// steady state of a harmonic load, `Re[A e^{iωt} H(iω)]` (`H = 1/P`)
+    Steady,
+    /// transient of a harmonic load, `y − y_ss` (summed from the decaying modes, initial
+    /// conditions included)
+    Transient,
 }
 
 impl Output {
     /// Every output, in the order of the columns.
-    pub const ALL: [Output; 6] = [
+    pub const ALL: [Output; 8] = [
         Output::Y,
         Output::Ydot,
         Output::Yddot,
         Output::Damper,
         Output::Spring,
         Output::Energy,
+        Output::Steady,
+        Output::Transient,
     ];
 
-    /// The column name: `y`, `ydot`, `yddot`, `damper`, `spring`, `energy`.
+    /// The column name: `y`, `ydot`, `yddot`, `damper`, `spring`, `energy`, `steady`,
+    /// `transient`.
     ///
     /// # Examples
     /// ```
@@ -71,6 +79,8 @@ impl Output {
             Output::Damper => "damper",
             Output::Spring => "spring",
             Output::Energy => "energy",
+            Output::Steady => "steady",
+            Output::Transient => "transient",
         }
     }
 
@@ -109,6 +119,10 @@ pub struct Outputs {
     pub spring: Option<Series>,
     /// `∫_0^t c D^α y ẏ dτ`, when asked for
     pub energy: Option<Series>,
+    /// the steady state of a harmonic load, when asked for
+    pub steady: Option<Series>,
+    /// the transient `y − y_ss` of a harmonic load, when asked for
+    pub transient: Option<Series>,
 }
 
 impl Outputs {
@@ -121,6 +135,8 @@ impl Outputs {
             Output::Damper => view(&self.damper),
             Output::Spring => view(&self.spring),
             Output::Energy => view(&self.energy),
+            Output::Steady => view(&self.steady),
+            Output::Transient => view(&self.transient),
         }
     }
 }
@@ -220,13 +236,76 @@ pub fn solve_outputs(
     } else {
         None
     };
+    let (steady, transient) = if want(Output::Steady) || want(Output::Transient) {
+        let (s, tr) = split(osc, ic, force, t, par, want(Output::Steady))?;
+        (
+            want(Output::Steady).then_some(s),
+            want(Output::Transient).then_some(tr),
+        )
+    } else {
+        (None, None)
+    };
     Ok(Outputs {
         response,
         yddot,
         damper,
         spring,
         energy,
+        steady,
+        transient,
     })
+}
+
+/// The steady state and the transient of a harmonic load (see [`Output::Steady`]): the
+/// forced part split mode by mode, the free response of the initial conditions added to the
+/// transient.
+fn split(
+    osc: &Oscillator,
+    ic: &InitialConditions,
+    force: &Force,
+    t: &[f64],
+    par: Parallelism,
+    steady_asked: bool,
+) -> Result<(Series, Series), Error> {
+    let name = if steady_asked { "steady" } else { "transient" };
+    let refuse = |reason: &str| Error::OutputNotSupported {
+        output: name,
+        reason: reason.to_string(),
+    };
+    if !matches!(force.kind(), ForceKind::Harmonic { .. }) {
+        return Err(refuse(
+            "the steady state and the transient are defined for a harmonic force (A sin(omega t) or A cos(omega t)); for other loads use y",
+        ));
+    }
+    if osc.c() == 0.0 {
+        return Err(refuse(
+            "the undamped oscillator (c = 0) does not settle to a steady state: its free vibration never decays",
+        ));
+    }
+    if osc.k() == 0.0 && osc.alpha() > 1.0 {
+        return Err(refuse(
+            "with k = 0 and alpha > 1 the response drifts (G grows like t^(alpha-1)): there is no steady state to split off",
+        ));
+    }
+    let [ss, ess, tr, etr] = crate::solve::harmonic_split(osc, force, t, par)?;
+    let mut transient = Series {
+        values: tr,
+        error: etr,
+    };
+    if ic.y0() != 0.0 || ic.y1() != 0.0 {
+        let free = solve(osc, ic, &Force::none(), &Method::Auto, t, par)?;
+        for i in 0..t.len() {
+            transient.values[i] += free.y[i];
+            transient.error[i] += free.y_error[i] + f64::EPSILON * transient.values[i].abs();
+        }
+    }
+    Ok((
+        Series {
+            values: ss,
+            error: ess,
+        },
+        transient,
+    ))
 }
 
 /// `f(t) − m ÿ − k y` at point `i` with its error bound.

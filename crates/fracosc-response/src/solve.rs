@@ -604,6 +604,177 @@ fn closed_form_point(es: &ExpSum, exps: &[(Complex64, Complex64)], t: f64) -> Ro
     )
 }
 
+/// The forced response to a harmonic load split into its steady state and its transient,
+/// with absolute error bounds: `[steady, steady error, transient, transient error]`, one
+/// value per time (initial conditions not included: their free response is all transient).
+///
+/// With `f = Re Σ a e^{λt}` (`λ = ±iω`) and `G = Σ_modes w e^{μt}` (the exponential sum),
+/// each mode's `∫_0^t w e^{μ(t−τ)} a e^{λτ} dτ = a w (e^{μt} − e^{λt})/(μ − λ)` splits
+/// exactly into the steady `a e^{λt} w/(λ − μ)` (summed over the modes: `a e^{λt} H(λ)`,
+/// `H = 1/P`) and the transient `a w e^{μt}/(μ − λ)`, so the transient is summed from the
+/// decaying modes themselves, not as the difference `y − y_ss` (whose rounding, `ε·|y_ss|`,
+/// would swamp a transient that has decayed to a small fraction of the response).
+pub(crate) fn harmonic_split(
+    osc: &Oscillator,
+    force: &Force,
+    t: &[f64],
+    par: Parallelism,
+) -> Result<[Vec<f64>; 4], Error> {
+    let units = Units::of(osc)?;
+    let nosc = units.oscillator(osc)?;
+    let tau: Vec<f64> = t.iter().map(|&x| scale2(x, -units.nt)).collect();
+    let horizon = tau.iter().copied().fold(0.0, f64::max);
+    let es = ExpSum::new(&nosc, horizon)?;
+    let sf = Scaled {
+        force,
+        t: scale2(1.0, units.nt),
+        k: scale2(1.0, units.nk),
+    };
+    let exps = sf
+        .exponentials()
+        .ok_or_else(|| Error::MethodNotApplicable {
+            method: "closed-form",
+            reason: format!("force '{}' is not harmonic", force.describe()),
+        })?;
+    for &(_, lambda) in &exps {
+        for (&ti, &orig) in tau.iter().zip(t) {
+            if lambda.im.abs() * ti > MAX_PHASE {
+                return Err(Error::Time {
+                    value: orig,
+                    allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase)",
+                });
+            }
+        }
+    }
+    // the steady factors H(λ) = Σ_modes w/(λ − μ), with Σ|terms| and the representation's
+    // part of the bound
+    let factors: Vec<(Complex64, f64)> = exps
+        .iter()
+        .map(|&(_, lambda)| steady_factor(&es, lambda))
+        .collect();
+    let rows = map_points(&tau, par, |ti| Ok(split_point(&es, &exps, &factors, ti)))?;
+    let mut out = [
+        Vec::with_capacity(t.len()),
+        Vec::with_capacity(t.len()),
+        Vec::with_capacity(t.len()),
+        Vec::with_capacity(t.len()),
+    ];
+    for (i, (a, b, c, d)) in rows.into_iter().enumerate() {
+        for (quantity, v) in [
+            ("the steady state", a),
+            ("the transient", c),
+            ("the error estimate of the steady state", b),
+            ("the error estimate of the transient", d),
+        ] {
+            if !v.is_finite() {
+                return Err(Error::Overflow { quantity, t: t[i] });
+            }
+        }
+        out[0].push(a);
+        out[1].push(b);
+        out[2].push(c);
+        out[3].push(d);
+    }
+    Ok(out)
+}
+
+/// `H(λ) = Σ_modes w/(λ − μ)` over the exponential sum's modes and the bound of its error
+/// (rounding of each term, the zero's error through the pole terms, the cut weights'
+/// representation).
+fn steady_factor(es: &ExpSum, lambda: Complex64) -> (Complex64, f64) {
+    let eps = f64::EPSILON;
+    let mut h = Complex64::new(0.0, 0.0);
+    let mut err = 0.0;
+    let mut abs = 0.0;
+    for (w, mu) in es.poles() {
+        let v = w / (lambda - mu);
+        h += v;
+        abs += v.norm();
+        err += v.norm() * es.s1_error * (es.res_sensitivity + 1.0 / (lambda - mu).norm());
+    }
+    if let Some((mu, w)) = es.double {
+        let d = lambda - mu;
+        let v = w / (d * d);
+        h += v;
+        abs += v.norm();
+    }
+    if es.lump != 0.0 {
+        let v = es.lump / lambda;
+        h += v;
+        abs += v.norm();
+    }
+    for (&r, &w) in es.r.iter().zip(&es.w) {
+        let v = w / (lambda + r);
+        h += v;
+        abs += v.norm();
+        err += v.norm() * eps * (8.0 + r.ln().abs());
+    }
+    let n = (es.r.len() + 4) as f64;
+    (h, err + eps * n * abs)
+}
+
+/// The steady state and the transient at one point (see [`harmonic_split`]).
+fn split_point(
+    es: &ExpSum,
+    exps: &[(Complex64, Complex64)],
+    factors: &[(Complex64, f64)],
+    t: f64,
+) -> Row {
+    let eps = f64::EPSILON;
+    let (mut ss, mut ess, mut tr, mut etr) = (0.0, 0.0, 0.0, 0.0);
+    let n_modes = (es.r.len() + 4) as f64;
+    for (&(a, lambda), &(h, eh)) in exps.iter().zip(factors) {
+        let e = (lambda * t).exp();
+        let v = a * e * h;
+        ss += v.re;
+        ess += a.norm() * (eh + h.norm() * eps * (4.0 + (lambda * t).norm()));
+        let mut sum = Complex64::new(0.0, 0.0);
+        let mut abs = 0.0;
+        let mut err = 0.0;
+        for (w, mu) in es.poles() {
+            let x = (mu * t).exp();
+            let v = a * w * x / (mu - lambda);
+            sum += v;
+            abs += v.norm();
+            err += v.norm()
+                * (eps * (4.0 + (mu * t).norm())
+                    + es.s1_error * (t + es.res_sensitivity + 1.0 / (mu - lambda).norm()));
+        }
+        if let Some((mu, w)) = es.double {
+            let nu = Complex64::new(mu, 0.0) - lambda;
+            let x = (mu * t).exp();
+            let v = a * w * x * (t / nu - 1.0 / (nu * nu));
+            sum += v;
+            abs += v.norm();
+            err += (a * w).norm()
+                * x
+                * (t / nu.norm() + 1.0 / nu.norm_sqr())
+                * eps
+                * (6.0 + (mu * t).abs());
+        }
+        if es.lump != 0.0 {
+            let v = -a * es.lump / lambda;
+            sum += v;
+            abs += v.norm();
+            err += v.norm() * eps * 16.0;
+        }
+        for (&r, &w) in es.r.iter().zip(&es.w) {
+            let x = (-r * t).exp();
+            if x == 0.0 {
+                continue;
+            }
+            let v = a * (w * x) / (-r - lambda);
+            sum += v;
+            abs += v.norm();
+            err += v.norm() * eps * (12.0 + r.ln().abs() + r * t);
+        }
+        tr += sum.re;
+        etr += err + eps * n_modes * abs;
+    }
+    let n = exps.len() as f64;
+    (ss, ess + eps * n * ss.abs(), tr, etr + eps * n * tr.abs())
+}
+
 /// Initial-condition terms `(y, ẏ, err y, err ẏ)` at `t`, with the kernel's error bounds
 /// ([`ExpSum::eval_bound`]) carried through.
 fn ic_terms(es: &ExpSum, osc: &Oscillator, ic: &InitialConditions, t: f64) -> Result<Row, Error> {

@@ -130,9 +130,11 @@ pub struct ResponseArgs {
     /// over [0, max t] (sampled forces use their own grid). The method is second order.
     #[arg(long, value_name = "N", default_value_t = 100_000)]
     steps: usize,
-    /// Columns to print, from y,ydot,yddot,damper,spring,energy: displacement, velocity,
-    /// acceleration, damper force c D^α y (of the chosen --derivative), spring force k y, and
-    /// the energy dissipated by the damper ∫_0^t c D^α y ẏ dτ; each adds `<name>_error`.
+    /// Columns to print, from y,ydot,yddot,damper,spring,energy,steady,transient:
+    /// displacement, velocity, acceleration, damper force c D^α y (of the chosen
+    /// --derivative), spring force k y, the energy dissipated by the damper ∫_0^t c D^α y ẏ dτ,
+    /// and for --force-harmonic the steady state Re[A e^{iωt} H(iω)] and the transient y − y_ss
+    /// (decaying like t^(−1−α)); each adds `<name>_error`.
     #[arg(long, value_name = "LIST", default_value = "y,ydot")]
     output: String,
     /// Correct significant digits wanted.
@@ -897,6 +899,15 @@ fn check_impulse(
             imp.size.src
         )));
     }
+    if let Some(o) = outputs
+        .iter()
+        .find(|o| matches!(o, Output::Steady | Output::Transient))
+    {
+        return Err(CliError::BadInput(format!(
+            "--output {} with --impulse: the steady state and the transient are split for a harmonic force alone (the impulse response I G(t - t0) is all transient: add it to the transient yourself, or ask for y)",
+            o.name()
+        )));
+    }
     if outputs.contains(&Output::Energy) {
         let other = if has_force {
             Some("the force")
@@ -958,11 +969,11 @@ fn add_impulse(
     Ok(())
 }
 
-/// Parses `--output`: names from `y,ydot,yddot,damper,spring,energy`, each once; above 15
+/// Parses `--output`: names from `y,ydot,yddot,damper,spring,energy,steady,transient`, each
+/// once; above 15
 /// digits only `y` and `ydot` (the derived outputs are computed in f64).
 fn read_outputs(src: &str, digits: u32) -> CliResult<Vec<Output>> {
-    let allowed =
-        "a comma-separated list of y, ydot, yddot, damper, spring, energy (each at most once)";
+    let allowed = "a comma-separated list of y, ydot, yddot, damper, spring, energy, steady, transient (each at most once)";
     let mut out = Vec::new();
     for name in src.split(',').map(str::trim) {
         let o = Output::from_name(name).ok_or_else(|| {
@@ -985,7 +996,7 @@ fn read_outputs(src: &str, digits: u32) -> CliResult<Vec<Output>> {
         && let Some(o) = out.iter().find(|o| !matches!(o, Output::Y | Output::Ydot))
     {
         return Err(CliError::BadInput(format!(
-            "--output: {} is computed in f64 only; with --digits {digits} the outputs are y and ydot (use --digits 15 or less for yddot, damper, spring, energy)",
+            "--output: {} is computed in f64 only; with --digits {digits} the outputs are y and ydot (use --digits 15 or less for yddot, damper, spring, energy, steady, transient)",
             o.name()
         )));
     }
@@ -1089,6 +1100,8 @@ fn sampled_outputs(
         damper: None,
         spring: None,
         energy: None,
+        steady: None,
+        transient: None,
     };
     if extra.contains(&Output::Damper) {
         let mut v = Vec::with_capacity(t.len());

@@ -166,3 +166,81 @@ fn unsupported_outputs_are_refused_with_exit_2() {
     assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(r.stdout.starts_with("t,spring,spring_error\n"));
 }
+
+#[test]
+fn steady_and_transient_of_a_harmonic_load() {
+    // α = 1: y_ss = A Re[e^{iωt} / (k − mω² + icω)] (m = 1, c = 0.4, k = 4, A = 1.5, ω = 2.5)
+    let out = ok(&args(&[
+        "--force-harmonic",
+        "cos,2.5,1.5",
+        "--output",
+        "y,steady,transient",
+    ]));
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,y,steady,transient,y_error,steady_error,transient_error"
+    );
+    let (w, a) = (2.5f64, 1.5f64);
+    let (pr, pi) = (4.0 - w * w, 0.4 * w);
+    let den = pr * pr + pi * pi;
+    for line in lines {
+        let c: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let t = c[0];
+        // Re[(cos ωt + i sin ωt)(pr − i pi)] / den
+        let exact = a * ((w * t).cos() * pr + (w * t).sin() * pi) / den;
+        assert!((c[2] - exact).abs() <= c[5] + 4e-16 * exact.abs(), "{line}");
+        assert!((c[2] + c[3] - c[1]).abs() <= c[4] + c[5] + c[6], "{line}");
+        for e in &c[4..] {
+            assert!(*e >= 0.0 && *e < 1e-13, "{line}");
+        }
+    }
+    // JSON: the same keys; the transient of the viscous damper decays like e^{−ct/2m}
+    let v = json(&args(&[
+        "--force-harmonic",
+        "cos,2.5,1.5",
+        "--output",
+        "transient",
+    ]));
+    assert!(v["transient_error"].is_array());
+    let tr: Vec<f64> = v["transient"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    // (the free motion that cancels y_ss(0), ẏ_ss(0): at most (|y_ss| + |ẏ_ss|/ω_d) e^{−0.2t})
+    assert!(tr[0].abs() > 0.05, "{tr:?}");
+    for (t, x) in [0.5f64, 2.0, 7.5].iter().zip(&tr) {
+        assert!(x.abs() < 1.4 * (-0.2 * t).exp(), "{tr:?}");
+    }
+}
+
+#[test]
+fn steady_and_transient_are_refused_without_a_harmonic_load() {
+    for (extra, needle) in [
+        (vec!["--force", "sin(t)"], "harmonic force"),
+        (
+            vec!["--force-harmonic", "sin,2", "--impulse", "1,0.5"],
+            "--impulse",
+        ),
+    ] {
+        for o in ["steady", "transient"] {
+            let mut a = args(&extra);
+            a.extend(["--output", o]);
+            bad(&a, &["--output", needle]);
+        }
+    }
+    let mut undamped = vec![
+        "response", "--m", "1", "--c", "0", "--k", "4", "--alpha", "0.5",
+    ];
+    undamped.extend([
+        "--t",
+        "1",
+        "--force-harmonic",
+        "sin,1",
+        "--output",
+        "steady",
+    ]);
+    bad(&undamped, &["--output", "c = 0"]);
+}

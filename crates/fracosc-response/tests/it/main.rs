@@ -13,6 +13,7 @@ mod mp_diff;
 mod outputs;
 mod reference;
 mod regressions;
+mod split;
 mod step_duhamel;
 mod stepping;
 mod wide;
