@@ -10,7 +10,8 @@
 //!   every root), the half-power points and `ζ_eq`; `None` when there is no peak.
 //! - [`stationary`]: `σ_y² = ∫|H|²S dω`, `σ_ẏ² = ∫ω²|H|²S dω`, spectral moments and the
 //!   up-crossing rate for white noise, Kanai–Tajimi and tabulated [`Psd`]s;
-//!   [`from_rest`]: `σ²(t)` from rest under white noise, from fracosc-green's `G` and `G'`.
+//!   [`from_rest`]: `σ²(t)` from rest under white noise, from fracosc-green's `G` and `G'`;
+//!   [`random_mp::stationary_mp`]: `σ_y²`, `σ_ẏ²` to any number of digits (tanh-sinh in rug).
 //!
 //! The derivations are in `docs/theory.md`, section "Frequency domain and random vibration".
 //!
@@ -45,6 +46,7 @@ pub mod mp;
 mod psd;
 mod quad;
 mod random;
+pub mod random_mp;
 mod resonance;
 
 pub use error::Error;

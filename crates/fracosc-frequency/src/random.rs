@@ -42,7 +42,7 @@ pub struct FromRest {
 }
 
 /// Whether `∫_0^∞ ω^j |H|² S dω` is finite; the reason when not.
-fn finite(osc: &Oscillator, psd: &Psd, j: i32) -> Result<(), String> {
+pub(crate) fn finite(osc: &Oscillator, psd: &Psd, j: i32) -> Result<(), String> {
     if osc.c() == 0.0 {
         return Err("the undamped oscillator (c = 0) is not supported: |H|^2 is not integrable at omega = sqrt(k/m)".into());
     }
@@ -72,7 +72,7 @@ fn finite(osc: &Oscillator, psd: &Psd, j: i32) -> Result<(), String> {
 
 /// Breakpoints: the resonance and its half-power points, the spring–mass and damper scales,
 /// the ground filter's peak, the table's nodes.
-fn breakpoints(osc: &Oscillator, psd: &Psd) -> Result<Vec<f64>, Error> {
+pub(crate) fn breakpoints(osc: &Oscillator, psd: &Psd) -> Result<Vec<f64>, Error> {
     let (m, c, k, a) = (osc.m(), osc.c(), osc.k(), osc.alpha());
     let mut b = Vec::new();
     if let Some(r) = resonance(osc, Response::Displacement)? {

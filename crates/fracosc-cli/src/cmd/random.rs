@@ -2,10 +2,14 @@
 //! the variances from rest under white noise (`--t` / `--t-range`).
 
 use super::frf::{FreqOsc, column, map_err, render_cells};
-use crate::common::{Format, OscArgs, TimeArgs, check_digits, fmt_f64, num_f64};
+use crate::common::{
+    Format, OscArgs, TimeArgs, check_digits, flag_precision, fmt_f64, fmt_mp, num_f64, num_mp,
+};
 use crate::error::{CliError, CliResult};
 use clap::Args;
+use fracosc::frequency::random_mp::{MAX_RANDOM_DIGITS, PsdMp, stationary_mp};
 use fracosc::frequency::{self as freq, Psd};
+use rug::Float;
 use serde_json::{Value, json};
 
 /// Largest PSD table file read (bytes).
@@ -25,8 +29,9 @@ pub struct RandomArgs {
     /// zero outside).
     #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     psd: String,
-    /// Correct significant digits wanted (at most 15: this command has no arbitrary-precision
-    /// path).
+    /// Correct significant digits wanted; above 15 the stationary variances come from the
+    /// verified arbitrary-precision quadrature (at most 200 digits; the variances from rest are
+    /// f64 only).
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
     /// Times for the variances from rest (white noise only): `--t`, `--t-range` or `--t-file`.
@@ -34,7 +39,15 @@ pub struct RandomArgs {
     times: TimeArgs,
 }
 
-fn parse_psd(spec: &str) -> CliResult<Psd> {
+/// The PSD as read: its f64 form and the text of its numbers (for the rug path).
+struct PsdSpec {
+    psd: Psd,
+    /// the numbers after the kind (white, kanai-tajimi) or the table's cells, as written
+    text: Vec<String>,
+    table: Option<Vec<(String, String)>>,
+}
+
+fn parse_psd(spec: &str) -> CliResult<PsdSpec> {
     let flag = "--psd";
     let (kind, rest) = spec.split_once(',').unwrap_or((spec, ""));
     let nums = |n: usize| -> CliResult<Vec<f64>> {
@@ -48,14 +61,24 @@ fn parse_psd(spec: &str) -> CliResult<Psd> {
         }
         parts.iter().map(|p| num_f64(flag, p.trim())).collect()
     };
+    let text: Vec<String> = rest.split(',').map(|p| p.trim().to_string()).collect();
     let bad = |e: freq::Error| CliError::flag(flag, spec, e.to_string());
+    let plain = |psd: Psd| PsdSpec {
+        psd,
+        text: text.clone(),
+        table: None,
+    };
     match kind.trim() {
-        "white" => Psd::white(nums(1)?[0]).map_err(bad),
+        "white" => Psd::white(nums(1)?[0]).map_err(bad).map(plain),
         "kanai-tajimi" => {
             let v = nums(3)?;
-            Psd::kanai_tajimi(v[0], v[1], v[2]).map_err(bad)
+            Psd::kanai_tajimi(v[0], v[1], v[2]).map_err(bad).map(plain)
         }
-        "csv" => read_table(rest),
+        "csv" => read_table(rest).map(|(psd, rows)| PsdSpec {
+            psd,
+            text: Vec::new(),
+            table: Some(rows),
+        }),
         _ => Err(CliError::flag(
             flag,
             spec,
@@ -65,8 +88,8 @@ fn parse_psd(spec: &str) -> CliResult<Psd> {
 }
 
 /// Reads `omega,S` rows (a header line, blank lines and `#` lines skipped); every number
-/// through the one number grammar.
-fn read_table(path: &str) -> CliResult<Psd> {
+/// through the one number grammar. Also returns the cells as written.
+fn read_table(path: &str) -> CliResult<(Psd, Vec<(String, String)>)> {
     let flag = "--psd";
     let fail = |why: String| CliError::flag(flag, &format!("csv,{path}"), why);
     let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read {path}: {e}")))?;
@@ -79,6 +102,7 @@ fn read_table(path: &str) -> CliResult<Psd> {
     let text =
         std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read {path}: {e}")))?;
     let (mut w, mut s) = (Vec::new(), Vec::new());
+    let mut cells_text = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();
         if l.is_empty() || l.starts_with('#') {
@@ -99,6 +123,7 @@ fn read_table(path: &str) -> CliResult<Psd> {
             (Ok(a), Ok(b)) => {
                 w.push(a);
                 s.push(b);
+                cells_text.push((cells[0].to_string(), cells[1].to_string()));
             }
             // a header line before the first row
             _ if w.is_empty()
@@ -109,21 +134,53 @@ fn read_table(path: &str) -> CliResult<Psd> {
             return Err(fail(format!("more than {MAX_ROWS} rows")));
         }
     }
-    Psd::table(w, s).map_err(|e| fail(e.to_string()))
+    let psd = Psd::table(w, s).map_err(|e| fail(e.to_string()))?;
+    Ok((psd, cells_text))
+}
+
+/// The PSD with its numbers read exactly at `prec` bits.
+fn psd_mp(spec: &PsdSpec, src: &str, prec: u32) -> CliResult<PsdMp> {
+    let flag = "--psd";
+    let n = |i: usize| -> CliResult<Float> { num_mp(flag, &spec.text[i], prec) };
+    Ok(match (spec.psd.kind(), &spec.table) {
+        (_, Some(rows)) => {
+            let mut omega = Vec::with_capacity(rows.len());
+            let mut s = Vec::with_capacity(rows.len());
+            for (a, b) in rows {
+                omega.push(num_mp(flag, a, prec)?);
+                s.push(num_mp(flag, b, prec)?);
+            }
+            PsdMp::Table { omega, s }
+        }
+        (freq::PsdKind::White { .. }, None) => PsdMp::White { s0: n(0)? },
+        (freq::PsdKind::KanaiTajimi { .. }, None) => PsdMp::KanaiTajimi {
+            s0: n(0)?,
+            omega_g: n(1)?,
+            zeta_g: n(2)?,
+        },
+        _ => {
+            return Err(CliError::flag(
+                flag,
+                src,
+                "this PSD has no arbitrary-precision form",
+            ));
+        }
+    })
 }
 
 /// Runs the command and returns its output.
 pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
     let digits = check_digits(a.digits)?;
-    if digits > 15 {
+    if digits > MAX_RANDOM_DIGITS {
         return Err(CliError::flag(
             "--digits",
             &digits.to_string(),
-            "fracosc random computes in f64 only (digits <= 15)",
+            format!("fracosc random computes at most {MAX_RANDOM_DIGITS} digits"),
         ));
     }
     let fo = FreqOsc::read(&a.osc)?;
-    let psd = parse_psd(&a.psd)?;
+    let spec = parse_psd(&a.psd)?;
+    let psd = spec.psd.clone();
     let mut js = json!({
         "m": fo.osc.m(), "c": fo.osc.c(), "k": fo.osc.k(), "alpha": fo.osc.alpha(),
     });
@@ -135,6 +192,13 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
                 "the variances from rest (--t, --t-range) are computed for white noise only",
             ));
         };
+        if digits > 15 {
+            return Err(CliError::flag(
+                "--digits",
+                &digits.to_string(),
+                "the variances from rest (--t, --t-range, --t-file) are computed in f64 only (digits <= 15, relative error <= 1e-12); more digits are available for the stationary variances (no --t)",
+            ));
+        }
         let times = a.times.read()?;
         let r = freq::from_rest(&fo.osc, s0, &times.f).map_err(map_err)?;
         let rows: Vec<Vec<Option<String>>> = r
@@ -154,14 +218,25 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
         }
         return render_cells(format, &["t", "sigma2_y", "sigma2_ydot"], &rows, js);
     }
-    let r = freq::stationary(&fo.osc, &psd).map_err(|e| match e {
+    let unbounded = |e: freq::Error| match e {
         freq::Error::Unbounded { .. } => CliError::BadInput(e.to_string()),
         e => map_err(e),
-    })?;
-    let rows = vec![vec![
-        Some(fmt_f64(r.sigma2_y)),
-        Some(fmt_f64(r.sigma2_ydot)),
-    ]];
+    };
+    let rows = if digits > 15 {
+        let prec = flag_precision(digits);
+        let r = stationary_mp(&fo.mp(prec)?, &psd_mp(&spec, &a.psd, prec)?, digits)
+            .map_err(unbounded)?;
+        vec![vec![
+            Some(fmt_mp(&r.sigma2_y, digits)),
+            Some(fmt_mp(&r.sigma2_ydot, digits)),
+        ]]
+    } else {
+        let r = freq::stationary(&fo.osc, &psd).map_err(unbounded)?;
+        vec![vec![
+            Some(fmt_f64(r.sigma2_y)),
+            Some(fmt_f64(r.sigma2_ydot)),
+        ]]
+    };
     if let Value::Object(map) = &mut js {
         map.insert("sigma2_y".into(), column(&rows, 0)[0].clone());
         map.insert("sigma2_ydot".into(), column(&rows, 1)[0].clone());

@@ -85,6 +85,29 @@ fn tabulated_psd_from_csv() {
                 .expect("decimal")
         ) < 1e-13
     );
+    // the same to 24 digits by the rug path, the table read exactly; the reference took
+    // α = 0.7 as the f64 nearest 0.7, which the rug path reads exactly when written out (with
+    // `--alpha 0.7` it computes for 0.7 itself: 4.142966563524067506…, 7e-17 away)
+    let v = json(&[
+        "random",
+        "--m",
+        "1",
+        "--c",
+        "0.5",
+        "--k",
+        "4",
+        "--alpha",
+        "0.6999999999999999555910790149937383830547332763671875",
+        "--psd",
+        &spec,
+        "--digits",
+        "24",
+    ]);
+    assert_eq!(v["sigma2_y"].as_str(), Some("4.14296656352406780975004e0"));
+    assert_eq!(
+        v["sigma2_ydot"].as_str(),
+        Some("1.69513641570154248715300e1")
+    );
     std::fs::write(&table, "0,1\n2,-1\n").expect("write");
     bad(
         &[
@@ -154,8 +177,12 @@ fn bad_input_names_the_flag() {
     );
     bad(&with(&["--psd", "white,1", "--t", "-1"]), &["--t"]);
     bad(
-        &with(&["--psd", "white,1", "--digits", "30"]),
-        &["--digits"],
+        &with(&["--psd", "white,1", "--digits", "30", "--t", "1"]),
+        &["--digits", "f64 only"],
+    );
+    bad(
+        &with(&["--psd", "white,1", "--digits", "201"]),
+        &["--digits", "200"],
     );
     // undamped: infinite variance
     bad(
@@ -164,4 +191,28 @@ fn bad_input_names_the_flag() {
         ],
         &["sigma2_y", "unbounded"],
     );
+}
+
+#[test]
+fn thirty_digits_meet_the_viscous_closed_forms() {
+    // α = 1: σ_y² = π S0/(c k), σ_ẏ² = π S0/(c m) with m = 2, c = 1/4, k = 5, S0 = 3/10
+    let out = crate::support::ok(&[
+        "random",
+        "--m",
+        "2",
+        "--c",
+        "1/4",
+        "--k",
+        "5",
+        "--alpha",
+        "1",
+        "--psd",
+        "white,3/10",
+        "--digits",
+        "30",
+    ]);
+    let row: Vec<&str> = out.lines().nth(1).expect("row").split(',').collect();
+    // 0.3π/1.25 and 0.3π/0.5 to 30 digits (π = 3.14159265358979323846264338327950288…)
+    assert_eq!(row[0], "7.53982236861550377231034411987e-1");
+    assert_eq!(row[1], "1.88495559215387594307758602997e0");
 }

@@ -5,6 +5,7 @@
 mod differential;
 mod errors;
 mod random;
+mod random_mp;
 mod reference;
 mod resonance;
 mod tolerance;
