@@ -149,7 +149,8 @@ fn view(x: &Option<Series>) -> Option<(&[f64], &[f64])> {
 ///
 /// `y` and `ẏ` are exactly those of [`solve`]. `ÿ = G'∗f' + (f(0) − k y0) G' + m y1 G''`
 /// (Caputo `1 < α < 2`: `G'∗(f' − k y1) + (f(0) − k y0) G'`), the forced part by the chosen
-/// method with the force `f'`, the rest in closed form. The damper force is
+/// method with the force `f'`, the rest in closed form; a jump `J` of a formula force at `s`
+/// adds its Dirac term's share `J G'(t − s)`. The damper force is
 /// `f − m ÿ − k y`; its error bound adds `m` times that of `ÿ`, `k` times that of `y`, and
 /// the rounding of the sum `4 eps (|f| + m|ÿ| + k|y|)` — where the three terms cancel (light
 /// damping) its *relative* error grows accordingly, and the error column says so. The energy
@@ -163,7 +164,8 @@ fn view(x: &Option<Series>) -> Option<(&[f64], &[f64])> {
 /// As [`solve`]; [`Error::OutputNotSupported`] for `yddot`, `damper` or `energy` with a
 /// sampled force (no derivative), with Riemann–Liouville `y0 ≠ 0` and `c > 0` (needs
 /// `G'''`), or at `t = 0` with Riemann–Liouville `y1 ≠ 0`, `c > 0`, `α > 1` (`ÿ` is unbounded
-/// there); force-derivative errors ([`Error::FormulaDerivative`], [`Error::NonFiniteForce`]).
+/// there), for `energy` with a formula force that jumps; force-derivative errors
+/// ([`Error::FormulaDerivative`], [`Error::NonFiniteForce`]).
 ///
 /// # Accuracy
 /// Against exact `ÿ` (classical `c = 0` and `α = 1` oscillators) within the error column,
@@ -193,8 +195,24 @@ pub fn solve_outputs(
     par: Parallelism,
     outputs: &[Output],
 ) -> Result<Outputs, Error> {
-    let response = solve(osc, ic, force, method, t, par)?;
     let want = |o: Output| outputs.contains(&o);
+    let jumps = if want(Output::Yddot) || want(Output::Damper) || want(Output::Energy) {
+        formula_jumps(force, t)?
+    } else {
+        Vec::new()
+    };
+    if let Some(&(s, _, _)) = jumps.first()
+        && want(Output::Energy)
+    {
+        return Err(Error::OutputNotSupported {
+            output: "energy",
+            reason: format!(
+                "the force jumps (at t = {s}{}) and the dissipated energy is not computed across a jump of the load; yddot and damper are (with the jumps' share J G'(t - s))",
+                if jumps.len() > 1 { ", …" } else { "" }
+            ),
+        });
+    }
+    let response = solve(osc, ic, force, method, t, par)?;
     let eps = f64::EPSILON;
     let needs_accel = want(Output::Yddot) || want(Output::Damper);
     let (yddot, damper) = if needs_accel {
@@ -203,7 +221,8 @@ pub fn solve_outputs(
         } else {
             Output::Damper
         };
-        let acc = accel(osc, ic, force, method, t, par, name)?;
+        let mut acc = accel(osc, ic, force, method, t, par, name)?;
+        add_jumps(osc, &jumps, t, &mut acc)?;
         let damper = if want(Output::Damper) {
             let mut d = Series::default();
             for (i, &ti) in t.iter().enumerate() {
@@ -306,6 +325,63 @@ fn split(
         },
         transient,
     ))
+}
+
+/// The jumps `(s, J, right_at_s)` of a formula force on `[0, max t]`: its switching points
+/// (`Expr::breakpoints`) where the values 4 ulps to either side differ by more than rounding
+/// (`right_at_s`: the formula takes its right value at `s`). Kinks (`abs`, `min`, `max`) are
+/// not jumps.
+fn formula_jumps(force: &Force, t: &[f64]) -> Result<Vec<(f64, f64, bool)>, Error> {
+    if !matches!(force.kind(), ForceKind::Formula(_)) {
+        return Ok(Vec::new());
+    }
+    let horizon = t.iter().copied().fold(0.0, f64::max);
+    let side = |s: f64, k: i64| f64::from_bits((s.to_bits() as i64 + k) as u64);
+    let mut jumps = Vec::new();
+    for s in force.switching_points(0.0, horizon) {
+        if s <= 0.0 {
+            continue;
+        }
+        let (left, right, at) = (
+            force.eval(side(s, -4))?,
+            force.eval(side(s, 4))?,
+            force.eval(s)?,
+        );
+        let j = right - left;
+        if j.abs() > 64.0 * f64::EPSILON * (left.abs() + right.abs()) {
+            jumps.push((s, j, (at - right).abs() < (at - left).abs()));
+        }
+    }
+    Ok(jumps)
+}
+
+/// Adds the jumps' share to the acceleration. A jump `J` of `f` at `s` is a Dirac term
+/// `J δ(t − s)` in `f'`, which the route `ÿ = G' ∗ f' + …` does not see (the derivative of a
+/// step is 0 away from its switching point): its share `J G'(t − s)` is added for `t > s`
+/// (at `t = s` when the formula takes its right value there). The damper force
+/// `f − m ÿ − k y` follows from the corrected `ÿ`.
+fn add_jumps(
+    osc: &Oscillator,
+    jumps: &[(f64, f64, bool)],
+    t: &[f64],
+    acc: &mut Series,
+) -> Result<(), Error> {
+    if jumps.is_empty() {
+        return Ok(());
+    }
+    let g = fracosc_green::Green::new(*osc)?;
+    let m = osc.m();
+    for (i, &x) in t.iter().enumerate() {
+        for &(s, j, right_at_s) in jumps {
+            if x > s || (x == s && right_at_s) {
+                let dg = g.eval(x - s, fracosc_green::Kernel::DG)?;
+                acc.values[i] += j * dg;
+                // G' to ~1e-16 of max|G'| (~1/m), and the jump's own rounding
+                acc.error[i] += j.abs() * (2e-16 / m + 4.0 * f64::EPSILON * dg.abs());
+            }
+        }
+    }
+    Ok(())
 }
 
 /// `f(t) − m ÿ − k y` at point `i` with its error bound.

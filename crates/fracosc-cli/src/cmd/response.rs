@@ -715,13 +715,9 @@ pub fn run(a: &ResponseArgs, format: Format) -> CliResult<String> {
         };
         Some(match sampled {
             Some(s) => sampled_outputs(&o, &ic, &f, &s, &tf, &r, &extra, times.flag())?,
-            None => {
-                let jumps = formula_jumps(&f, &tf, &extra, times.flag())?;
-                let d =
-                    response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
-                        .map_err(|e| map_err_at(e, times.flag()))?;
-                with_jumps(d, &o, &jumps, &tf, times.flag())?
-            }
+            // a formula's jumps are the solver's business (their share J G'(t - s) in yddot)
+            None => response::solve_outputs(&o, &ic, &f, &method, &tf, Parallelism::Rayon, &extra)
+                .map_err(|e| map_err_at(e, times.flag()))?,
         })
     };
     drop(spinner);
@@ -1130,96 +1126,6 @@ fn sampled_outputs(
         out.yddot = Some(series(acc, acc_err));
     }
     Ok(out)
-}
-
-/// The jumps `(s, J, right_at_s)` of a formula force on `[0, max t]` when the acceleration,
-/// damper force or energy is asked for: its switching points (`Expr::breakpoints`) where the
-/// values 4 ulps to either side differ (`right_at_s`: the formula takes its right value at
-/// `s`). The energy integrates the damper force inside the solver without the jumps' share,
-/// so it is refused for a force that jumps (before any work).
-fn formula_jumps(
-    f: &Force,
-    t: &[f64],
-    extra: &[Output],
-    tflag: &str,
-) -> CliResult<Vec<(f64, f64, bool)>> {
-    if !matches!(f.kind(), fracosc::ForceKind::Formula(_))
-        || !extra
-            .iter()
-            .any(|o| matches!(o, Output::Yddot | Output::Damper | Output::Energy))
-    {
-        return Ok(Vec::new());
-    }
-    let horizon = t.iter().copied().fold(0.0, f64::max);
-    let side = |s: f64, k: i64| f64::from_bits((s.to_bits() as i64 + k) as u64);
-    let mut jumps: Vec<(f64, f64, bool)> = Vec::new();
-    for s in f.switching_points(0.0, horizon) {
-        if s <= 0.0 {
-            continue;
-        }
-        let eval = |x: f64| f.eval(x).map_err(|e| map_err_at(e, tflag));
-        let (left, right, at) = (eval(side(s, -4))?, eval(side(s, 4))?, eval(s)?);
-        let j = right - left;
-        // kinks (abs, min, max) differ by rounding only
-        if j.abs() > 64.0 * f64::EPSILON * (left.abs() + right.abs()) {
-            jumps.push((s, j, (at - right).abs() < (at - left).abs()));
-        }
-    }
-    if !jumps.is_empty() && extra.contains(&Output::Energy) {
-        return Err(CliError::BadInput(format!(
-            "--output energy: the force jumps (at t = {}{}) and the dissipated energy is not computed across a jump of the load; yddot and damper are (with the jumps' share J G'(t - s))",
-            jumps[0].0,
-            if jumps.len() > 1 { ", …" } else { "" }
-        )));
-    }
-    Ok(jumps)
-}
-
-/// Adds the jumps of a formula force ([`formula_jumps`]) to the acceleration and the damper
-/// force. A jump `J` of `f` at `s` is a Dirac term `J δ(t − s)` in `f'`, which the
-/// acceleration route `ÿ = G' ∗ f' + …` does not see (`d/dt heaviside = 0` away from its
-/// switching point): its share `J G'(t − s)` is added for `t > s` (at `t = s` when the
-/// formula takes its right value there), and `m` times it taken from the damper force
-/// `f − m ÿ − k y`.
-fn with_jumps(
-    mut d: response::Outputs,
-    o: &response::Oscillator,
-    jumps: &[(f64, f64, bool)],
-    t: &[f64],
-    tflag: &str,
-) -> CliResult<response::Outputs> {
-    if jumps.is_empty() {
-        return Ok(d);
-    }
-    let g = fracosc::green::Green::new(*o).map_err(|e| crate::cmd::green::map_err_at(e, tflag))?;
-    let m = o.m();
-    let mut corr = vec![0.0; t.len()];
-    let mut err = vec![0.0; t.len()];
-    for (i, &x) in t.iter().enumerate() {
-        for &(s, j, right_at_s) in jumps {
-            if x > s || (x == s && right_at_s) {
-                let dg = g
-                    .eval(x - s, fracosc::Kernel::DG)
-                    .map_err(|e| crate::cmd::green::map_err_at(e, tflag))?;
-                corr[i] += j * dg;
-                // G' to ~1e-16 of max|G'| (~1/m), and the jump's own rounding
-                err[i] += j.abs() * (2e-16 / m + 4.0 * f64::EPSILON * dg.abs());
-            }
-        }
-    }
-    if let Some(a) = d.yddot.as_mut() {
-        for i in 0..t.len() {
-            a.values[i] += corr[i];
-            a.error[i] += err[i];
-        }
-    }
-    if let Some(dm) = d.damper.as_mut() {
-        for i in 0..t.len() {
-            dm.values[i] -= m * corr[i];
-            dm.error[i] += m * err[i];
-        }
-    }
-    Ok(d)
 }
 
 /// The f64 force of the exact one.

@@ -677,5 +677,5 @@ fn a_jump_of_the_load_reaches_the_acceleration() {
         "--t",
         "2",
     ]);
-    bad(&a, &["--output energy", "jumps", "t = 1"]);
+    bad(&a, &["--output", "energy", "jumps", "t = 1"]);
 }

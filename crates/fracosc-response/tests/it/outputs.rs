@@ -527,3 +527,63 @@ fn without_a_damper_the_damper_force_and_energy_are_exactly_zero() {
         }
     }
 }
+
+#[test]
+fn a_jump_of_a_formula_load_reaches_the_acceleration() {
+    // f = 8 on [0, 1), 0 after: ÿ = 8 (G'(t) − G'(t − 1)) beyond the jump, the Dirac term of
+    // f' at t = 1 included; the damper force c D^α y = f − m ÿ − k y follows it
+    let osc = Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4).unwrap();
+    let f = Force::formula("8*heaviside(1-t)").unwrap();
+    let t = [0.5, 1.5, 2.5];
+    let r = solve_outputs(
+        &osc,
+        &InitialConditions::rest(),
+        &f,
+        &Method::Auto,
+        &t,
+        Parallelism::Sequential,
+        &[Output::Yddot, Output::Damper],
+    )
+    .unwrap();
+    let g = fracosc_green::Green::new(osc).unwrap();
+    let dg = |x: f64| g.eval(x, fracosc_green::Kernel::DG).unwrap();
+    let acc = r.yddot.as_ref().unwrap();
+    let damper = r.damper.as_ref().unwrap();
+    for (i, &x) in t.iter().enumerate() {
+        let exact = if x > 1.0 {
+            8.0 * (dg(x) - dg(x - 1.0))
+        } else {
+            8.0 * dg(x)
+        };
+        assert!(
+            (acc.values[i] - exact).abs() <= acc.error[i].max(1e-15),
+            "t = {x}: {} vs {exact} (estimate {})",
+            acc.values[i],
+            acc.error[i]
+        );
+        let fx = if x < 1.0 { 8.0 } else { 0.0 };
+        let d = fx - acc.values[i] - 400.0 * r.response.y[i];
+        assert!((damper.values[i] - d).abs() <= 1e-12);
+    }
+    // the dissipated energy is not computed across a jump
+    let e = solve_outputs(
+        &osc,
+        &InitialConditions::rest(),
+        &f,
+        &Method::Auto,
+        &t,
+        Parallelism::Sequential,
+        &[Output::Energy],
+    )
+    .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::OutputNotSupported {
+                output: "energy",
+                ..
+            }
+        ),
+        "{e}"
+    );
+}
