@@ -440,23 +440,26 @@ pub fn fmt_f64(x: f64) -> String {
 }
 
 /// Appends the finite, non-zero `x` in the form of `format!("{x:e}")` (shortest round-trip
-/// digits, one before the point, `e` and the decimal exponent), with the digits from `ryu`
+/// digits, one before the point, `e` and the decimal exponent), with the digits from `zmij`
 /// below 1e15: several times faster than `core::fmt`, the same text (a test compares the
 /// two).
 pub fn push_exp(out: &mut Vec<u8>, x: f64) {
     if may_tie(x) {
-        // the exact value may lie halfway between two shortest candidates, where ryu rounds
+        // the exact value may lie halfway between two shortest candidates, where zmij rounds
         // to even and core::fmt does not: core::fmt decides
         use std::io::Write;
         let _ = write!(out, "{x:e}");
         return;
     }
-    let mut buf = ryu::Buffer::new();
+    let mut buf = zmij::Buffer::new();
     let s = buf.format_finite(x).as_bytes();
-    if s.iter().rev().take(6).any(|&c| c == b'e') {
-        // ryu's scientific form, `d.ddde±x` (at most `e-324` at the end), is already the
-        // form of core::fmt
-        out.extend_from_slice(s);
+    if let Some(p) = s.iter().rev().take(6).position(|&c| c == b'e') {
+        // the scientific form `d.ddde±x` (at most `e-324` at the end) is that of core::fmt
+        // without the `+` of a positive exponent
+        let at = s.len() - 1 - p;
+        out.extend_from_slice(&s[..=at]);
+        let rest = &s[at + 1..];
+        out.extend_from_slice(rest.strip_prefix(b"+").unwrap_or(rest));
         return;
     }
     let (neg, s) = match s.split_first() {
@@ -466,7 +469,7 @@ pub fn push_exp(out: &mut Vec<u8>, x: f64) {
     if neg {
         out.push(b'-');
     }
-    // ryu's decimal forms: `0.000ddd` or `ddd.ddd` (`ddd.0` for an integer)
+    // the decimal forms: `0.000ddd` or `ddd.ddd` (`ddd.0` for an integer)
     let point = s.iter().position(|&c| c == b'.').unwrap_or(s.len());
     let (int, frac) = (&s[..point], s.get(point + 1..).unwrap_or(&[]));
     if int == b"0" {
