@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Whole-process timings of `fracosc green` and `fracosc ml`, a baseline binary against a new
+# Whole-process timings of `fracosc green`, `fracosc ml` and `fracosc frf`, a baseline binary against a new
 # one in the same run (alternating, best of R runs; peak RSS from GNU time).
 # usage: whole_process.sh BASELINE_BINARY NEW_BINARY [RUNS] [PEER] [ONLY]
 # PEER: the `ml_peer` example (the `mittagleffler` crate's whole process), optional; with it,
 # each α also gets the peer against the baseline binary (the ratio before) and against the new
-# one (after), in the same run. ONLY=ml skips the green rows.
+# one (after), in the same run. ONLY=ml skips the green rows; ONLY=frf runs only the frf rows.
 set -euo pipefail
 BASE=$1 NEW=$2 R=${3:-5} PEER=${4:-} ONLY=${5:-}
 W=$(mktemp -d)
@@ -77,6 +77,14 @@ row() { # NAME then the base and new commands as two strings
 }
 echo "| case | baseline: CPU / wall / peak RSS | new: CPU / wall / peak RSS | CPU ratio | wall ratio | memory ratio |"
 echo "|---|---|---|---|---|---|"
+if [ "$ONLY" = frf ]; then
+  # 10^6 log-spaced ω on one thread (the frequency issue's target: <= 0.5 s whole process)
+  F="frf $OSC --omega-range 0.01:1000:1000000 --log"
+  row "frf, 10^6 ω, --threads 1" "$BASE --threads 1 $F" "$NEW --threads 1 $F"
+  row "frf, 10^6 ω, 2 threads" "$BASE --threads 2 $F" "$NEW --threads 2 $F"
+  row "frf, 10^6 ω, JSON, --threads 1" "$BASE --threads 1 $F --format json" "$NEW --threads 1 $F --format json"
+  exit 0
+fi
 if [ "$ONLY" != ml ]; then
   row "green, 10^4 t in [0.01, 50], 10 processes" "green_small $BASE" "green_small $NEW"
   row "green, 10^6 t in [0.01, 50]" "$BASE green $OSC --t-range 0.01:50:1000000" "$NEW green $OSC --t-range 0.01:50:1000000"
