@@ -23,6 +23,37 @@ const EPS: f64 = f64::EPSILON;
 const AMP_MAX: f64 = 12.0;
 /// Weight of the amplification against the node count when choosing a contour.
 const AMP_WEIGHT: f64 = 0.1;
+/// The contour parameter μ lies on the grid 2^{i/MU_STEPS} and the step h on 2^{j/H_STEPS}
+/// (rounded down), so that the points of a batch share node tables.
+const MU_STEPS: f64 = 8.0;
+/// See [`MU_STEPS`].
+const H_STEPS: f64 = 16.0;
+/// The fixed candidate μ ∈ {1/4, 1/2, 1, 3/2, 2, 3, 4, 5} as grid indices round(8 log₂ μ).
+const MU_FIXED: [i32; 8] = [-16, -8, 0, 5, 8, 13, 16, 19];
+/// log₂ (1 + c)² for c ∈ {0.5, 1, 2} and log₂ (1 − c)² for c ∈ {0.2, 0.35, 0.5}: the
+/// candidates μ = (q/(1 ± c))² placing a singularity at a chosen distance from the contour.
+const MU_ROOT_LOG2: [f64; 6] = [
+    1.1699250014423124,
+    2.0,
+    3.169925001442312,
+    -0.6438561897747246,
+    -1.2429767534925402,
+    -2.0,
+];
+/// Node tables kept per thread (in nodes) before the table is emptied.
+const NODE_CACHE_MAX: usize = 1 << 18;
+/// ln(1e-300), the floor of the logarithms in the contour's step bound.
+const LN_TINY: f64 = -690.775_527_898_213_7;
+/// The distances δ from the branch point tried for the contour's step bound, with ln δ.
+const BRANCH_D: [(f64, f64); 7] = [
+    (0.0, f64::NEG_INFINITY),
+    (0.01, -4.605_170_185_988_091),
+    (0.03, -3.506_557_897_319_982),
+    (0.1, -2.302_585_092_994_045_5),
+    (0.2, -1.609_437_912_434_100_3),
+    (0.3, -1.203_972_804_325_936_1),
+    (0.5, -0.693_147_180_559_945_3),
+];
 
 /// Largest order α the f64 functions accept.
 pub const ALPHA_MAX: f64 = 100.0;
@@ -807,22 +838,30 @@ fn contour(
         2
     };
     let p0 = alpha.mul_add(f64::from(ksub), -x0); // power of s at s → 0
-    let mut best: Option<(f64, f64, f64, usize)> = None; // (cost, mu, h, n)
-    let mut second: Option<(f64, f64, f64, usize)> = None;
-    let mut cands: Vec<f64> = vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0];
+    // (cost, (μ and h grid indices), h, n)
+    let mut best: Option<(f64, (i32, i32), f64, usize)> = None;
+    let mut second: Option<(f64, (i32, i32), f64, usize)> = None;
+    // Candidate μ on the grid 2^{i/MU_STEPS} (the points of a batch share node tables, see
+    // `contour_sum`), each grid point once: μ ∈ {1/4, 1/2, 1, 3/2, 2, 3, 4, 5} rounded to
+    // the grid, and per root s_m with Re √s_m = q > 0, μ = (q/(1 ± c))² for c in
+    // C_PLUS / C_MINUS (the singularity at a chosen distance inside or outside).
+    let mut grid: Vec<i32> = MU_FIXED.to_vec();
     // Re √s_m, so that Re √(s_m/μ) = Re √s_m / √μ for every candidate μ > 0
-    let sq: Vec<f64> = rs.iter().map(|s| s.sqrt().re).collect();
+    let sq: Vec<f64> = rs
+        .iter()
+        .map(|s| (0.5 * (s.norm() + s.re)).max(0.0).sqrt())
+        .collect();
     for &q in &sq {
-        if q <= 0.0 {
+        if !(q > 0.0 && q.is_finite()) {
             continue;
         }
-        for c in [0.5, 1.0, 2.0] {
-            cands.push((q / (1.0 + c)).powi(2));
-        }
-        for c in [0.2, 0.35, 0.5] {
-            cands.push((q / (1.0 - c)).powi(2));
+        let l2q = 2.0 * q.log2();
+        for l2c in MU_ROOT_LOG2 {
+            grid.push(((l2q - l2c) * MU_STEPS).round().clamp(-2000.0, 2000.0) as i32);
         }
     }
+    grid.sort_unstable();
+    grid.dedup();
     // the per-root magnitude of each singularity, the same for every μ
     let mags: Vec<f64> = if int_gamma {
         // a pole of order γ: the trapezoidal error carries (2π/h)^{γ−1}/(γ−1)!
@@ -835,7 +874,9 @@ fn contour(
     };
     let laz = az.ln();
     let mut sing_mag: Vec<(f64, f64)> = Vec::with_capacity(rs.len());
-    for &mu in &cands {
+    for &imu in &grid {
+        let lmu = f64::from(imu) * (std::f64::consts::LN_2 / MU_STEPS);
+        let mu = (f64::from(imu) / MU_STEPS).exp2();
         if !(mu.is_finite() && mu > 0.0) {
             continue;
         }
@@ -863,27 +904,25 @@ fn contour(
         if !ok {
             continue;
         }
-        // F(μ) size for the roundoff estimate
-        let lmu = mu.ln();
-        let base = Complex64::new(1.0, 0.0) - z * (-alpha * lmu).exp();
-        let lg = -beta * lmu - gamma * base.norm().ln() + f64::from(ksub) * (alpha * lmu - laz);
-        let gn = lg.exp(); // |G(μ)|
-        let amp = (mu + lg).exp() * mu.sqrt() / scale;
-        if !amp.is_finite() || amp > AMP_MAX {
-            continue;
-        }
         // step: the largest h meeting each strip's discretization bound
         // (trapezoidal error ~ max over the strip of |integrand| e^{−2π·width/h})
         let mut h = f64::INFINITY;
         // toward the branch point s = 0 (u = i), integrand ~ s^{p0}: width 1 − δ
         let mut hb = 0.0f64;
-        for d in [0.0f64, 0.01, 0.03, 0.1, 0.2, 0.3, 0.5] {
-            let d = d.max(1.0 - y_in);
+        let d_in = 1.0 - y_in;
+        let ln_d_in = if p0 < 0.0 { d_in.ln() } else { 0.0 };
+        for (d0, ln_d0) in BRANCH_D {
+            let (d, ln_d) = if d0 >= d_in {
+                (d0, ln_d0)
+            } else {
+                (d_in, ln_d_in)
+            };
             if d >= 1.0 {
                 continue;
             }
             let sing = if p0 < 0.0 {
-                p0 * (mu * d * d).max(1e-300).ln()
+                // p0 · ln(max(μ d², 1e-300))
+                p0 * 2.0f64.mul_add(ln_d, lmu).max(LN_TINY)
             } else {
                 0.0
             };
@@ -904,27 +943,47 @@ fn contour(
         if !(h.is_finite() && h > 1e-4) {
             continue;
         }
+        // h rounded down to the grid 2^{j/H_STEPS} (a smaller step only lowers the
+        // discretization error)
+        let ih = ((h.log2() * H_STEPS).floor() as i32).max(-200);
+        let h = (f64::from(ih) / H_STEPS).exp2();
+        // The cost is at least the node count with ln|G(μ)μ| ≥ 0 and no amplification: skip
+        // the candidate when that cannot beat the one it would have to beat (the best, or for
+        // non-integer γ, which needs a confirming second contour, the second best).
+        let rival = if int_gamma { best } else { second };
+        let n_low = ((1.0 + (big_l + 3.0) / mu).sqrt() / h).ceil() + 1.0;
+        if rival.is_some_and(|b| n_low >= b.0) {
+            continue;
+        }
+        // F(μ) size for the roundoff estimate
+        let base = Complex64::new(1.0, 0.0) - z * (-alpha * lmu).exp();
+        let lg = -beta * lmu - 0.5 * gamma * base.norm_sqr().ln()
+            + f64::from(ksub) * (alpha * lmu - laz);
+        let amp = (mu + lg).exp() * smu / scale;
+        if !amp.is_finite() || amp > AMP_MAX {
+            continue;
+        }
         // truncation
-        let u2 = 1.0 + (big_l + 3.0 + (gn * mu).max(1e-300).ln().max(0.0)) / mu;
+        let u2 = 1.0 + (big_l + 3.0 + (lg + lmu).max(0.0)) / mu;
         let n = (u2.sqrt() / h).ceil() as usize + 1;
         let cost = n as f64 * (1.0 + AMP_WEIGHT * amp);
         if best.is_none_or(|b| cost < b.0) {
             second = best;
-            best = Some((cost, mu, h, n));
+            best = Some((cost, (imu, ih), h, n));
         } else if second.is_none_or(|b| cost < b.0) {
-            second = Some((cost, mu, h, n));
+            second = Some((cost, (imu, ih), h, n));
         }
     }
-    let (_, mu, h, n) = best?;
+    let (_, key, _, n) = best?;
     if n > 2000 {
         return None;
     }
-    let mut v = contour_sum(alpha, beta, gamma, z, &rs, &res, mu, h, n, ksub);
+    let mut v = contour_sum(alpha, beta, gamma, z, &rs, &res, key, n, ksub);
     if !int_gamma {
         // The cut segments [0, s_m] make the error model less reliable: confirm with a
-        // second contour, and leave disagreements to the arbitrary-precision path.
-        let (_, mu2, h2, n2) = second?;
-        let v2 = contour_sum(alpha, beta, gamma, z, &rs, &res, mu2, h2, n2, ksub);
+        // second contour (another μ), and leave disagreements to the arbitrary-precision path.
+        let (_, key2, _, n2) = second?;
+        let v2 = contour_sum(alpha, beta, gamma, z, &rs, &res, key2, n2, ksub);
         if (v - v2).norm() > 4.0 * EPS * v.norm() {
             return None;
         }
@@ -937,28 +996,27 @@ fn contour(
     Some(v)
 }
 
-/// The trapezoidal sum on the parabola with given parameters, plus the residues of the poles
-/// outside it.
-#[allow(clippy::too_many_arguments)]
-fn contour_sum(
-    alpha: f64,
-    beta: f64,
-    gamma: f64,
-    z: Complex64,
-    rs: &[Complex64],
-    res: &[Complex64],
-    mu: f64,
-    h: f64,
-    n: usize,
-    ksub: i32,
-) -> Complex64 {
-    let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
-    let real = z.im == 0.0;
-    let one = Complex64::new(1.0, 0.0);
-    // Node quantities s^{−α} and e^s s^{−β} w; at −u they are the conjugates.
+/// Node quantities of the parabola s(u) = μ(1+iu)² at u_k = k h, k = 0, 1, …:
+/// s^{−α} and e^s s^{−β} (1+iu); at −u they are the conjugates.
+type Node = (Complex64, Complex64);
+
+/// Key of a node table: α, β (bits) and the grid indices of μ and h.
+type NodeKey = (u64, u64, i32, i32);
+
+thread_local! {
+    /// The node tables of this thread, with their total length.
+    static NODES: RefCell<(std::collections::HashMap<NodeKey, Vec<Node>>, usize)> =
+        RefCell::new((std::collections::HashMap::new(), 0));
+}
+
+/// Appends the nodes k = `nodes.len()` ..= n of the parabola with grid indices `key`.
+fn extend_nodes(nodes: &mut Vec<Node>, alpha: f64, beta: f64, key: (i32, i32), n: usize) {
+    let mu = (f64::from(key.0) / MU_STEPS).exp2();
+    let h = (f64::from(key.1) / H_STEPS).exp2();
     // ln s = ln μ + ln(1+u²) + 2i·atan(u) on s = μ(1+iu)²
-    let lmu = mu.ln();
-    let node = |u: f64| -> (Complex64, Complex64) {
+    let lmu = f64::from(key.0) * (std::f64::consts::LN_2 / MU_STEPS);
+    for k in nodes.len()..=n {
+        let u = k as f64 * h;
         let w = Complex64::new(1.0, u);
         let lr = lmu + (u * u).ln_1p();
         let th = 2.0 * u.atan();
@@ -967,8 +1025,32 @@ fn contour_sum(
         let sa = Complex64::new(ma * cs, ma * sn);
         let (sn, cs) = (2.0 * mu * u - beta * th).sin_cos();
         let mb = (mu * (1.0 - u * u) - beta * lr).exp();
-        (sa, Complex64::new(mb * cs, mb * sn) * w)
-    };
+        nodes.push((sa, Complex64::new(mb * cs, mb * sn) * w));
+    }
+}
+
+/// The trapezoidal sum on the parabola with grid indices `key` = (i, j), μ = 2^{i/8},
+/// h = 2^{j/16}, over the nodes |k| ≤ n, plus the residues of the poles outside it.
+///
+/// The node quantities depend on α, β, μ, h only, not on z: they come from the thread's
+/// node tables, computed once per batch (the same values as computing them again).
+#[allow(clippy::too_many_arguments)]
+fn contour_sum(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    z: Complex64,
+    rs: &[Complex64],
+    res: &[Complex64],
+    key: (i32, i32),
+    n: usize,
+    ksub: i32,
+) -> Complex64 {
+    let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
+    let real = z.im == 0.0;
+    let one = Complex64::new(1.0, 0.0);
+    let mu = (f64::from(key.0) / MU_STEPS).exp2();
+    let h = (f64::from(key.1) / H_STEPS).exp2();
     let integrand = |sa: Complex64, we: Complex64| -> Complex64 {
         let w = z * sa;
         let base = one - w;
@@ -986,21 +1068,46 @@ fn contour_sum(
         };
         we * pw
     };
-    let (sa0, we0) = node(0.0);
-    let mut sum = integrand(sa0, we0);
-    if real {
-        let mut acc = 0.0;
-        for k in 1..=n {
-            let (sa, we) = node(k as f64 * h);
-            acc += integrand(sa, we).re;
+    let sum_nodes = |nodes: &[Node]| -> Complex64 {
+        let (sa0, we0) = nodes[0];
+        let mut sum = integrand(sa0, we0);
+        if real {
+            let mut acc = 0.0;
+            for &(sa, we) in &nodes[1..=n] {
+                acc += integrand(sa, we).re;
+            }
+            Complex64::new(sum.re + 2.0 * acc, 0.0)
+        } else {
+            for &(sa, we) in &nodes[1..=n] {
+                sum += integrand(sa, we) + integrand(sa.conj(), we.conj());
+            }
+            sum
         }
-        sum = Complex64::new(sum.re + 2.0 * acc, 0.0);
-    } else {
-        for k in 1..=n {
-            let (sa, we) = node(k as f64 * h);
-            sum += integrand(sa, we) + integrand(sa.conj(), we.conj());
-        }
-    }
+    };
+    let tk = (alpha.to_bits(), beta.to_bits(), key.0, key.1);
+    let sum = NODES
+        .with(|c| {
+            let mut c = c.try_borrow_mut().ok()?;
+            let (tables, total) = &mut *c;
+            if *total > NODE_CACHE_MAX {
+                tables.clear();
+                *total = 0;
+            }
+            let nodes = tables.entry(tk).or_default();
+            let before = nodes.len();
+            if before <= n {
+                extend_nodes(nodes, alpha, beta, key, n);
+            }
+            let added = nodes.len() - before;
+            let s = sum_nodes(nodes);
+            *total += added;
+            Some(s)
+        })
+        .unwrap_or_else(|| {
+            let mut nodes = Vec::with_capacity(n + 1);
+            extend_nodes(&mut nodes, alpha, beta, key, n);
+            sum_nodes(&nodes)
+        });
     let mut v = sum * (h * mu / PI);
     // residues of the poles outside the parabola
     for (i, &s) in rs.iter().enumerate() {
