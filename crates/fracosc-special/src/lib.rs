@@ -28,6 +28,7 @@
 //! assert!((f - hi.to_complex64()).norm() < 1e-15);
 //! ```
 
+mod dd;
 mod error;
 mod gamma;
 mod hyp;

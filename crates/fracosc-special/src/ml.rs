@@ -52,7 +52,7 @@ const BRANCH_D: [(f64, f64); 7] = [
     (0.1, -2.302_585_092_994_045_5),
     (0.2, -1.609_437_912_434_100_3),
     (0.3, -1.203_972_804_325_936_1),
-    (0.5, -0.693_147_180_559_945_3),
+    (0.5, -std::f64::consts::LN_2),
 ];
 
 /// Largest order α the f64 functions accept.
@@ -492,6 +492,14 @@ fn term_err(kf: f64, x: f64, rg: f64, m: f64) -> f64 {
 /// Principal-sheet solutions of s^α = z: s_m = |z|^{1/α} e^{i(θ+2πm)/α}, |θ+2πm| < απ.
 /// With `closed`, the boundary |θ+2πm| = απ is included.
 fn roots(alpha: f64, z: Complex64, closed: bool) -> Vec<Complex64> {
+    roots_m(alpha, z, closed)
+        .into_iter()
+        .map(|(s, _)| s)
+        .collect()
+}
+
+/// [`roots`] with the sheet index m of each root.
+fn roots_m(alpha: f64, z: Complex64, closed: bool) -> Vec<(Complex64, i64)> {
     let theta = z.arg();
     let r = (z.norm().ln() / alpha).exp();
     let lo = ((-alpha * PI - theta) / (2.0 * PI)).ceil() as i64;
@@ -510,7 +518,7 @@ fn roots(alpha: f64, z: Complex64, closed: bool) -> Vec<Complex64> {
             let arg = phi / alpha;
             let (sn, cs) = arg.sin_cos();
             let im = if sn == 0.0 { 0.0 } else { r * sn };
-            v.push(Complex64::new(r * cs, im));
+            v.push((Complex64::new(r * cs, im), m));
         }
     }
     v
@@ -572,15 +580,30 @@ fn exp_coeffs(alpha: f64, x0: f64, gamma: f64, len: usize) -> Vec<f64> {
 
 /// The exponential contribution of root s: e^s s^{γ−β} Σ_n f_n s^{−n}/Γ(γ−n), with a
 /// truncation error estimate (0 when exact: integer γ).
-fn exp_part(alpha: f64, beta: f64, gamma: f64, x0: f64, s: Complex64) -> (Complex64, f64) {
+///
+/// With `lo`, s is the double-double s + lo and e^s is formed as e^{s} e^{lo + (γ−β) ln s}.
+fn exp_part(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    x0: f64,
+    s: Complex64,
+    lo: Option<Complex64>,
+) -> (Complex64, f64) {
     // far left of the axis (including |s| beyond the f64 range): e^{Re s}|s|^{γ−β} < e^{−500}
     if s.re < -1000.0 && (gamma - beta).abs() * s.norm().ln().min(1e300) < -0.5 * s.re {
         return (Complex64::new(0.0, 0.0), 0.0);
     }
     let ls = s.ln();
     let lead = s + ls * (gamma - beta);
+    let scale = match lo {
+        Some(lo) if s.re <= 700.0 && ((gamma - beta) * ls.re).abs() <= 300.0 => {
+            exp_safe(s) * (ls * (gamma - beta) + lo).exp()
+        }
+        _ => exp_safe(lead),
+    };
     if gamma == 1.0 {
-        let v = exp_safe(lead) / alpha;
+        let v = scale / alpha;
         return (v, 0.0);
     }
     let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
@@ -609,7 +632,6 @@ fn exp_part(alpha: f64, beta: f64, gamma: f64, x0: f64, s: Complex64) -> (Comple
         }
         sp *= sinv;
     }
-    let scale = exp_safe(lead);
     let v = if scale.re.is_infinite() || scale.im.is_infinite() {
         exp_safe(lead + sum.ln())
     } else {
@@ -666,15 +688,15 @@ fn asymptotic(
     let r = (az.ln() / alpha).exp();
     // α = 1 with integer β, γ: a rational transform, the expansion is exact (finite).
     let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
-    let rs = roots(alpha, z, exact);
+    let rs = roots_m(alpha, z, exact);
     let mut v = Complex64::new(0.0, 0.0);
     let mut err = 0.0;
-    let mut big = f64::NEG_INFINITY;
-    for &s in &rs {
-        big = big.max(s.re);
-        let (x, e) = exp_part(alpha, beta, gamma, x0, s);
+    let mut xs = Vec::with_capacity(rs.len());
+    for &(s, _) in &rs {
+        let (x, e) = exp_part(alpha, beta, gamma, x0, s, None);
         v += x;
         err += e;
+        xs.push(x);
     }
     if v.re.is_infinite() || v.im.is_infinite() {
         return Some((v, Method::Asymptotic));
@@ -773,12 +795,38 @@ fn asymptotic(
         return None;
     }
     let e = err + trunc * pre.norm() + stokes;
-    let _ = big;
-    if e <= 0.5 * EPS * total.norm() {
-        Some((total, Method::Asymptotic))
-    } else {
-        None
+    let tn = total.norm();
+    if e > 0.5 * EPS * tn {
+        return None;
     }
+    // s rounded to f64 moves e^s by about ε|s|: where that is above the rounding level of the
+    // result (large κ ≈ |s|/α), the root again in double-double
+    if xs
+        .iter()
+        .zip(&rs)
+        .any(|(x, (s, _))| s.norm() * x.norm() > 2.0 * tn)
+    {
+        let mut v2 = Complex64::new(0.0, 0.0);
+        for (x, &(s, m)) in xs.iter().zip(&rs) {
+            v2 += if s.norm() * x.norm() > 2.0 * tn {
+                match crate::dd::root(alpha, z.re, z.im, m) {
+                    Some((re, im)) => {
+                        let hi = Complex64::new(re.hi, im.hi);
+                        let lo = Complex64::new(re.lo, im.lo);
+                        exp_part(alpha, beta, gamma, x0, hi, Some(lo)).0
+                    }
+                    None => *x,
+                }
+            } else {
+                *x
+            };
+        }
+        let total2 = v2 + a;
+        if total2.re.is_finite() && total2.im.is_finite() {
+            return Some((total2, Method::Asymptotic));
+        }
+    }
+    Some((total, Method::Asymptotic))
 }
 
 /// Trapezoidal rule on the parabola s(u) = μ(1+iu)²; `None` when no parameters reach the
@@ -796,7 +844,7 @@ fn contour(
     // Residues (exact for integer γ) and the scale of the result.
     let res: Vec<Complex64> = if int_gamma {
         rs.iter()
-            .map(|&s| exp_part(alpha, beta, gamma, x0, s).0)
+            .map(|&s| exp_part(alpha, beta, gamma, x0, s, None).0)
             .collect()
     } else {
         Vec::new()

@@ -17,3 +17,9 @@ pub const MP_DIGITS_30: f64 = 29.0;
 /// Digits the arbitrary-precision path must match against the 25-digit reference file
 /// (the reference rounds to 25 digits: up to 5e-25 relative).
 pub const MP_DIGITS_25: f64 = 24.0;
+/// Largest relative error |E − Et|/|Et| of f64 `ml` over all points of
+/// `tests/reference/mittag_leffler.json` (α ∈ {0.5, 0.9, 1.5}, β ∈ {1, 2}, |z| ≤ 1000),
+/// ill-conditioned points included. Rounding the exponent s = z^{1/α} to f64 gave up to
+/// 3.9e-10 (α = 0.5, z = 1000 e^{iπ/4}, κ = 2·10⁶), 4.6e-13 (α = 0.9) and 5.1e-14 (α = 1.5);
+/// with s in double-double the measured maximum is 7.2e-15.
+pub const ML_REFERENCE_REL_MAX: f64 = 2e-14;

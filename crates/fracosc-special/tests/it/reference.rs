@@ -108,3 +108,38 @@ fn family_json() {
     eprintln!("family: f64 p99 {q:.2} max {max:.2}");
     assert!(max <= allowance::ML_MAX, "f64 max ratio {max}");
 }
+
+/// The relative error itself (not in units of κ·ε) at every reference point, ill-conditioned
+/// ones included: the exponential terms e^s with large |s| carry s in double-double.
+#[test]
+fn mittag_leffler_json_max_relative_error() {
+    let r = reference("mittag_leffler.json");
+    let mut worst = std::collections::BTreeMap::new();
+    for p in r["points"].as_array().expect("points") {
+        let (a, b) = (
+            p["alpha"].as_f64().expect("alpha"),
+            p["beta"].as_f64().expect("beta"),
+        );
+        let z = cval_f64(&p["z"]);
+        let e = cval(&p["value"]);
+        let Some(f) = repr(ml(a, b, c64(&z))) else {
+            continue;
+        };
+        let en = Float::with_val(P, e.abs_ref()).to_f64();
+        let d = abs_err64(f, &e) / en;
+        let w = worst
+            .entry(format!("alpha={a} beta={b}"))
+            .or_insert((0.0f64, c64(&z)));
+        if d > w.0 {
+            *w = (d, c64(&z));
+        }
+    }
+    assert_eq!(worst.len(), 6, "all six (alpha, beta) groups present");
+    for (k, (d, z)) in &worst {
+        eprintln!("mittag_leffler.json {k}: max rel {d:.2e} at z = {z}");
+        assert!(
+            *d <= allowance::ML_REFERENCE_REL_MAX,
+            "{k}: max relative error {d:e} at z = {z}"
+        );
+    }
+}
