@@ -4,9 +4,11 @@
 //!
 //! Rounding s to f64 moves e^s by the relative amount ε·|s|, and |s| reaches 10⁶ for |z| ≤ 1000
 //! and α = 1/2 (the "ill-conditioned" points where κ = |zE'/E| ≈ |s|/α is large). With s to
-//! about 10⁻³⁰·|s| and e^s = e^{s_hi} e^{s_lo}, the f64 error of those terms is a few ε
-//! whatever |s|. The functions here are the textbook ones (Dekker's and Knuth's error-free
-//! transforms, Taylor series after range reduction), checked against MPFR in the tests.
+//! about 10⁻²⁵·|s| and e^s = e^{s_hi} e^{s_lo}, the f64 error of those terms is a few ε for
+//! |s| up to about 10⁹. The functions here are the textbook ones (Dekker's and Knuth's
+//! error-free transforms, Taylor series after range reduction, the terms below 10⁻¹¹ of the
+//! result summed in f64), accurate to about 10⁻²⁶ rather than the full 10⁻³² of the format,
+//! checked against MPFR in the tests.
 
 /// hi + lo with |lo| ≤ ulp(hi)/2.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,19 +104,39 @@ impl Dd {
     }
 }
 
-/// e^a − 1 and the power of two k with e^a = 2^k (1 + (e^a 2^{−k} − 1)) for |a| ≤ 700.
+/// c₀ + c₁x + c₂x² + … in f64 (Horner).
+fn horner(x: f64, c: &[f64]) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &ci| acc.mul_add(x, ci))
+}
+
+/// e^a − 1 and the power of two k with e^a = 2^k (1 + (e^a 2^{−k} − 1)) for |a| ≤ 700,
+/// to about 1e-27 relative.
 fn exp_parts(a: Dd) -> (Dd, i32) {
     let k = (a.hi / LN2.hi).round();
-    // r = a − k ln 2, |r| ≤ 0.35; then r/1024 and ten squarings of 1 + m
-    let r = a.sub(LN2.mul_f64(k)).mul_f64(1.0 / 1024.0);
-    // m = e^r − 1 = r + r²/2 + … (|r| < 3.5e-4: nine terms reach 1e-34)
-    let mut t = r;
-    let mut m = r;
-    for j in 2..=9 {
-        t = t.mul(r).div_f64(f64::from(j));
-        m = m.add(t);
-    }
-    for _ in 0..10 {
+    // r = (a − k ln 2)/64, |r| ≤ 5.5e-3; then six squarings of 1 + m
+    let r = a.sub(LN2.mul_f64(k)).mul_f64(1.0 / 64.0);
+    let r2 = r.mul(r);
+    let r3 = r2.mul(r);
+    let r4 = r2.mul(r2);
+    // m = e^r − 1 = r + r²/2 + r³/6 + r⁴/24 + (r⁵/5! + … + r⁹/9!, below 4e-14: in f64)
+    let x = r.hi;
+    let tail = x.powi(5)
+        * horner(
+            x,
+            &[
+                1.0 / 120.0,
+                1.0 / 720.0,
+                1.0 / 5_040.0,
+                1.0 / 40_320.0,
+                1.0 / 362_880.0,
+            ],
+        );
+    let mut m = r
+        .add(r2.mul_f64(0.5))
+        .add(r3.div_f64(6.0))
+        .add(r4.div_f64(24.0))
+        .add(Dd::from_f64(tail));
+    for _ in 0..6 {
         // (1 + m)² − 1 = m (2 + m)
         m = m.mul(m.add(Dd::from_f64(2.0)));
     }
@@ -132,24 +154,52 @@ pub(crate) fn exp(a: Dd) -> Dd {
     }
 }
 
-/// (sin a, cos a − 1) for |a| ≤ 4.
+/// (sin a, cos a − 1) for |a| ≤ 4, to about 1e-26 relative.
 fn sin_cosm1(a: Dd) -> (Dd, Dd) {
     let n = (a.hi / PI_2.hi).round();
     // r = (a − nπ/2)/8, |r| ≤ 0.1
     let r = a.sub(PI_2.mul_f64(n)).mul_f64(0.125);
     let r2 = r.mul(r);
-    // sin r = r − r³/3! + …, cos r − 1 = −r²/2! + r⁴/4! − … (|r| ≤ 0.1: to r¹⁹, r²⁰)
-    let mut s = r;
-    let mut t = r;
-    let mut c = Dd::from_f64(0.0);
-    let mut u = Dd::from_f64(1.0);
-    for j in 1..=10 {
-        let j2 = f64::from(2 * j);
-        u = u.mul(r2).div_f64(-(j2 - 1.0) * j2);
-        c = c.add(u);
-        t = t.mul(r2).div_f64(-j2 * (j2 + 1.0));
-        s = s.add(t);
-    }
+    let r3 = r2.mul(r);
+    let r4 = r2.mul(r2);
+    let r5 = r3.mul(r2);
+    let r6 = r4.mul(r2);
+    // the terms below 2e-11 in f64: sin from r⁷/7!, cos − 1 from r⁸/8! (to r¹⁷, r¹⁸)
+    let x = r.hi;
+    let x2 = x * x;
+    let ts = x.powi(7)
+        * horner(
+            x2,
+            &[
+                -1.0 / 5_040.0,
+                1.0 / 362_880.0,
+                -1.0 / 39_916_800.0,
+                1.0 / 6_227_020_800.0,
+                -1.0 / 1_307_674_368_000.0,
+                1.0 / 355_687_428_096_000.0,
+            ],
+        );
+    let tc = x2.powi(4)
+        * horner(
+            x2,
+            &[
+                1.0 / 40_320.0,
+                -1.0 / 3_628_800.0,
+                1.0 / 479_001_600.0,
+                -1.0 / 87_178_291_200.0,
+                1.0 / 20_922_789_888_000.0,
+                -1.0 / 6_402_373_705_728_000.0,
+            ],
+        );
+    let mut s = r
+        .sub(r3.div_f64(6.0))
+        .add(r5.div_f64(120.0))
+        .add(Dd::from_f64(ts));
+    let mut c = r4
+        .div_f64(24.0)
+        .sub(r2.mul_f64(0.5))
+        .sub(r6.div_f64(720.0))
+        .add(Dd::from_f64(tc));
     for _ in 0..3 {
         // sin 2x = 2 sin x (1 + (cos x − 1)), cos 2x − 1 = −2 sin² x
         let s2 = s.mul(c.add(Dd::from_f64(1.0))).mul_f64(2.0);
@@ -235,12 +285,13 @@ mod tests {
     }
 
     #[test]
-    fn functions_match_mpfr_to_about_1e_30() {
+    fn functions_match_mpfr_to_1e_25() {
         let mut worst = 0.0f64;
         for k in -40..=40 {
             let a = Dd::from_f64(0.173 * f64::from(k) + 1e-3);
             let x = big(a);
             worst = worst.max(rel(exp(a), &Float::with_val(P, x.exp_ref())));
+
             if a.hi.abs() <= 4.0 {
                 let (s, c) = sin_cos(a);
                 worst = worst.max(rel(s, &Float::with_val(P, x.sin_ref())));
@@ -255,7 +306,7 @@ mod tests {
             let want = Float::with_val(P, Float::with_val(P, y).atan2_ref(&Float::with_val(P, xx)));
             worst = worst.max(rel(atan2(y, xx), &want));
         }
-        assert!(worst < 1e-29, "worst relative error {worst:e}");
+        assert!(worst < 1e-25, "worst relative error {worst:e}");
     }
 
     #[test]
@@ -284,6 +335,6 @@ mod tests {
                 worst = worst.max(d.to_f64());
             }
         }
-        assert!(worst < 1e-29, "worst {worst:e}");
+        assert!(worst < 1e-25, "worst {worst:e}");
     }
 }
