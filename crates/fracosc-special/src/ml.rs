@@ -357,9 +357,15 @@ pub(crate) fn eval(
         }
     }
     let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
+    // the roots and exponential terms of a rejected expansion serve the contour's residues
+    let mut known = None;
     if r > 12.0 || exact {
-        if let Some(a) = asymptotic(alpha, beta, gamma, x0, z) {
+        let ex = Exps::new(alpha, beta, gamma, x0, z, exact);
+        if let Some(a) = asymptotic(alpha, beta, gamma, x0, z, &ex) {
             return Some((fin(a.0), Method::Asymptotic));
+        }
+        if !exact {
+            known = Some(ex);
         }
     }
     if !tried && positive {
@@ -368,7 +374,7 @@ pub(crate) fn eval(
         }
     }
     if certified {
-        if let Some(v) = contour(alpha, beta, gamma, x0, z, hint) {
+        if let Some(v) = contour(alpha, beta, gamma, x0, z, hint, known) {
             return Some((fin(v), Method::Contour));
         }
     }
@@ -490,15 +496,7 @@ fn term_err(kf: f64, x: f64, rg: f64, m: f64) -> f64 {
 }
 
 /// Principal-sheet solutions of s^α = z: s_m = |z|^{1/α} e^{i(θ+2πm)/α}, |θ+2πm| < απ.
-/// With `closed`, the boundary |θ+2πm| = απ is included.
-fn roots(alpha: f64, z: Complex64, closed: bool) -> Vec<Complex64> {
-    roots_m(alpha, z, closed)
-        .into_iter()
-        .map(|(s, _)| s)
-        .collect()
-}
-
-/// [`roots`] with the sheet index m of each root.
+/// With `closed`, the boundary |θ+2πm| = απ is included. Each root comes with its m.
 fn roots_m(alpha: f64, z: Complex64, closed: bool) -> Vec<(Complex64, i64)> {
     let theta = z.arg();
     let r = (z.norm().ln() / alpha).exp();
@@ -676,6 +674,25 @@ fn asy_term(x: f64) -> AsyTerm {
     })
 }
 
+/// The principal-sheet roots s_m of s^α = z (with their sheet index m) and their
+/// exponential terms e^{s} s^{γ−β} Σ … with truncation estimates ([`exp_part`]).
+struct Exps {
+    rs: Vec<(Complex64, i64)>,
+    xs: Vec<(Complex64, f64)>,
+}
+
+impl Exps {
+    /// The roots of [`roots_m`] (`closed` as there) and their terms.
+    fn new(alpha: f64, beta: f64, gamma: f64, x0: f64, z: Complex64, closed: bool) -> Exps {
+        let rs = roots_m(alpha, z, closed);
+        let xs = rs
+            .iter()
+            .map(|&(s, _)| exp_part(alpha, beta, gamma, x0, s, None))
+            .collect();
+        Exps { rs, xs }
+    }
+}
+
 /// Asymptotic expansion for large |z|; `None` unless its error estimate is below ε|E|.
 fn asymptotic(
     alpha: f64,
@@ -683,20 +700,18 @@ fn asymptotic(
     gamma: f64,
     x0: f64,
     z: Complex64,
+    ex: &Exps,
 ) -> Option<(Complex64, Method)> {
     let az = z.norm();
     let r = (az.ln() / alpha).exp();
     // α = 1 with integer β, γ: a rational transform, the expansion is exact (finite).
     let exact = alpha == 1.0 && beta == beta.floor() && gamma == gamma.floor();
-    let rs = roots_m(alpha, z, exact);
+    let (rs, xs) = (&ex.rs, &ex.xs);
     let mut v = Complex64::new(0.0, 0.0);
     let mut err = 0.0;
-    let mut xs = Vec::with_capacity(rs.len());
-    for &(s, _) in &rs {
-        let (x, e) = exp_part(alpha, beta, gamma, x0, s, None);
+    for &(x, e) in xs {
         v += x;
         err += e;
-        xs.push(x);
     }
     if v.re.is_infinite() || v.im.is_infinite() {
         return Some((v, Method::Asymptotic));
@@ -803,11 +818,11 @@ fn asymptotic(
     // result (large κ ≈ |s|/α), the root again in double-double
     if xs
         .iter()
-        .zip(&rs)
-        .any(|(x, (s, _))| s.norm() * x.norm() > 2.0 * tn)
+        .zip(rs)
+        .any(|((x, _), (s, _))| s.norm() * x.norm() > 2.0 * tn)
     {
         let mut v2 = Complex64::new(0.0, 0.0);
-        for (x, &(s, m)) in xs.iter().zip(&rs) {
+        for (&(x, _), &(s, m)) in xs.iter().zip(rs) {
             v2 += if s.norm() * x.norm() > 2.0 * tn {
                 match crate::dd::root(alpha, z.re, z.im, m) {
                     Some((re, im)) => {
@@ -815,10 +830,10 @@ fn asymptotic(
                         let lo = Complex64::new(re.lo, im.lo);
                         exp_part(alpha, beta, gamma, x0, hi, Some(lo)).0
                     }
-                    None => *x,
+                    None => x,
                 }
             } else {
-                *x
+                x
             };
         }
         let total2 = v2 + a;
@@ -838,14 +853,14 @@ fn contour(
     x0: f64,
     z: Complex64,
     hint: Option<f64>,
+    known: Option<Exps>,
 ) -> Option<Complex64> {
     let int_gamma = gamma == gamma.floor() && gamma <= 40.0;
-    let rs = roots(alpha, z, false);
+    let ex = known.unwrap_or_else(|| Exps::new(alpha, beta, gamma, x0, z, false));
+    let rs: Vec<Complex64> = ex.rs.iter().map(|&(s, _)| s).collect();
     // Residues (exact for integer γ) and the scale of the result.
     let res: Vec<Complex64> = if int_gamma {
-        rs.iter()
-            .map(|&s| exp_part(alpha, beta, gamma, x0, s, None).0)
-            .collect()
+        ex.xs.iter().map(|&(x, _)| x).collect()
     } else {
         Vec::new()
     };
