@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Whole-process timings of `fracosc green` and `fracosc ml`, a baseline binary against a new
-# one in the same run (alternating, best of R runs; peak RSS from GNU time).
+# one in the same run (alternating runs, best of R by CPU time; peak RSS from GNU time).
 # usage: whole_process.sh BASELINE_BINARY NEW_BINARY [RUNS] [PEER] [ONLY]
 # PEER: the `ml_peer` example (the `mittagleffler` crate's whole process), optional; with it,
 # each α also gets the peer against the baseline binary (the ratio before) and against the new
@@ -30,27 +30,32 @@ for k in range(8):
     open(f"{w}/z{k}.txt", "w").write("\n".join(pts[k * 2500:(k + 1) * 2500]) + "\n")
 PY
 
-# best of R runs of "$@": wall time (s), CPU time user+sys of the command and its children
-# (s, from getrusage: microseconds, not the 10 ms of GNU time's output), peak RSS (KiB, one
-# more run under GNU time: a child forked from python would carry python's RSS); "best" is
-# the run with the least CPU time (on a shared machine wall time mostly measures the queue)
-best() {
-  /usr/bin/time -f "%M" -o "$W/m" "$@" > /dev/null
-  python3 - "$R" "$(cat "$W/m")" "$@" <<'PY'
+# R runs of each of two commands, alternating (A B A B ..., so a change of the machine's load
+# hits both alike): per command the wall time (s) and CPU time user+sys of the command and its
+# children (s, from getrusage: microseconds, not the 10 ms of GNU time's output) of the run with
+# the least CPU time (on a shared machine wall time mostly measures the queue); then the peak
+# RSS (KiB) of one more run under GNU time (a child forked from python would carry python's RSS)
+pair() {
+  python3 - "$R" "$1" "$2" <<'PY'
 import resource, subprocess, sys, time
-runs, rss, cmd = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
-best = None
+runs, cmds = int(sys.argv[1]), sys.argv[2:4]
+best = [None, None]
 for _ in range(runs):
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True)
-    w = time.perf_counter() - t
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    c = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    if best is None or c < best[1]:
-        best = (w, c)
-print(f"{best[0]:.4f} {best[1]:.4f} {rss}")
+    for i, cmd in enumerate(cmds):
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t = time.perf_counter()
+        subprocess.run(["bash", "-c", cmd], stdout=subprocess.DEVNULL, check=True)
+        w = time.perf_counter() - t
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        c = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+        if best[i] is None or c < best[i][1]:
+            best[i] = (w, c)
+print(" ".join(f"{w:.4f} {c:.4f}" for w, c in best))
 PY
+}
+rss() { # peak RSS (KiB) of one run of the command string
+  /usr/bin/time -f "%M" -o "$W/m" bash -c "$1" > /dev/null
+  cat "$W/m"
 }
 ml_chunks() { # BIN ALPHA: 8 processes of 2,500 points each, through --z
   for k in $(seq 0 7); do "$1" ml --alpha "$2" --beta 1 "--z=$(cat "$W/z$k.arg")"; done
@@ -68,13 +73,14 @@ export -f ml_chunks ml_chunks_stdin peer_chunks green_small
 export W
 
 row() { # NAME then the base and new commands as two strings
-  local name=$1 a b
-  a=$(best bash -c "$2"); b=$(best bash -c "$3")
-  read -r wa ca ma <<< "$a"; read -r wb cb mb <<< "$b"
+  local name=$1 wa ca wb cb ma mb
+  read -r wa ca wb cb <<< "$(pair "$2" "$3")"
+  ma=$(rss "$2"); mb=$(rss "$3")
   awk -v n="$name" -v wa="$wa" -v wb="$wb" -v ca="$ca" -v cb="$cb" -v ma="$ma" -v mb="$mb" 'BEGIN{
     printf "| %s | %.3f s / %.3f s / %.1f MB | %.3f s / %.3f s / %.1f MB | %.2f× | %.2f× | %.1f× |\n",
       n, ca, wa, ma/1024, cb, wb, mb/1024, ca/(cb > 0 ? cb : 0.005), wa/(wb > 0 ? wb : 0.005), ma/mb }'
 }
+
 echo "| case | baseline: CPU / wall / peak RSS | new: CPU / wall / peak RSS | CPU ratio | wall ratio | memory ratio |"
 echo "|---|---|---|---|---|---|"
 if [ "$ONLY" != ml ]; then
