@@ -105,3 +105,40 @@ fn found_by_the_sweeps() {
         }
     }
 }
+
+/// The contour's per-thread node tables: a value does not depend on which points the thread
+/// evaluated before (a fresh thread against one that filled and extended the tables first).
+#[test]
+fn contour_values_do_not_depend_on_the_thread_history() {
+    let pts: Vec<Complex64> = (1..=60)
+        .map(|k| Complex64::from_polar(3.7 * f64::from(k), 1.9 + 0.02 * f64::from(k)))
+        .collect();
+    let eval = |z: Complex64| ml_with_method(1.5, 1.0, 1.0, 0, z).expect("valid");
+    let contour = pts
+        .iter()
+        .filter(|&&z| eval(z).1 == Method::Contour)
+        .count();
+    assert!(contour > 10, "only {contour} contour points");
+    // each point alone in a fresh thread, then all in one thread in reverse order
+    let alone: Vec<Complex64> = pts
+        .iter()
+        .map(|&z| {
+            std::thread::spawn(move || eval(z).0)
+                .join()
+                .expect("thread")
+        })
+        .collect();
+    let together: Vec<Complex64> = std::thread::spawn(move || {
+        let mut v: Vec<Complex64> = pts.iter().rev().map(|&z| eval(z).0).collect();
+        v.reverse();
+        v
+    })
+    .join()
+    .expect("thread");
+    for (a, b) in alone.iter().zip(&together) {
+        assert_eq!(
+            (a.re.to_bits(), a.im.to_bits()),
+            (b.re.to_bits(), b.im.to_bits())
+        );
+    }
+}
