@@ -1008,7 +1008,7 @@ fn contour(
         }
         // h rounded down to the grid 2^{j/H_STEPS} (a smaller step only lowers the
         // discretization error)
-        let ih = ((h.log2() * H_STEPS).floor() as i32).max(-200);
+        let ih = ((h.log2() * H_STEPS).floor() as i32).max(-240); // h > 1e-4: ≥ −213
         let h = (f64::from(ih) / H_STEPS).exp2();
         // The cost is at least the node count with ln|G(μ)μ| ≥ 0 and no amplification: skip
         // the candidate when that cannot beat the one it would have to beat (the best, or for
