@@ -29,15 +29,30 @@ pub(crate) fn dp_of(m: &Mat<f64>, c: &Mat<f64>, alpha: f64, z: Complex64) -> Mat
 
 /// A complex LU factorisation with its log-determinant (`ln|det|` and `arg det` mod 2π).
 pub(crate) struct Lu {
-    lu: PartialPivLu<c64>,
+    lu: Factor,
     /// `Σ ln u_ii + iπ·parity`.
     pub logdet: Complex64,
     /// smallest `|u_ii|` over largest (a cheap singularity indicator).
     pub pivot_ratio: f64,
 }
 
+/// The factorisation: a 1 × 1 matrix is its own (no allocation; the modal route factors
+/// many of them), larger ones by faer.
+enum Factor {
+    Scalar(c64),
+    Dense(PartialPivLu<c64>),
+}
+
 impl Lu {
     pub(crate) fn new(a: &Mat<c64>) -> Lu {
+        if a.nrows() == 1 && a.ncols() == 1 {
+            let d = a[(0, 0)];
+            return Lu {
+                lu: Factor::Scalar(d),
+                logdet: d.ln(),
+                pivot_ratio: if d.norm() > 0.0 { 1.0 } else { 0.0 },
+            };
+        }
         let lu = a.partial_piv_lu();
         let u = lu.U();
         let n = u.nrows();
@@ -55,14 +70,17 @@ impl Lu {
             logdet += Complex64::new(0.0, std::f64::consts::PI);
         }
         Lu {
-            lu,
+            lu: Factor::Dense(lu),
             logdet,
             pivot_ratio: if pmax > 0.0 { pmin / pmax } else { 0.0 },
         }
     }
 
     pub(crate) fn solve(&self, b: &Mat<c64>) -> Mat<c64> {
-        self.lu.solve(b)
+        match &self.lu {
+            Factor::Scalar(d) => Mat::from_fn(b.nrows(), b.ncols(), |i, j| b[(i, j)] / d),
+            Factor::Dense(lu) => lu.solve(b),
+        }
     }
 }
 

@@ -284,23 +284,28 @@ fn modal(model: &Model, modes: &Modes, t: &[f64], par: Parallelism) -> Result<Md
 /// `y = Σ φ_i q_i` (and the error estimates), in mode order.
 fn combine(phi: &Mat<f64>, per_mode: &[Series], t: &[f64]) -> Result<MdofResponse, Error> {
     let n = phi.nrows();
+    let modes = per_mode.len();
     let m = t.len();
     let eps = f64::EPSILON;
-    let mut y = vec![vec![0.0; m]; n];
-    let mut yd = vec![vec![0.0; m]; n];
-    let mut ye = vec![vec![0.0; m]; n];
-    let mut yde = vec![vec![0.0; m]; n];
-    for d in 0..n {
-        for (i, s) in per_mode.iter().enumerate() {
-            let p = phi[(d, i)];
-            for k in 0..m {
-                y[d][k] += p * s.0[k];
-                yd[d][k] += p * s.1[k];
-                ye[d][k] += p.abs() * (s.2[k] + 2.0 * eps * (n as f64) * s.0[k].abs());
-                yde[d][k] += p.abs() * (s.3[k] + 2.0 * eps * (n as f64) * s.1[k].abs());
-            }
-        }
-    }
+    // y = Φ q, ẏ = Φ q̇; errors |Φ| (e + 2 n eps |q|): four products by faer
+    let q = Mat::from_fn(modes, m, |i, k| per_mode[i].0[k]);
+    let qd = Mat::from_fn(modes, m, |i, k| per_mode[i].1[k]);
+    let qe = Mat::from_fn(modes, m, |i, k| {
+        per_mode[i].2[k] + 2.0 * eps * (n as f64) * per_mode[i].0[k].abs()
+    });
+    let qde = Mat::from_fn(modes, m, |i, k| {
+        per_mode[i].3[k] + 2.0 * eps * (n as f64) * per_mode[i].1[k].abs()
+    });
+    let phi_abs = Mat::from_fn(n, modes, |d, i| phi[(d, i)].abs());
+    let rows = |a: Mat<f64>| -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|d| (0..m).map(|k| a[(d, k)]).collect())
+            .collect()
+    };
+    let y = rows(phi * &q);
+    let yd = rows(phi * &qd);
+    let ye = rows(&phi_abs * &qe);
+    let yde = rows(&phi_abs * &qde);
     finish(t, y, yd, ye, yde, MdofMethod::Modal)
 }
 
@@ -478,6 +483,262 @@ struct Loads<'a> {
     stepped: &'a [Force],
 }
 
+/// A term `c e^{μt}` of a [`ForcePlan`] is left out once `e^{Re μ t} < DROP` (`e^{−40}`);
+/// what is left out is bounded by `DROP` times the sum of the `|c|` (and `|μ c|`), added to
+/// the error estimates.
+const DROP_LN: f64 = -40.0;
+
+/// One exponential force `Re b e^{λt}` (vector `b`) convolved with `G = Re Σ W_μ e^{μt}`:
+/// `G∗F = Re Σ_μ W_μ b E(μ, λ, t)`, `E = (e^{μt} − e^{λt})/(μ − λ)`. For the exponentials
+/// with `|μ − λ| t_max ≥ 1/2` (`E` never needs its `exprel` form on the grid) the sum splits
+/// into `Σ c_μ e^{μt} − S e^{λt}`, `c_μ = W_μ b/(μ − λ)`, `S = Σ c_μ`, and
+/// `(G∗F)' = Re[Σ μ c_μ e^{μt} − λ S e^{λt}]` (from `λ c_μ + W_μ b = μ c_μ`): one
+/// exponential per term and time, a real one for the cut nodes, whose terms are real
+/// multiples of `e^{μt}`. The other exponentials (`μ` near `λ`) keep `E` itself.
+struct ForcePlan {
+    lambda: Complex64,
+    /// Real `μ` (cut nodes, real zeros), by increasing decay: `(μ, t beyond which e^{μt} <
+    /// DROP, Re c, |Re c| + |Im c|)`.
+    real: Vec<(f64, f64, Vec<f64>, Vec<f64>)>,
+    /// Complex `μ`, split: `(μ, t beyond which |e^{μt}| < DROP, c)`.
+    complex: Vec<(Complex64, f64, Vec<Complex64>)>,
+    /// `μ` near `λ`: `(μ, W b)`.
+    near: Vec<(Complex64, Vec<Complex64>)>,
+    /// `S = Σ c_μ` over the split terms.
+    s: Vec<Complex64>,
+    /// `Σ (|Re c| + |Im c|)` and `Σ |μ| (|Re c| + |Im c|)` over the split terms.
+    c_abs: Vec<f64>,
+    mc_abs: Vec<f64>,
+}
+
+impl ForcePlan {
+    fn new(
+        exps: &[(Complex64, Mat<faer::c64>)],
+        lambda: Complex64,
+        b: &[Complex64],
+        t_max: f64,
+    ) -> ForcePlan {
+        let n = b.len();
+        let mut plan = ForcePlan {
+            lambda,
+            real: Vec::new(),
+            complex: Vec::new(),
+            near: Vec::new(),
+            s: vec![Complex64::new(0.0, 0.0); n],
+            c_abs: vec![0.0; n],
+            mc_abs: vec![0.0; n],
+        };
+        let t_drop = |re: f64| {
+            if re < 0.0 {
+                DROP_LN / re
+            } else {
+                f64::INFINITY
+            }
+        };
+        for (mu, w) in exps {
+            let wb: Vec<Complex64> = (0..n)
+                .map(|i| (0..n).map(|j| w[(i, j)] * b[j]).sum())
+                .collect();
+            if (*mu - lambda).norm() * t_max < 0.5 {
+                plan.near.push((*mu, wb));
+                continue;
+            }
+            let inv = (*mu - lambda).inv();
+            let c: Vec<Complex64> = wb.iter().map(|v| v * inv).collect();
+            for i in 0..n {
+                plan.s[i] += c[i];
+                let a = c[i].re.abs() + c[i].im.abs();
+                plan.c_abs[i] += a;
+                plan.mc_abs[i] += mu.norm() * a;
+            }
+            if mu.im == 0.0 {
+                let cabs = c.iter().map(|v| v.re.abs() + v.im.abs()).collect();
+                let cre = c.iter().map(|v| v.re).collect();
+                plan.real.push((mu.re, t_drop(mu.re), cre, cabs));
+            } else {
+                plan.complex.push((*mu, t_drop(mu.re), c));
+            }
+        }
+        plan.real.sort_by(|a, b| b.1.total_cmp(&a.1));
+        plan
+    }
+
+    /// Adds `G∗F` and `(G∗F)'` at the times of one chunk to `out` (zero at `t = 0`). On a
+    /// uniform chunk (`t_k = t_0 + kΔ` to `4 eps t_k`) each `e^{μ t_k}` after the first is
+    /// `e^{μ t_{k−1}} e^{μΔ}`: rounding `≤ 2 k eps` relative (`k < CHUNK`), and the grid's
+    /// deviation `|μ| 4 eps t_k` relative, bounded by `1.5 eps` of `|c|` (`max x e^{−x}`
+    /// times 4) for the real `μ` and within `eps |μ| t` of the estimate for the others.
+    fn add_chunk(&self, t: &[f64], out: &mut Forced) {
+        let n = out.n;
+        let m = t.len();
+        let lambda = self.lambda;
+        let ln = lambda.norm();
+        let eps = f64::EPSILON;
+        let last = m - 1;
+        let delta = if m > 1 {
+            (t[last] - t[0]) / last as f64
+        } else {
+            0.0
+        };
+        let uniform = m > 1
+            && delta > 0.0
+            && t.iter()
+                .enumerate()
+                .all(|(k, &x)| (x - (t[0] + k as f64 * delta)).abs() <= 4.0 * eps * x);
+        for (k, &x) in t.iter().enumerate() {
+            let el = (lambda * x).exp();
+            let eln = el.norm();
+            for i in 0..n {
+                let q = k * n + i;
+                let se = self.s[i] * el;
+                out.y[q] -= se.re;
+                out.yd[q] -= (lambda * se).re;
+                // the rounding of S
+                out.ya[q] += eln * self.c_abs[i];
+                out.yda[q] += ln * eln * self.c_abs[i];
+                // the terms left out, and the grid's deviation on a uniform chunk
+                let grid = if uniform { 1.5 * eps } else { 0.0 };
+                out.dy[q] += (DROP_LN.exp() + grid) * self.c_abs[i];
+                out.dyd[q] += (DROP_LN.exp() + grid) * self.mc_abs[i];
+            }
+        }
+        let t0 = t[0];
+        // a term is left out when below DROP at the chunk's earliest time; by decreasing
+        // t_drop, the first one ends the loop
+        let t_min = t.iter().copied().fold(f64::INFINITY, f64::min);
+        for (mu, td, cre, cabs) in &self.real {
+            if t_min > *td {
+                break;
+            }
+            let step = (mu * delta).exp();
+            let mut em = (mu * t0).exp();
+            let am = mu.abs();
+            for (k, &x) in t.iter().enumerate() {
+                if !uniform {
+                    em = (mu * x).exp();
+                }
+                for i in 0..n {
+                    let q = k * n + i;
+                    let v = cre[i] * em;
+                    out.y[q] += v;
+                    out.yd[q] += mu * v;
+                    out.ya[q] += cabs[i] * em;
+                    out.yda[q] += am * cabs[i] * em;
+                }
+                em *= step;
+            }
+        }
+        for (mu, td, c) in &self.complex {
+            if t_min > *td {
+                continue;
+            }
+            let step = (mu * delta).exp();
+            let mut em = (mu * t0).exp();
+            let am = mu.norm();
+            for (k, &x) in t.iter().enumerate() {
+                if !uniform {
+                    em = (mu * x).exp();
+                }
+                for i in 0..n {
+                    let q = k * n + i;
+                    let v = c[i] * em;
+                    out.y[q] += v.re;
+                    out.yd[q] += (mu * v).re;
+                    let a = v.re.abs() + v.im.abs();
+                    out.ya[q] += a;
+                    out.yda[q] += am * a;
+                }
+                em *= step;
+            }
+        }
+        for (mu, wb) in &self.near {
+            for (k, &x) in t.iter().enumerate() {
+                let em = (mu * x).exp();
+                let e = exp_conv(*mu, lambda, x);
+                for i in 0..n {
+                    let q = k * n + i;
+                    let a = wb[i] * e;
+                    let g = wb[i] * em;
+                    out.y[q] += a.re;
+                    out.yd[q] += (lambda * a + g).re;
+                    out.ya[q] += a.re.abs() + a.im.abs();
+                    out.yda[q] += ln * (a.re.abs() + a.im.abs()) + g.re.abs() + g.im.abs();
+                }
+            }
+        }
+        for (k, &x) in t.iter().enumerate() {
+            if x == 0.0 {
+                for q in k * n..(k + 1) * n {
+                    out.y[q] = 0.0;
+                    out.yd[q] = 0.0;
+                }
+            }
+        }
+    }
+}
+
+/// Times per chunk of [`ForcePlan::add_chunk`] (the exponentials' recurrence restarts at
+/// each chunk).
+const CHUNK: usize = 32;
+
+/// The forced part at the times of a chunk, `[time][dof]` flattened: values, moduli of the
+/// terms (scaled by the relative rounding later), and absolute bounds.
+struct Forced {
+    n: usize,
+    y: Vec<f64>,
+    yd: Vec<f64>,
+    ya: Vec<f64>,
+    yda: Vec<f64>,
+    dy: Vec<f64>,
+    dyd: Vec<f64>,
+}
+
+impl Forced {
+    fn zeros(n: usize, m: usize) -> Forced {
+        let z = vec![0.0; n * m];
+        Forced {
+            n,
+            y: z.clone(),
+            yd: z.clone(),
+            ya: z.clone(),
+            yda: z.clone(),
+            dy: z.clone(),
+            dyd: z,
+        }
+    }
+}
+
+/// The forced part at all times, by chunks of [`CHUNK`] (in parallel with rayon).
+fn forced_part(plans: &[ForcePlan], t: &[f64], n: usize, par: Parallelism) -> Forced {
+    let one = |c: &[f64]| {
+        let mut f = Forced::zeros(n, c.len());
+        for p in plans {
+            p.add_chunk(c, &mut f);
+        }
+        f
+    };
+    let chunks: Vec<Forced> = if plans.is_empty() {
+        Vec::new()
+    } else {
+        match par {
+            Parallelism::Sequential => t.chunks(CHUNK).map(one).collect(),
+            Parallelism::Rayon => t.par_chunks(CHUNK).map(one).collect(),
+        }
+    };
+    let mut all = Forced::zeros(n, t.len());
+    for (j, c) in chunks.iter().enumerate() {
+        let o = j * CHUNK * n;
+        let len = c.y.len();
+        all.y[o..o + len].copy_from_slice(&c.y);
+        all.yd[o..o + len].copy_from_slice(&c.yd);
+        all.ya[o..o + len].copy_from_slice(&c.ya);
+        all.yda[o..o + len].copy_from_slice(&c.yda);
+        all.dy[o..o + len].copy_from_slice(&c.dy);
+        all.dyd[o..o + len].copy_from_slice(&c.dyd);
+    }
+    all
+}
+
 /// The matrix route: `[y, ẏ, err y, err ẏ]`, each `[dof][time]`.
 fn matrix_core(
     sys: &crate::System,
@@ -504,34 +765,24 @@ fn matrix_core(
     let cy0 = mat_vec(sys.c(), y0);
     let cy1 = mat_vec(sys.c(), y1);
     let ky0 = mat_vec(sys.k(), y0);
-    // forced part: per exponential of G and per force exponential, W b
+    // forced part: per force exponential, the convolution with G's exponentials prepared
+    // once for all times
     let exps = g.exponentials();
-    let wb: Vec<Vec<Vec<Complex64>>> = exps
+    let t_max = t.iter().copied().fold(0.0, f64::max);
+    let plans: Vec<ForcePlan> = forces
         .iter()
-        .map(|(_, w)| {
-            forces
-                .iter()
-                .map(|(_, b)| {
-                    (0..n)
-                        .map(|i| (0..n).map(|j| w[(i, j)] * b[j]).sum())
-                        .collect()
-                })
-                .collect()
-        })
-        .collect();
-    // 1/(μ − λ) per exponential of G and force
-    let inv: Vec<Vec<Complex64>> = exps
-        .iter()
-        .map(|(mu, _)| forces.iter().map(|(l, _)| (*mu - *l).inv()).collect())
+        .map(|(lambda, b)| ForcePlan::new(&exps, *lambda, b, t_max))
         .collect();
     let cut_rel = g.cut_error();
     let smax = g.zeros().iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let eps = f64::EPSILON;
-    let point = |tk: f64| -> Result<[Vec<f64>; 4], Error> {
-        let mut y = vec![0.0; n];
-        let mut yd = vec![0.0; n];
-        let mut ya = vec![0.0; n];
-        let mut yda = vec![0.0; n];
+    let forced = forced_part(&plans, t, n, par);
+    let point = |k: usize, tk: f64| -> Result<[Vec<f64>; 4], Error> {
+        let r = k * n..(k + 1) * n;
+        let mut y = forced.y[r.clone()].to_vec();
+        let mut yd = forced.yd[r.clone()].to_vec();
+        let mut ya = forced.ya[r.clone()].to_vec();
+        let mut yda = forced.yda[r.clone()].to_vec();
         let apply = |kernel: MatrixKernel,
                      v: &[f64],
                      sign: f64,
@@ -574,53 +825,31 @@ fn matrix_core(
                 }
             }
         }
-        if tk > 0.0 {
-            // y_F = Re Y, Y = Σ W b E(μ, λ, t); ẏ_F = Re(λ Y + G(t) b) (from E' = λE + e^{μt}),
-            // which needs G only at t > 0, not the cut's far tail
-            for (q, (lambda, _)) in forces.iter().enumerate() {
-                let el = (*lambda * tk).exp();
-                let mut big_y = vec![Complex64::new(0.0, 0.0); n];
-                let mut gb = vec![Complex64::new(0.0, 0.0); n];
-                let mut abs_y = vec![0.0; n];
-                let mut abs_g = vec![0.0; n];
-                for (((mu, _), wbm), invm) in exps.iter().zip(&wb).zip(&inv) {
-                    let em = if mu.im == 0.0 {
-                        Complex64::new((mu.re * tk).exp(), 0.0)
-                    } else {
-                        (*mu * tk).exp()
-                    };
-                    let e = if ((*mu - *lambda) * tk).norm() < 0.5 {
-                        exp_conv(*mu, *lambda, tk)
-                    } else {
-                        (em - el) * invm[q]
-                    };
-                    for i in 0..n {
-                        let a = wbm[q][i] * e;
-                        let g = wbm[q][i] * em;
-                        big_y[i] += a;
-                        gb[i] += g;
-                        // |re| + |im| bounds the modulus (cheaper than hypot)
-                        abs_y[i] += a.re.abs() + a.im.abs();
-                        abs_g[i] += g.re.abs() + g.im.abs();
-                    }
-                }
-                for i in 0..n {
-                    y[i] += big_y[i].re;
-                    yd[i] += (*lambda * big_y[i] + gb[i]).re;
-                    ya[i] += abs_y[i];
-                    yda[i] += lambda.norm() * abs_y[i] + abs_g[i];
-                }
-            }
-        }
         // rounding of the sums, the cut rule's estimate, and the phase |s| t eps of e^{st}
         let rel = 8.0 * eps * ((exps.len() + 4) as f64).sqrt() + cut_rel + eps * smax * tk;
-        let ye = ya.iter().map(|a| rel * a).collect();
-        let yde = yda.iter().map(|a| rel * a).collect();
+        let ye = ya
+            .iter()
+            .zip(&forced.dy[r.clone()])
+            .map(|(a, d)| rel * a + d)
+            .collect();
+        let yde = yda
+            .iter()
+            .zip(&forced.dyd[r])
+            .map(|(a, d)| rel * a + d)
+            .collect();
         Ok([y, yd, ye, yde])
     };
     let rows: Vec<[Vec<f64>; 4]> = match par {
-        Parallelism::Sequential => t.iter().map(|&x| point(x)).collect::<Result<_, _>>()?,
-        Parallelism::Rayon => t.par_iter().map(|&x| point(x)).collect::<Result<_, _>>()?,
+        Parallelism::Sequential => t
+            .iter()
+            .enumerate()
+            .map(|(k, &x)| point(k, x))
+            .collect::<Result<_, _>>()?,
+        Parallelism::Rayon => t
+            .par_iter()
+            .enumerate()
+            .map(|(k, &x)| point(k, x))
+            .collect::<Result<_, _>>()?,
     };
     let m = t.len();
     let mut out = [

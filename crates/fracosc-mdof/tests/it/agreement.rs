@@ -227,3 +227,45 @@ proptest! {
         prop_assert!(rel <= MODAL_VS_MATRIX, "{text}: {rel:e}");
     }
 }
+
+/// On a uniform grid the exponentials are advanced by a recurrence within chunks of times;
+/// the same times one at a time take each exponential directly. Both agree to 1e-13 of
+/// max|y| (and within the error estimates), on both routes, for a long grid (1000 times).
+#[test]
+fn uniform_grid_recurrence_matches_direct_exponentials() {
+    let t: Vec<f64> = (1..=1000).map(|i| 0.03 * i as f64).collect();
+    for (n, seed, alpha, method) in [
+        (3, 21, 0.6, MdofMethod::Modal),
+        (3, 21, 0.6, MdofMethod::Matrix),
+        (2, 22, 1.4, MdofMethod::Matrix),
+    ] {
+        let text = proportional(n, seed, alpha, 0.1, 0.05, "rl", true);
+        let m = model(&text);
+        let a = solve(&m, method, &t, Parallelism::Rayon).expect("grid");
+        let scale = max_abs(&a.y);
+        let mut worst = 0.0f64;
+        for k in (0..t.len()).step_by(37) {
+            let b = solve(&m, method, &t[k..=k], Parallelism::Sequential).expect("one");
+            for i in 0..n {
+                let d = (a.y[i][k] - b.y[i][0]).abs();
+                let dd = (a.ydot[i][k] - b.ydot[i][0]).abs();
+                assert!(
+                    d <= a.y_error[i][k] + b.y_error[i][0],
+                    "{method:?}, t = {}: {d:e} beyond the estimates",
+                    t[k]
+                );
+                assert!(
+                    dd <= a.ydot_error[i][k] + b.ydot_error[i][0],
+                    "{method:?}, t = {}: ydot {dd:e} beyond the estimates",
+                    t[k]
+                );
+                worst = worst.max(d).max(dd);
+            }
+        }
+        assert!(
+            worst <= 1e-13 * scale,
+            "{method:?}, n = {n}: {:e} of max|y|",
+            worst / scale
+        );
+    }
+}
