@@ -123,6 +123,18 @@ pub enum Error {
     /// An error of the single-oscillator Green's function.
     #[error(transparent)]
     Green(#[from] fracosc_green::Error),
+    /// The force PSD matrix of [`crate::stationary_covariance`] is not admissible.
+    #[error("the force PSD matrix S0: {reason}")]
+    Psd {
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// The stationary covariance does not exist (a mode without damping, or no spring).
+    #[error("the stationary covariance is unbounded: {why}")]
+    Unbounded {
+        /// Why.
+        why: String,
+    },
     /// An error of the single-oscillator response solver.
     #[error(transparent)]
     Response(#[from] fracosc_response::Error),

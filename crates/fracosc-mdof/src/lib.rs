@@ -13,6 +13,8 @@
 //!   `det P` on the principal sheet certified by the argument principle, rank-one residues
 //!   `R_p = u uᵀ / (uᵀ P'(s_p) u)`, the cut by a trapezoidal rule in `ln r` with one complex
 //!   LU per node.
+//! - [`stationary_covariance`]: `E[y yᵀ]`, `E[ẏ ẏᵀ]` under white noise, from `G`'s
+//!   exponential sum in closed form.
 //! - [`solve`]: responses by either route ([`MdofMethod`]); on the matrix route exponential
 //!   and harmonic forces in closed form, formula and sampled forces by exact stepping of the
 //!   Duhamel integral over `G`'s exponentials ([`fracosc_response::step_duhamel`]);
@@ -53,6 +55,7 @@ mod linalg;
 mod matrix;
 mod model;
 mod modes;
+mod random;
 mod sdof;
 mod solve;
 mod system;
@@ -63,6 +66,7 @@ pub use frf::receptance;
 pub use matrix::{CUT_RTOL, MAX_CUT_NODES, MAX_MATRIX_DOF, MatrixGreen, MatrixKernel};
 pub use model::{CsvLoader, ForceSpec, Model};
 pub use modes::{Modes, PROPORTIONAL_RTOL};
+pub use random::{Covariance, stationary_covariance};
 pub use solve::{MdofMethod, MdofResponse, solve};
 pub use system::{MAX_DOF, SEMIDEFINITE_RTOL, SYMMETRY_RTOL, System};
 pub use zeros::principal_zero_count;

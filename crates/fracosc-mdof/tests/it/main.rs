@@ -9,6 +9,7 @@ mod allowance;
 mod frf;
 mod model;
 mod modes;
+mod random;
 mod reference;
 mod stepped;
 mod support;
