@@ -1,7 +1,7 @@
-//! `fracosc mdof`: responses, modes and the matrix Green's function of
-//! `M ÿ + C D^α y + K y = F(t)` read from a JSON model file.
+//! `fracosc mdof`: responses, modes, the matrix Green's function and the stationary
+//! covariance under white noise of `M ÿ + C D^α y + K y = F(t)` read from a JSON model file.
 
-use crate::common::{self, Format, Table, TimeArgs, check_digits, fmt_f64};
+use crate::common::{self, Format, Table, TimeArgs, check_digits, fmt_f64, num_f64};
 use crate::error::{CliError, CliResult};
 use clap::{Args, ValueEnum};
 use fracosc::mdof::{self, MatrixGreen, MatrixKernel, MdofMethod, Model, Modes};
@@ -28,8 +28,24 @@ pub struct MdofArgs {
     #[arg(long, value_name = "FILE")]
     model: PathBuf,
     /// Print the undamped modes, modal damping and the modal zeros instead of a response.
-    #[arg(long, conflicts_with_all = ["green", "method"])]
+    #[arg(long, conflicts_with_all = ["green", "method", "covariance"])]
     modes: bool,
+    /// Print the stationary covariance matrices of y and ydot under white noise (`--psd`)
+    /// instead of a response (matrix Green's function; no times).
+    #[arg(long, conflicts_with_all = ["green", "method"], requires = "psd")]
+    covariance: bool,
+    /// With --covariance: the force's two-sided PSD, `white,S0` (independent white noises of
+    /// PSD S0 on the degrees of freedom of --dof).
+    #[arg(long, value_name = "SPEC", requires = "covariance")]
+    psd: Option<String>,
+    /// With --covariance: the forced degrees of freedom, counting from 1 (default: all).
+    #[arg(
+        long,
+        value_name = "LIST",
+        requires = "covariance",
+        value_delimiter = ','
+    )]
+    dof: Option<Vec<String>>,
     /// Print the matrix Green's function G(t) (row-major) instead of a response.
     #[arg(long)]
     green: bool,
@@ -108,9 +124,23 @@ pub fn run(a: &MdofArgs, format: Format) -> CliResult<String> {
         }
         return modes(&model, format);
     }
+    if a.covariance {
+        if given(&a.times) {
+            return Err(CliError::BadInput(
+                "--covariance prints the stationary covariance; it takes no --t, --t-range or --t-file"
+                    .into(),
+            ));
+        }
+        return covariance(
+            &model,
+            a.psd.as_deref().unwrap_or(""),
+            a.dof.as_deref(),
+            format,
+        );
+    }
     if !given(&a.times) {
         return Err(CliError::BadInput(
-            "one of --t, --t-range or --t-file is required (or --modes for the modes)".into(),
+            "one of --t, --t-range or --t-file is required (or --modes for the modes, --covariance for the covariance)".into(),
         ));
     }
     let times = a.times.read()?;
@@ -234,6 +264,104 @@ fn green(model: &Model, t: &[f64], format: Format) -> CliResult<String> {
         "g": values,
         "zeros": g.zeros().iter().map(|z| json!({"re": z.re, "im": z.im})).collect::<Vec<_>>(),
         "zero_count": g.zero_count(),
+    });
+    common::render(format, &table, &js)
+}
+
+/// `--psd white,S0` and `--dof LIST` as the PSD matrix `S0` on the diagonal entries of the
+/// listed degrees of freedom.
+fn psd_matrix(spec: &str, dof: Option<&[String]>, n: usize) -> CliResult<Vec<Vec<f64>>> {
+    let (kind, rest) = spec.split_once(',').unwrap_or((spec, ""));
+    if kind.trim() != "white" || rest.is_empty() || rest.contains(',') {
+        return Err(CliError::flag(
+            "--psd",
+            spec,
+            "mdof --covariance takes white,S0 (white noise of two-sided PSD S0)",
+        ));
+    }
+    let s0 = num_f64("--psd", rest.trim())?;
+    if !(s0.is_finite() && s0 > 0.0) {
+        return Err(CliError::flag("--psd", spec, "S0 must be finite and > 0"));
+    }
+    let list: Vec<usize> = match dof {
+        None => (0..n).collect(),
+        Some(items) => {
+            let mut out = Vec::new();
+            for it in items {
+                let shown = items.join(",");
+                let i: usize = it.trim().parse().map_err(|_| {
+                    CliError::flag(
+                        "--dof",
+                        &shown,
+                        format!("'{it}' is not a degree of freedom number"),
+                    )
+                })?;
+                if i == 0 || i > n {
+                    return Err(CliError::flag(
+                        "--dof",
+                        &shown,
+                        format!("degree of freedom {i} does not exist: the model has 1..{n}"),
+                    ));
+                }
+                if out.contains(&(i - 1)) {
+                    return Err(CliError::flag(
+                        "--dof",
+                        &shown,
+                        format!("degree of freedom {i} is listed twice"),
+                    ));
+                }
+                out.push(i - 1);
+            }
+            out
+        }
+    };
+    let mut s = vec![vec![0.0; n]; n];
+    for i in list {
+        s[i][i] = s0;
+    }
+    Ok(s)
+}
+
+fn covariance(
+    model: &Model,
+    spec: &str,
+    dof: Option<&[String]>,
+    format: Format,
+) -> CliResult<String> {
+    let sys = model.system();
+    let n = sys.n();
+    let s = psd_matrix(spec, dof, n)?;
+    let r = mdof::stationary_covariance(sys, &s).map_err(map_err)?;
+    let header = [
+        "i",
+        "j",
+        "cov_y",
+        "cov_ydot",
+        "cov_y_error",
+        "cov_ydot_error",
+    ]
+    .map(String::from)
+    .to_vec();
+    let mut rows = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            rows.push(vec![
+                (i + 1).to_string(),
+                (j + 1).to_string(),
+                fmt_f64(r.y[i][j]),
+                fmt_f64(r.ydot[i][j]),
+                fmt_f64(r.y_error[i][j]),
+                fmt_f64(r.ydot_error[i][j]),
+            ]);
+        }
+    }
+    let table = Table { header, rows };
+    let js = json!({
+        "cov_y": r.y,
+        "cov_ydot": r.ydot,
+        "cov_y_error": r.y_error,
+        "cov_ydot_error": r.ydot_error,
+        "psd": s,
     });
     common::render(format, &table, &js)
 }

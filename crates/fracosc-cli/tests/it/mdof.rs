@@ -259,3 +259,139 @@ fn an_uncertifiable_system_exits_1() {
     // the modal method solves it
     ok(&["mdof", "--model", p.to_str().expect("path"), "--t", "1"]);
 }
+
+#[test]
+fn covariance_of_one_degree_of_freedom_is_the_random_command_variance() {
+    // two routes: the exponential sum of G (mdof) and the quadrature of |H|^2 (random)
+    let p = model_file(
+        "one_dof_cov",
+        r#"{"alpha": 0.6, "M": [[1]], "C": [[0.4]], "K": [[2]]}"#,
+    );
+    let c = json(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--covariance",
+        "--psd",
+        "white,0.5",
+    ]);
+    let r = json(&[
+        "random",
+        "--m",
+        "1",
+        "--c",
+        "0.4",
+        "--k",
+        "2",
+        "--alpha",
+        "0.6",
+        "--psd",
+        "white,0.5",
+    ]);
+    for (a, b) in [("cov_y", "sigma2_y"), ("cov_ydot", "sigma2_ydot")] {
+        let got = c[a][0][0].as_f64().expect("number");
+        // random prints its numbers as decimal strings
+        let want: f64 = r[b]
+            .as_str()
+            .map_or_else(|| r[b].as_f64(), |v| v.parse().ok())
+            .expect("number");
+        assert!((got / want - 1.0).abs() < 1e-13, "{a}: {got} vs {want}");
+    }
+}
+
+#[test]
+fn covariance_of_the_building_has_the_contract_columns() {
+    let p = model_file("building_cov", BUILDING);
+    let out = ok(&[
+        "mdof",
+        "--model",
+        p.to_str().expect("path"),
+        "--covariance",
+        "--psd",
+        "white,1",
+        "--dof",
+        "1,3",
+    ]);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("i,j,cov_y,cov_ydot,cov_y_error,cov_ydot_error")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().expect("number")).collect())
+        .collect();
+    assert_eq!(rows.len(), 9);
+    // symmetric, positive variances on the diagonal, |cov| <= sqrt(var var)
+    for r in &rows {
+        let (i, j) = (r[0] as usize - 1, r[1] as usize - 1);
+        let t = &rows[j * 3 + i];
+        assert_eq!(r[2], t[2]);
+        assert_eq!(r[3], t[3]);
+        let (vi, vj) = (rows[i * 4][2], rows[j * 4][2]);
+        assert!(vi > 0.0 && r[2].abs() <= (vi * vj).sqrt() * (1.0 + 1e-12));
+    }
+}
+
+#[test]
+fn covariance_refuses_bad_flags() {
+    let p = model_file("building_cov_bad", BUILDING);
+    let f = p.to_str().expect("path");
+    bad(
+        &[
+            "mdof",
+            "--model",
+            f,
+            "--covariance",
+            "--psd",
+            "kanai-tajimi,1,2,0.1",
+        ],
+        &["--psd", "white,S0"],
+    );
+    bad(
+        &["mdof", "--model", f, "--covariance", "--psd", "white,-1"],
+        &["--psd", "> 0"],
+    );
+    bad(
+        &[
+            "mdof",
+            "--model",
+            f,
+            "--covariance",
+            "--psd",
+            "white,1",
+            "--dof",
+            "4",
+        ],
+        &["--dof", "1..3"],
+    );
+    bad(
+        &[
+            "mdof",
+            "--model",
+            f,
+            "--covariance",
+            "--psd",
+            "white,1",
+            "--t",
+            "1",
+        ],
+        &["--covariance", "no --t"],
+    );
+    bad(&["mdof", "--model", f, "--covariance"], &["--psd"]);
+    // no spring: a rigid-body mode has no stationary state
+    let free = model_file(
+        "free_cov",
+        r#"{"alpha": 0.5, "M": [[1]], "C": [[0.3]], "K": [[0]]}"#,
+    );
+    bad(
+        &[
+            "mdof",
+            "--model",
+            free.to_str().expect("path"),
+            "--covariance",
+            "--psd",
+            "white,1",
+        ],
+        &["unbounded"],
+    );
+}
