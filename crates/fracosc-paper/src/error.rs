@@ -10,6 +10,9 @@ pub enum Error {
     /// From the frequency-domain and random-vibration solvers.
     #[error(transparent)]
     Frequency(#[from] fracosc::frequency::Error),
+    /// From the multi-degree-of-freedom solver.
+    #[error(transparent)]
+    Mdof(#[from] fracosc::mdof::Error),
     /// The paper has Figures 1 to 4 only.
     #[error("figure {0} does not exist: the paper has figures 1, 2, 3 and 4")]
     NoSuchFigure(u32),

@@ -8,6 +8,8 @@
 //! - [`figures`]: the data of Figures 1–4 ([`figure`]), each with its parameters in the title
 //!   and its methods and measured errors in the caption;
 //! - [`errata`]: each printed claim recomputed beside its correction;
+//! - [`mdof`]: a 3-storey shear building with a fractional damper at its base (free
+//!   vibration and a sampled ground acceleration);
 //! - [`bagley_torvik`]: the Bagley–Torvik figure (α = 3/2), computed where the solvers accept
 //!   the order.
 //!
@@ -35,6 +37,7 @@ pub mod errata;
 mod error;
 pub mod figures;
 pub mod frequency;
+pub mod mdof;
 
 pub use error::Error;
 pub use figures::{Curve, CurveKind, Figure, Panel, Scale, figure};

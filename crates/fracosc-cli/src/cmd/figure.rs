@@ -1,4 +1,4 @@
-//! `fracosc figure 1|2|3|4|all|bagley-torvik|frf|transient|random --out DIR`: recomputes the paper's
+//! `fracosc figure 1|2|3|4|all|bagley-torvik|frf|transient|random|mdof --out DIR`: recomputes the paper's
 //! figures and the others of `fracosc-paper` and writes, per figure, `NAME.svg`, `NAME.png`,
 //! `NAME.pdf` and `NAME.csv` (the plotted data) into DIR. `all` is Figures 1–4.
 
@@ -16,8 +16,10 @@ pub struct FigureArgs {
     /// Which figure: 1, 2, 3, 4, all (Figures 1–4), bagley-torvik (y'' + D^{3/2} y + y =
     /// 8·(t ≤ 1)), frf (Bode plot of the paper's oscillator for α = 0.25…1.5), transient
     /// (the harmonic response minus its steady state, decaying like t^(−1−α)) or random
-    /// (σ_y(t) under white noise from rest, approaching the stationary value).
-    #[arg(value_name = "1|2|3|4|all|bagley-torvik|frf|transient|random")]
+    /// (σ_y(t) under white noise from rest, approaching the stationary value) or mdof (a
+    /// 3-storey building with a fractional damper at its base: free vibration and a sampled
+    /// ground acceleration).
+    #[arg(value_name = "1|2|3|4|all|bagley-torvik|frf|transient|random|mdof")]
     which: String,
     /// Output directory (created if missing); each figure is written as NAME.svg, NAME.png,
     /// NAME.pdf and NAME.csv.
@@ -33,6 +35,7 @@ enum Which {
     Frf,
     Transient,
     Random,
+    Mdof,
 }
 
 fn style(kind: CurveKind) -> Style {
@@ -111,10 +114,11 @@ fn parse(which: &str) -> CliResult<Vec<Which>> {
         "frf" => Ok(vec![Which::Frf]),
         "transient" => Ok(vec![Which::Transient]),
         "random" => Ok(vec![Which::Random]),
+        "mdof" => Ok(vec![Which::Mdof]),
         s => match s.parse::<u32>() {
             Ok(n @ 1..=4) => Ok(vec![Which::Paper(n)]),
             _ => Err(CliError::BadInput(format!(
-                "invalid figure '{}': allowed values are 1, 2, 3, 4, all, bagley-torvik, frf, transient and random",
+                "invalid figure '{}': allowed values are 1, 2, 3, 4, all, bagley-torvik, frf, transient, random and mdof",
                 crate::error::shown(s)
             ))),
         },
@@ -138,6 +142,7 @@ pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
             Which::Frf => fracosc_paper::frequency::frf_figure(),
             Which::Transient => fracosc_paper::frequency::transient_figure(),
             Which::Random => fracosc_paper::frequency::random_figure(),
+            Which::Mdof => fracosc_paper::mdof::figure(),
         }
         .map_err(|e| {
             let name = match w {
@@ -146,6 +151,7 @@ pub fn run(a: &FigureArgs, format: Format) -> CliResult<String> {
                 Which::Frf => "figure frf".into(),
                 Which::Transient => "figure transient".into(),
                 Which::Random => "figure random".into(),
+                Which::Mdof => "figure mdof".into(),
             };
             CliError::Compute(format!("{name} cannot be computed: {e}"))
         })?;

@@ -395,3 +395,18 @@ fn covariance_refuses_bad_flags() {
         &["unbounded"],
     );
 }
+
+#[test]
+fn the_mdof_figure_writes_its_four_files() {
+    let dir = std::env::temp_dir().join(format!("fracosc-mdof-figure-{}", std::process::id()));
+    let out = ok(&["figure", "mdof", "--out", dir.to_str().expect("path")]);
+    for ext in ["svg", "png", "pdf", "csv"] {
+        assert!(out.contains(&format!("mdof.{ext}")), "{out}");
+    }
+    let csv = std::fs::read_to_string(dir.join("mdof.csv")).expect("csv");
+    assert_eq!(
+        csv.lines().next(),
+        Some("t,free_y1,free_y2,free_y3,ground_acceleration,quake_y1,quake_y2,quake_y3")
+    );
+    assert_eq!(csv.lines().count(), 602);
+}

@@ -6,3 +6,4 @@ mod bagley_torvik;
 mod errata;
 mod figures;
 mod frequency;
+mod mdof;
