@@ -469,7 +469,38 @@ fn stepped_part(
         Ok(())
     };
     let r = step_duhamel(&modes, n, forced.len(), &force, t, STEP_RTOL, par)?;
-    Ok([r.value, r.rate_value, r.value_error, r.rate_value_error])
+    let (value, mut rate, value_error, mut rate_error) =
+        (r.value, r.rate_value, r.value_error, r.rate_value_error);
+    // Σ μ W z is G_h'∗F for the rule's G_h = Σ W e^{μt}, whose G_h(0) = Σ W is not 0 but
+    // minus the cut's tail beyond the last node (∝ r_max^{α−3}: up to ~1e-12 of max|ẏ|
+    // near α = 2); the true ẏ_F = (G∗F)' = d/dt (G_h∗F) + O(tail/r_max) = Σ μ W z + G_h(0) f(t)
+    let mut g0 = vec![vec![0.0; forced.len()]; n];
+    for (_, w) in g.exponentials() {
+        for i in 0..n {
+            for (q, &j) in forced.iter().enumerate() {
+                g0[i][q] += w[(i, j)].re;
+            }
+        }
+    }
+    let mut fk = vec![0.0; forced.len()];
+    for (k, &tk) in t.iter().enumerate() {
+        if tk <= 0.0 {
+            continue;
+        }
+        force(tk, &mut fk)?;
+        for i in 0..n {
+            let mut s = 0.0;
+            let mut a = 0.0;
+            for q in 0..forced.len() {
+                s += g0[i][q] * fk[q];
+                a += (g0[i][q] * fk[q]).abs();
+            }
+            rate[i][k] += s;
+            // the correction's own remainder (second order in the tail) and rounding
+            rate_error[i][k] += 1e-2 * a;
+        }
+    }
+    Ok([value, rate, value_error, rate_error])
 }
 
 /// Forces as `Re Σ b e^{λt}`.

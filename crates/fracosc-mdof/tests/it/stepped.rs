@@ -259,3 +259,47 @@ fn a_twenty_storey_chain_under_a_formula_load_matches_the_closed_form() {
         "y {dy:e}, ydot {dyd:e}"
     );
 }
+
+/// Near α = 2 the cut's tail beyond the last node (`∝ r_max^{α−3}`) enters `G'∗F` through
+/// `G_h(0) = Σ W ≠ 0`; the stepped `ẏ` adds `G_h(0) f(t)` back. With the force on the damped
+/// degree of freedom (where `M⁻¹CM⁻¹`, the tail's coefficient, is not zero) the stepped `ẏ`
+/// matches the closed form (which needs `G` only at `t > 0`) to 2e-14 of max|ẏ| and within
+/// the estimates; without the term it was off by 6.5e-14 (α = 1.8) to 4.6e-13 (α = 1.95).
+#[test]
+fn the_stepped_velocity_keeps_the_cut_tail_near_alpha_two() {
+    let t: Vec<f64> = (1..=40).map(|i| 0.25 * i as f64).collect();
+    for alpha in [1.8, 1.9, 1.95] {
+        let mk = |f: &str| {
+            model(&format!(
+                r#"{{"alpha": {alpha}, "M": [[1, 0], [0, 1.5]], "C": [[0.6, 0], [0, 0]], "K": [[3, -1], [-1, 1]], "force": [{f}, null]}}"#
+            ))
+        };
+        let a = solve(
+            &mk(r#""sin(0.7*t)""#),
+            MdofMethod::Matrix,
+            &t,
+            Parallelism::Rayon,
+        )
+        .expect("stepped");
+        let b = solve(
+            &mk(r#"{"harmonic": ["sin", 0.7, 1]}"#),
+            MdofMethod::Matrix,
+            &t,
+            Parallelism::Rayon,
+        )
+        .expect("closed form");
+        let scale = max_abs(&b.ydot);
+        let d = max_diff(&a.ydot, &b.ydot);
+        assert!(d <= 2e-14 * scale, "alpha = {alpha}: {:e}", d / scale);
+        for i in 0..2 {
+            for k in 0..t.len() {
+                let e = (a.ydot[i][k] - b.ydot[i][k]).abs();
+                assert!(
+                    e <= a.ydot_error[i][k] + b.ydot_error[i][k],
+                    "alpha = {alpha}, t = {}",
+                    t[k]
+                );
+            }
+        }
+    }
+}
