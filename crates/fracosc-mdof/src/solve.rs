@@ -519,6 +519,47 @@ struct Loads<'a> {
 /// the error estimates.
 const DROP_LN: f64 = -40.0;
 
+/// The real-`μ` terms of a [`ForcePlan`], by increasing decay, laid out for one pass over
+/// the terms per time and degree of freedom: `μ_j`, the time beyond which `e^{μ_j t} <
+/// DROP`, and per degree of freedom `i` the rows `Re c_ij`, `μ_j Re c_ij`,
+/// `|Re c_ij| + |Im c_ij|` and `|μ_j|` times that, each `[i · len + j]`.
+#[derive(Default)]
+struct RealTerms {
+    mu: Vec<f64>,
+    t_drop: Vec<f64>,
+    c: Vec<f64>,
+    mc: Vec<f64>,
+    c_abs: Vec<f64>,
+    mc_abs: Vec<f64>,
+}
+
+impl RealTerms {
+    /// From `(μ, t_drop, c)` terms.
+    fn new(mut terms: Vec<(f64, f64, Vec<Complex64>)>, n: usize) -> RealTerms {
+        terms.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let len = terms.len();
+        let mut r = RealTerms {
+            mu: terms.iter().map(|t| t.0).collect(),
+            t_drop: terms.iter().map(|t| t.1).collect(),
+            c: vec![0.0; n * len],
+            mc: vec![0.0; n * len],
+            c_abs: vec![0.0; n * len],
+            mc_abs: vec![0.0; n * len],
+        };
+        for (j, (mu, _, c)) in terms.iter().enumerate() {
+            for i in 0..n {
+                let q = i * len + j;
+                let a = c[i].re.abs() + c[i].im.abs();
+                r.c[q] = c[i].re;
+                r.mc[q] = mu * c[i].re;
+                r.c_abs[q] = a;
+                r.mc_abs[q] = mu.abs() * a;
+            }
+        }
+        r
+    }
+}
+
 /// One exponential force `Re b e^{λt}` (vector `b`) convolved with `G = Re Σ W_μ e^{μt}`:
 /// `G∗F = Re Σ_μ W_μ b E(μ, λ, t)`, `E = (e^{μt} − e^{λt})/(μ − λ)`. For the exponentials
 /// with `|μ − λ| t_max ≥ 1/2` (`E` never needs its `exprel` form on the grid) the sum splits
@@ -528,9 +569,8 @@ const DROP_LN: f64 = -40.0;
 /// multiples of `e^{μt}`. The other exponentials (`μ` near `λ`) keep `E` itself.
 struct ForcePlan {
     lambda: Complex64,
-    /// Real `μ` (cut nodes, real zeros), by increasing decay: `(μ, t beyond which e^{μt} <
-    /// DROP, Re c, |Re c| + |Im c|)`.
-    real: Vec<(f64, f64, Vec<f64>, Vec<f64>)>,
+    /// Real `μ` (cut nodes, real zeros), by increasing decay.
+    real: RealTerms,
     /// Complex `μ`, split: `(μ, t beyond which |e^{μt}| < DROP, c)`.
     complex: Vec<(Complex64, f64, Vec<Complex64>)>,
     /// `μ` near `λ`: `(μ, W b)`.
@@ -550,9 +590,10 @@ impl ForcePlan {
         t_max: f64,
     ) -> ForcePlan {
         let n = b.len();
+        let mut real = Vec::new();
         let mut plan = ForcePlan {
             lambda,
-            real: Vec::new(),
+            real: RealTerms::default(),
             complex: Vec::new(),
             near: Vec::new(),
             s: vec![Complex64::new(0.0, 0.0); n],
@@ -583,14 +624,12 @@ impl ForcePlan {
                 plan.mc_abs[i] += mu.norm() * a;
             }
             if mu.im == 0.0 {
-                let cabs = c.iter().map(|v| v.re.abs() + v.im.abs()).collect();
-                let cre = c.iter().map(|v| v.re).collect();
-                plan.real.push((mu.re, t_drop(mu.re), cre, cabs));
+                real.push((mu.re, t_drop(mu.re), c));
             } else {
                 plan.complex.push((*mu, t_drop(mu.re), c));
             }
         }
-        plan.real.sort_by(|a, b| b.1.total_cmp(&a.1));
+        plan.real = RealTerms::new(real, n);
         plan
     }
 
@@ -637,26 +676,41 @@ impl ForcePlan {
         // a term is left out when below DROP at the chunk's earliest time; by decreasing
         // t_drop, the first one ends the loop
         let t_min = t.iter().copied().fold(f64::INFINITY, f64::min);
-        for (mu, td, cre, cabs) in &self.real {
-            if t_min > *td {
-                break;
-            }
-            let step = (mu * delta).exp();
-            let mut em = (mu * t0).exp();
-            let am = mu.abs();
+        let rt = &self.real;
+        let total = rt.mu.len();
+        let live = rt.t_drop.partition_point(|&td| td >= t_min);
+        if live > 0 {
+            let mu = &rt.mu[..live];
+            let step: Vec<f64> = mu.iter().map(|m| (m * delta).exp()).collect();
+            let mut em: Vec<f64> = mu.iter().map(|m| (m * t0).exp()).collect();
             for (k, &x) in t.iter().enumerate() {
                 if !uniform {
-                    em = (mu * x).exp();
+                    for (e, m) in em.iter_mut().zip(mu) {
+                        *e = (m * x).exp();
+                    }
                 }
                 for i in 0..n {
+                    let r = i * total..i * total + live;
+                    let [a, b, c, d] = dot4(
+                        [
+                            &rt.c[r.clone()],
+                            &rt.mc[r.clone()],
+                            &rt.c_abs[r.clone()],
+                            &rt.mc_abs[r],
+                        ],
+                        &em,
+                    );
                     let q = k * n + i;
-                    let v = cre[i] * em;
-                    out.y[q] += v;
-                    out.yd[q] += mu * v;
-                    out.ya[q] += cabs[i] * em;
-                    out.yda[q] += am * cabs[i] * em;
+                    out.y[q] += a;
+                    out.yd[q] += b;
+                    out.ya[q] += c;
+                    out.yda[q] += d;
                 }
-                em *= step;
+                if uniform {
+                    for (e, s) in em.iter_mut().zip(&step) {
+                        *e *= s;
+                    }
+                }
             }
         }
         for (mu, td, c) in &self.complex {
@@ -706,6 +760,33 @@ impl ForcePlan {
             }
         }
     }
+}
+
+/// The four sums `Σ_j a_q[j] e[j]`, in four lanes each (independent accumulators the
+/// compiler can keep in vector registers).
+fn dot4(a: [&[f64]; 4], e: &[f64]) -> [f64; 4] {
+    const L: usize = 4;
+    let len = e.len();
+    let mut acc = [[0.0f64; L]; 4];
+    let blocks = len / L;
+    for bl in 0..blocks {
+        let o = bl * L;
+        for (q, aq) in a.iter().enumerate() {
+            let (aq, eb) = (&aq[o..o + L], &e[o..o + L]);
+            for l in 0..L {
+                acc[q][l] += aq[l] * eb[l];
+            }
+        }
+    }
+    let mut out = [0.0; 4];
+    for (q, aq) in a.iter().enumerate() {
+        let mut s: f64 = acc[q].iter().sum();
+        for j in blocks * L..len {
+            s += aq[j] * e[j];
+        }
+        out[q] = s;
+    }
+    out
 }
 
 /// Times per chunk of [`ForcePlan::add_chunk`] (the exponentials' recurrence restarts at
@@ -808,6 +889,9 @@ fn matrix_core(
     let smax = g.zeros().iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let eps = f64::EPSILON;
     let forced = forced_part(&plans, t, n, par);
+    // relative error of the sums at t: their rounding, the cut rule's estimate, and the
+    // phase |s| t eps of e^{st}
+    let rel_at = |tk: f64| 8.0 * eps * ((exps.len() + 4) as f64).sqrt() + cut_rel + eps * smax * tk;
     let point = |k: usize, tk: f64| -> Result<[Vec<f64>; 4], Error> {
         let r = k * n..(k + 1) * n;
         let mut y = forced.y[r.clone()].to_vec();
@@ -856,8 +940,7 @@ fn matrix_core(
                 }
             }
         }
-        // rounding of the sums, the cut rule's estimate, and the phase |s| t eps of e^{st}
-        let rel = 8.0 * eps * ((exps.len() + 4) as f64).sqrt() + cut_rel + eps * smax * tk;
+        let rel = rel_at(tk);
         let ye = ya
             .iter()
             .zip(&forced.dy[r.clone()])
@@ -870,18 +953,6 @@ fn matrix_core(
             .collect();
         Ok([y, yd, ye, yde])
     };
-    let rows: Vec<[Vec<f64>; 4]> = match par {
-        Parallelism::Sequential => t
-            .iter()
-            .enumerate()
-            .map(|(k, &x)| point(k, x))
-            .collect::<Result<_, _>>()?,
-        Parallelism::Rayon => t
-            .par_iter()
-            .enumerate()
-            .map(|(k, &x)| point(k, x))
-            .collect::<Result<_, _>>()?,
-    };
     let m = t.len();
     let mut out = [
         vec![vec![0.0; m]; n],
@@ -889,10 +960,36 @@ fn matrix_core(
         vec![vec![0.0; m]; n],
         vec![vec![0.0; m]; n],
     ];
-    for (k, r) in rows.iter().enumerate() {
-        for q in 0..4 {
+    if has_y0 || has_y1 {
+        let rows: Vec<[Vec<f64>; 4]> = match par {
+            Parallelism::Sequential => t
+                .iter()
+                .enumerate()
+                .map(|(k, &x)| point(k, x))
+                .collect::<Result<_, _>>()?,
+            Parallelism::Rayon => t
+                .par_iter()
+                .enumerate()
+                .map(|(k, &x)| point(k, x))
+                .collect::<Result<_, _>>()?,
+        };
+        for (k, r) in rows.iter().enumerate() {
+            for q in 0..4 {
+                for i in 0..n {
+                    out[q][i][k] = r[q][i];
+                }
+            }
+        }
+    } else {
+        // forced part only: straight from the chunks (no per-time vectors)
+        for (k, &tk) in t.iter().enumerate() {
+            let rel = rel_at(tk);
             for i in 0..n {
-                out[q][i][k] = r[q][i];
+                let q = k * n + i;
+                out[0][i][k] = forced.y[q];
+                out[1][i][k] = forced.yd[q];
+                out[2][i][k] = rel * forced.ya[q] + forced.dy[q];
+                out[3][i][k] = rel * forced.yda[q] + forced.dyd[q];
             }
         }
     }
