@@ -44,7 +44,9 @@ pub struct Covariance {
 /// n = 1 against fracosc-frequency's stationary variances (adaptive quadrature of `|H|²`,
 /// α = 0.3…1.8) ≤ 7.3e-15 relative; α = 1, 3 DOF, non-proportional, against the Lyapunov
 /// equation of the first-order form ≤ 9e-16 of the largest variance; a proportional 2-DOF
-/// system (α = 0.5, 1.3) against the modal sum of single-oscillator variances ≤ 1.7e-15
+/// system (α = 0.5, 1.3) against the modal sum of single-oscillator variances ≤ 1.7e-15;
+/// the non-proportional 3-storey building (α = 0.6, 1.4) against a Gauss–Legendre
+/// quadrature of `2 Re ∫_0^∞ H S0 H^* dω` ≤ 1.1e-14 of the largest variance
 /// (tests/it/random.rs, allowance 1e-12). The estimate is `(2 ε_cut + 16 eps √N)` times the sum
 /// of the moduli of the `N²` terms.
 ///

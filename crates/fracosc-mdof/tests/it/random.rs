@@ -1,6 +1,7 @@
 //! Stationary covariance under white noise: n = 1 against fracosc-frequency's quadrature
-//! of `|H|²`, α = 1 against the Lyapunov equation of the first-order form (faer), and a
-//! proportional system against the modal sum of single-oscillator variances.
+//! of `|H|²`, α = 1 against the Lyapunov equation of the first-order form (faer), a
+//! proportional system against the modal sum of single-oscillator variances, and a
+//! fractional non-proportional one against a quadrature of `H S0 H^*` over ω.
 
 use faer::Mat;
 use faer::prelude::*;
@@ -193,4 +194,116 @@ fn inadmissible_inputs_are_refused() {
         stationary_covariance(&rigid, &[vec![1.0]]),
         Err(Error::Unbounded { .. })
     ));
+}
+
+/// `Σ = 2 Re ∫_0^∞ H(iω) S0 H(iω)^* dω` (times `ω²` for `ẏ`) by 10-point Gauss–Legendre on
+/// panels: graded geometrically toward `ω = 0` (where `H` has its `ω^α` term), of width
+/// 0.005 up to `ω = 12` (the half-power widths are ≥ 0.04), and `ω = 12/u` beyond, graded
+/// toward `u = 0`.
+fn frequency_domain(sys: &System, s0: &[Vec<f64>]) -> [Vec<Vec<f64>>; 2] {
+    use fracosc_mdof::receptance;
+    const X: [f64; 5] = [
+        0.148_874_338_981_631_2,
+        0.433_395_394_129_247_2,
+        0.679_409_568_299_024_4,
+        0.865_063_366_688_984_5,
+        0.973_906_528_517_171_7,
+    ];
+    const W: [f64; 5] = [
+        0.295_524_224_714_752_9,
+        0.269_266_719_309_996_4,
+        0.219_086_362_515_982,
+        0.149_451_349_150_580_6,
+        0.066_671_344_308_688_1,
+    ];
+    let n = sys.n();
+    let mut out = [vec![vec![0.0; n]; n], vec![vec![0.0; n]; n]];
+    let mut add = |omega: f64, weight: f64| {
+        let h = receptance(sys, omega).expect("H");
+        for i in 0..n {
+            for j in 0..n {
+                let mut v = 0.0;
+                for p in 0..n {
+                    for q in 0..n {
+                        v += (h[i][p] * s0[p][q] * h[j][q].conj()).re;
+                    }
+                }
+                out[0][i][j] += 2.0 * weight * v;
+                out[1][i][j] += 2.0 * weight * omega * omega * v;
+            }
+        }
+    };
+    let mut panel = |a: f64, b: f64, map: &dyn Fn(f64) -> (f64, f64)| {
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        for (x, w) in X.iter().zip(W) {
+            for s in [-1.0, 1.0] {
+                let (omega, jac) = map(mid + s * half * x);
+                add(omega, w * half * jac);
+            }
+        }
+    };
+    let id = |w: f64| (w, 1.0);
+    let h = 0.005;
+    let mut lo = 0.0;
+    for j in (1..=60).rev() {
+        let hi = h * 0.5f64.powi(j);
+        panel(lo, hi, &id);
+        lo = hi;
+    }
+    for k in 0..2400 {
+        panel(
+            h * k as f64 + if k == 0 { lo } else { 0.0 },
+            h * (k + 1) as f64,
+            &id,
+        );
+    }
+    let tail = |u: f64| (12.0 / u, 12.0 / (u * u));
+    let mut lo = 0.0;
+    for j in (1..=60).rev() {
+        let hi = 0.5f64.powi(j);
+        panel(lo, hi, &tail);
+        lo = hi;
+    }
+    for k in 0..50 {
+        panel(0.5 + 0.01 * k as f64, 0.5 + 0.01 * (k + 1) as f64, &tail);
+    }
+    out
+}
+
+#[test]
+fn a_fractional_non_proportional_system_matches_the_frequency_domain_integral() {
+    let mv = [
+        vec![2.0, 0.0, 0.0],
+        vec![0.0, 1.5, 0.0],
+        vec![0.0, 0.0, 1.0],
+    ];
+    let cv = [
+        vec![1.2, 0.0, 0.0],
+        vec![0.0, 0.0, 0.0],
+        vec![0.0, 0.0, 0.0],
+    ];
+    let kv = [
+        vec![30.0, -12.0, 0.0],
+        vec![-12.0, 20.0, -8.0],
+        vec![0.0, -8.0, 8.0],
+    ];
+    let sv = [
+        vec![1.0, 0.0, 0.0],
+        vec![0.0, 0.0, 0.0],
+        vec![0.0, 0.0, 0.5],
+    ];
+    for alpha in [0.6, 1.4] {
+        let sys = System::new(alpha, &mv, &cv, &kv).expect("system");
+        let r = stationary_covariance(&sys, &sv).expect("covariance");
+        let [fy, fd] = frequency_domain(&sys, &sv);
+        for (got, want, what) in [(&r.y, &fy, "y"), (&r.ydot, &fd, "ydot")] {
+            let scale = (0..3).fold(0.0f64, |s, i| s.max(want[i][i]));
+            for i in 0..3 {
+                for j in 0..3 {
+                    let d = (got[i][j] - want[i][j]).abs() / scale;
+                    assert!(d <= 1e-12, "alpha = {alpha}, {what}[{i}][{j}]: {d:e}");
+                }
+            }
+        }
+    }
 }
