@@ -14,6 +14,10 @@
 //! | `green(m, c, k, alpha, t, deriv=, digits=)` | [`fracosc::green()`](fracosc::green()), `green::mp::eval_batch` |
 //! | `solve(osc, t, force=, ...)` | [`fracosc::solve`], [`fracosc::solve_to`] |
 //! | `sweep(m, c, k, alpha, t, ...)` | [`fracosc::solve`] per parameter set, in parallel |
+//! | `mdof_solve(model, t, method=)` | [`fracosc::mdof::solve`] |
+//! | `mdof_modes(model)` | [`fracosc::mdof::Modes`] |
+//! | `mdof_green(model, t, deriv=)` | [`fracosc::mdof::MatrixGreen`] |
+//! | `mdof_frf(model, omega)` | [`fracosc::mdof::receptance`] |
 //! | `coiflet_filter`, `coiflet_table` | [`fracosc::coiflet`] |
 //!
 //! The module is built with maturin from `python/pyproject.toml`, which turns on the
@@ -34,6 +38,7 @@ mod coiflet;
 mod error;
 mod frequency;
 mod layers;
+mod mdof;
 mod solve;
 
 use arrays::{first_err, input, output};
@@ -204,6 +209,10 @@ fn _fracosc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(frequency::py_frf, m)?)?;
     m.add_function(wrap_pyfunction!(frequency::py_resonance, m)?)?;
     m.add_function(wrap_pyfunction!(frequency::py_random_stationary, m)?)?;
+    m.add_function(wrap_pyfunction!(mdof::py_mdof_solve, m)?)?;
+    m.add_function(wrap_pyfunction!(mdof::py_mdof_modes, m)?)?;
+    m.add_function(wrap_pyfunction!(mdof::py_mdof_green, m)?)?;
+    m.add_function(wrap_pyfunction!(mdof::py_mdof_frf, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_filter, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_table, m)?)?;
     m.add_class::<solve::PyOscillator>()?;

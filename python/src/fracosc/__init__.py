@@ -23,12 +23,18 @@ __all__ = [
     "MAX_DERIV",
     "MAX_DIGITS",
     "Oscillator",
+    "MdofSolution",
     "Solution",
     "SweepResult",
     "coiflet_filter",
     "coiflet_table",
     "frf",
     "green",
+    "mdof_frf",
+    "mdof_green",
+    "mdof_model_json",
+    "mdof_modes",
+    "mdof_solve",
     "ml",
     "random_stationary",
     "resonance",
@@ -162,6 +168,99 @@ def resonance(m, c, k, alpha, *, response="displacement"):
 
 def random_stationary(m, c, k, alpha, psd):
     return _fracosc.random_stationary(m, c, k, alpha, tuple(psd))
+
+
+def _json_value(v):
+    """A model value as JSON data: floats as shortest round-trip strings (read exactly)."""
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, (int, np.integer)):
+        return int(v)
+    if isinstance(v, (float, np.floating)):
+        return repr(float(v))
+    if isinstance(v, dict):
+        return {str(k): _json_value(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_json_value(x) for x in v]
+    return v
+
+
+def _mdof_model(model):
+    """The model's JSON text and the sample arrays of its ``{"samples": [t, f]}`` forces."""
+    import json
+
+    if isinstance(model, (str, bytes)):
+        return (model.decode() if isinstance(model, bytes) else model), []
+    if not isinstance(model, dict):
+        raise ValueError(f"model = {model!r} is not allowed: a dict in the model-file schema "
+                         "or its JSON text")
+    model = dict(model)
+    samples = []
+    force = model.get("force")
+    if isinstance(force, (list, tuple)):
+        entries = []
+        for f in force:
+            if isinstance(f, dict) and set(f) == {"samples"}:
+                try:
+                    t, v = f["samples"]
+                    pair = (np.asarray(t, dtype=np.float64).ravel().tolist(),
+                            np.asarray(v, dtype=np.float64).ravel().tolist())
+                except (TypeError, ValueError):
+                    raise ValueError(f"force {{'samples': ...}} = {f['samples']!r} is not "
+                                     "allowed: a pair [t, f] of equal-length arrays") from None
+                f = {"csv": f"#{len(samples)}"}
+                samples.append(pair)
+            entries.append(f)
+        model["force"] = entries
+    return json.dumps(_json_value(model)), samples
+
+
+def mdof_model_json(model):
+    return _mdof_model(model)[0]
+
+
+class MdofSolution:
+    """The response of :func:`mdof_solve`: arrays of shape ``(n,) + t.shape``."""
+
+    __slots__ = ("t", "y", "ydot", "y_error", "ydot_error", "method")
+
+    def __init__(self, t, y, ydot, y_error, ydot_error, method):
+        self.t = t
+        self.y = y
+        self.ydot = ydot
+        self.y_error = y_error
+        self.ydot_error = ydot_error
+        self.method = method
+
+    def __repr__(self):
+        return f"MdofSolution(method={self.method!r}, shape={self.y.shape})"
+
+    def __reduce__(self):
+        return (MdofSolution, tuple(getattr(self, s) for s in self.__slots__))
+
+
+def mdof_solve(model, t, *, method="auto"):
+    text, samples = _mdof_model(model)
+    d = _fracosc.mdof_solve(text, samples, t, method=method)
+    return MdofSolution(np.asarray(t, dtype=np.float64), d["y"], d["ydot"], d["y_error"],
+                        d["ydot_error"], d["method"])
+
+
+def mdof_modes(model):
+    text, samples = _mdof_model(model)
+    return _fracosc.mdof_modes(text, samples)
+
+
+def mdof_green(model, t, *, deriv=0):
+    text, samples = _mdof_model(model)
+    return _fracosc.mdof_green(text, samples, t, deriv=deriv)["g"]
+
+
+def mdof_frf(model, omega):
+    text, samples = _mdof_model(model)
+    return _fracosc.mdof_frf(text, samples, omega)
 
 
 def coiflet_filter(n, *, family="standard", digits=None):

@@ -442,6 +442,209 @@ def random_stationary(m: float, c: float, k: float, alpha: float,
     1.0
     """
 
+_Model = Union[dict, str]
+_MdofMethod = Literal["auto", "modal", "matrix"]
+
+class MdofSolution:
+    """The response of :func:`mdof_solve`.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The times (float64).
+    y, ydot : numpy.ndarray
+        Displacements and velocities, shape ``(n,) + t.shape``: ``y[i]`` is degree of
+        freedom ``i + 1``.
+    y_error, ydot_error : numpy.ndarray
+        Estimated absolute errors, same shape.
+    method : str
+        The route taken: ``"modal"`` or ``"matrix"``.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    ydot: np.ndarray
+    y_error: np.ndarray
+    ydot_error: np.ndarray
+    method: str
+
+def mdof_model_json(model: _Model) -> str:
+    """The JSON text of a model, as ``fracosc mdof --model FILE`` reads it.
+
+    Every float (numpy arrays included) is written as its shortest round-trip decimal
+    string, which the model reader takes exactly; integers and strings are written as
+    given. ``{"samples": [t, f]}`` forces become ``{"csv": "#i"}`` placeholders (the command
+    line needs a CSV file there).
+
+    Parameters
+    ----------
+    model : dict or str
+        A model (see :func:`mdof_solve`) or its JSON text (returned unchanged).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> fracosc.mdof_model_json({"alpha": 0.5, "M": [[1]], "C": [[0.1]], "K": [[4]]})
+    '{"alpha": "0.5", "M": [[1]], "C": [["0.1"]], "K": [[4]]}'
+    """
+
+def mdof_solve(model: _Model, t: _Real, *, method: _MdofMethod = "auto") -> MdofSolution:
+    """Responses of ``M y'' + C D^alpha y + K y = F(t)``, ``y(0) = y0``, ``y'(0) = y1``.
+
+    As ``fracosc mdof --model FILE``, bit for bit.
+
+    Parameters
+    ----------
+    model : dict or str
+        The model, in the schema of the command line's model file (or its JSON text)::
+
+            {"alpha": 0.5,                          # 0 < alpha < 2 (number or "pi/4")
+             "M": [[1, 0], [0, 1]],                 # symmetric positive definite
+             "C": [[0.2, 0], [0, 0]],               # symmetric positive semidefinite
+             "K": [[2, -1], [-1, 1]],               # symmetric positive semidefinite
+             "y0": [1, 0], "y1": [0, 0],            # optional, default zeros
+             "derivative": "rl",                    # or "caputo"; optional
+             "force": [None,                        # one entry per degree of freedom
+                       {"harmonic": ["sin", 2, 1]}]}
+
+        ``M``, ``C``, ``K`` may be 2-D numpy arrays and the vectors 1-D arrays; numbers may
+        be floats, ints or strings in the number grammar (``"pi/4"``, ``"7/10"``). A force
+        entry is ``None``, ``{"expr": "t*exp(-t)"}`` (or the bare string),
+        ``{"exp": [H, V, THETA]}`` (``H^(V t + THETA)``),
+        ``{"harmonic": ["sin"|"cos", OMEGA, A]}`` or ``{"samples": [t, f]}`` (two arrays;
+        the command line's ``{"csv": FILE}`` is not read here). Unknown keys are refused.
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+    method : {"auto", "modal", "matrix"}
+        ``"modal"``: uncoupled modes (proportional damping only); ``"matrix"``: the matrix
+        Green's function (any damping); ``"auto"``: modal when the damping is proportional.
+
+    Returns
+    -------
+    MdofSolution
+        ``y``, ``ydot``, their error estimates (shape ``(n,) + t.shape``) and the route.
+
+    Raises
+    ------
+    ValueError
+        A bad model (the message names the matrix, entry or force: ``matrix K is not
+        symmetric: entry [1][2] = ...``), a negative time, ``method="modal"`` on
+        non-proportional damping.
+    ComputationError
+        The zeros of ``det P`` could not be certified, a quadrature did not converge.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> model = {"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0.4, 0], [0, 0]],
+    ...          "K": [[2, -1], [-1, 1]], "y0": [1, 0]}
+    >>> r = fracosc.mdof_solve(model, [0.0, 1.0, 2.0])
+    >>> r.method, r.y.shape, float(r.y[0, 0])
+    ('matrix', (2, 3), 1.0)
+    """
+
+def mdof_modes(model: _Model) -> dict:
+    """The undamped modes ``K phi = omega^2 M phi`` and the modal damping.
+
+    As ``fracosc mdof --modes``, bit for bit.
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+
+    Returns
+    -------
+    dict
+        ``omega`` (float64, ascending), ``shapes`` (``shapes[i]`` is mode ``i + 1``,
+        ``Phi^T M Phi = I``), ``modal_c`` (diagonal of ``Phi^T C Phi``), ``proportional``
+        (bool: ``Phi^T C Phi`` diagonal to 1e-12), ``coupling`` (its largest off-diagonal
+        entry relative to the diagonal), ``zeros`` (per mode, the complex128 zeros of
+        ``s^2 + c_i s^alpha + omega_i^2`` on the principal sheet).
+
+    Raises
+    ------
+    ValueError
+        A bad model.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> d = fracosc.mdof_modes({"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0, 0], [0, 0]],
+    ...                         "K": [[2, -1], [-1, 2]]})
+    >>> [round(float(w) ** 2, 12) for w in d["omega"]], d["proportional"]
+    ([1.0, 3.0], True)
+    """
+
+def mdof_green(model: _Model, t: _Real, *, deriv: int = 0) -> np.ndarray:
+    """The matrix Green's function ``G(t) = L^-1[(M s^2 + C s^alpha + K)^-1]``.
+
+    By poles and branch cut (any damping); ``deriv=0`` as ``fracosc mdof --green``, bit for
+    bit.
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+    deriv : {0, 1, 2}
+        ``G``, ``G'`` or ``G''`` (without the ``M^-1 delta(t)`` term).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64 of shape ``t.shape + (n, n)``.
+
+    Raises
+    ------
+    ValueError
+        A bad model, a negative time, ``deriv`` not in 0..=2.
+    ComputationError
+        The zeros of ``det P`` could not be certified; ``G''(0)`` for ``1 < alpha < 2``.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> model = {"alpha": 0.5, "M": [[2]], "C": [[0.1]], "K": [[4]]}
+    >>> fracosc.mdof_green(model, [0.0], deriv=1).tolist()   # G'(0) = M^-1
+    [[[0.5]]]
+    """
+
+def mdof_frf(model: _Model, omega: _Real) -> np.ndarray:
+    """The matrix receptance ``H(i omega) = (K - omega^2 M + (i omega)^alpha C)^-1``.
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+    omega : float or array_like
+        Frequencies ``omega >= 0``, any shape.
+
+    Returns
+    -------
+    numpy.ndarray
+        complex128 of shape ``omega.shape + (n, n)`` (one partial-pivoting LU per
+        frequency: about ``cond * eps`` relative).
+
+    Raises
+    ------
+    ValueError
+        A bad model, a negative or non-finite frequency.
+    ComputationError
+        The matrix is singular at a frequency (an undamped resonance).
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> complex(fracosc.mdof_frf({"alpha": 1, "M": [[1]], "C": [[0.5]], "K": [[4]]}, 2.0)[0, 0])
+    -1j
+    """
+
 def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",
                    digits: Optional[int] = None) -> np.ndarray:
     """Coiflet filter ``a_k``, ``k = 0..3N-1``, ``phi(x) = sum a_k phi(2x - k)``, ``sum a_k = 2``.
