@@ -98,3 +98,55 @@ def test_bad_input_is_a_value_error(call, message):
     with pytest.raises(ValueError, match=None) as e:
         call()
     assert message in str(e.value), str(e.value)
+
+
+# --digits > 15 reads the flags exactly: the exact decimal value of the double pi/4
+ALPHA_EXACT = format(__import__("decimal").Decimal(math.pi / 4), "f")
+
+
+def nstr30(values):
+    import mpmath
+    with mpmath.workdps(30):
+        return [None if v is None else mpmath.nstr(mpmath.mpf(v), 30, min_fixed=1, max_fixed=0)
+                for v in values]
+
+
+def test_digits_30_equal_the_command_line():
+    osc = ["--m", "1", "--c", "20", "--k", "400", "--alpha", ALPHA_EXACT, "--digits", "30"]
+    args = (1.0, 20.0, 400.0, math.pi / 4)
+    head, rows = cli("frf", *osc, "--omega", "0.5,20,300")
+    h = fracosc.frf(*args, [0.5, 20.0, 300.0], digits=30)
+    assert h.shape == (3,)
+    assert nstr30([v.real for v in h]) == nstr30([r[head.index("re")] for r in rows])
+    assert nstr30([v.imag for v in h]) == nstr30([r[head.index("im")] for r in rows])
+
+    # a light damper: a sharp interior peak
+    head, rows = cli("frf", *osc[:2], "--c", "2", *osc[4:], "--resonance")
+    r = fracosc.resonance(1.0, 2.0, 400.0, math.pi / 4, digits=30)
+    assert nstr30([r[n] for n in head]) == nstr30(rows[0])
+
+    # binary-exact PSD parameters: the command line reads "0.6" as the decimal, not the double
+    for psd in (("white", 1.0), ("kanai-tajimi", 1.0, 15.0, 0.625)):
+        head, rows = cli("random", *osc, "--psd", ",".join(map(str, psd)))
+        s = fracosc.random_stationary(*args, psd, digits=30)
+        assert nstr30(s) == nstr30(rows[0]), psd
+
+
+def test_digits_agree_with_the_f64_values():
+    import mpmath
+    args = (2.0, 0.3, 5.0, 0.5)
+    w = np.array([0.1, 1.5, 7.0])
+    hd = fracosc.frf(*args, w, digits=20)
+    assert all(isinstance(v, mpmath.mpc) for v in hd)
+    assert np.max(np.abs(np.array(hd, dtype=complex) - fracosc.frf(*args, w))) < \
+        1e-14 * np.max(np.abs(hd.astype(complex)))
+    r, rd = fracosc.resonance(*args), fracosc.resonance(*args, digits=20)
+    for name in ("omega_peak", "abs_peak", "half_power_low", "half_power_high", "zeta_eq"):
+        assert abs(float(rd[name]) - r[name]) <= 1e-13 * abs(r[name]), name
+    s, sd = fracosc.random_stationary(*args, ("white", 2.0)), \
+        fracosc.random_stationary(*args, ("white", 2.0), digits=20)
+    assert all(abs(float(b) - a) <= 1e-12 * a for a, b in zip(s, sd))
+    assert fracosc.resonance(1.0, 3.0, 1.0, 1.0, digits=20) is None
+    # at most 200 digits for the variances
+    with pytest.raises(ValueError, match="200"):
+        fracosc.random_stationary(*args, ("white", 2.0), digits=201)

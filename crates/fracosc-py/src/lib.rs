@@ -14,6 +14,7 @@
 //! | `green(m, c, k, alpha, t, deriv=, digits=)` | [`fracosc::green()`](fracosc::green()), `green::mp::eval_batch` |
 //! | `solve(osc, t, force=, ...)` | [`fracosc::solve`], [`fracosc::solve_to`] |
 //! | `sweep(m, c, k, alpha, t, ...)` | [`fracosc::solve`] per parameter set, in parallel |
+//! | `frf`, `resonance`, `random_stationary` (`digits=`) | [`fracosc::frequency`], `frequency::mp`, `resonance_mp`, `random_mp::stationary_mp` |
 //! | `mdof_solve(model, t, method=)` | [`fracosc::mdof::solve`] |
 //! | `mdof_modes(model)` | [`fracosc::mdof::Modes`] |
 //! | `mdof_green(model, t, deriv=)` | [`fracosc::mdof::MatrixGreen`] |

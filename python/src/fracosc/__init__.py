@@ -158,16 +158,36 @@ def sweep(m, c, k, alpha, t, *, force=None, y0=0.0, y1=0.0, derivative="rl", met
                        np.array(d["method"], dtype=object).reshape(pshape))
 
 
-def frf(m, c, k, alpha, omega):
-    return _shaped(_fracosc.frf(m, c, k, alpha, omega))
+def frf(m, c, k, alpha, omega, *, digits=None):
+    r = _fracosc.frf(m, c, k, alpha, omega, digits=digits)
+    if isinstance(r, list):
+        return _decimals(r, np.shape(omega), digits, is_complex=True)
+    return _shaped(r)
 
 
-def resonance(m, c, k, alpha, *, response="displacement"):
-    return _fracosc.resonance(m, c, k, alpha, response=response)
+def _decimal(v, digits):
+    """One decimal string as ``mpmath.mpf`` (or the string without mpmath); None stays."""
+    if v is None:
+        return None
+    mpmath = _mpmath()
+    if mpmath is None:
+        return v
+    with mpmath.workdps(digits):
+        return mpmath.mpf(v)
 
 
-def random_stationary(m, c, k, alpha, psd):
-    return _fracosc.random_stationary(m, c, k, alpha, tuple(psd))
+def resonance(m, c, k, alpha, *, response="displacement", digits=None):
+    r = _fracosc.resonance(m, c, k, alpha, response=response, digits=digits)
+    if r is not None and isinstance(r["omega_peak"], str):
+        r = {name: _decimal(v, digits) for name, v in r.items()}
+    return r
+
+
+def random_stationary(m, c, k, alpha, psd, *, digits=None):
+    r = _fracosc.random_stationary(m, c, k, alpha, tuple(psd), digits=digits)
+    if isinstance(r[0], str):
+        r = tuple(_decimal(v, digits) for v in r)
+    return r
 
 
 def _json_value(v):

@@ -349,7 +349,8 @@ def sweep(m: _Real, c: _Real, k: _Real, alpha: _Real, t: _Real, *,
     (2, 11)
     """
 
-def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
+def frf(m: float, c: float, k: float, alpha: float, omega: _Real, *,
+        digits: Optional[int] = None) -> Any:
     """Receptance ``H(i omega) = 1/(k - m omega^2 + c (i omega)^alpha)``.
 
     Parameters
@@ -358,11 +359,16 @@ def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
         The oscillator (as :class:`Oscillator`), ``0 < alpha < 2``.
     omega : float or array_like
         Frequencies ``omega >= 0`` (rad per unit time), any shape.
+    digits : int, optional
+        ``None`` or ``<= 15``: f64. ``16..=1000``: each of the real and imaginary parts
+        verified to that many significant digits (``fracosc frf --digits``), by two working
+        precisions.
 
     Returns
     -------
     numpy.ndarray or complex
-        complex128 in the shape of ``omega`` (within a few ulps, as ``fracosc frf``).
+        complex128 in the shape of ``omega`` (within a few ulps, as ``fracosc frf``); with
+        ``digits > 15`` an object array of ``mpmath.mpc`` (or ``(re, im)`` string pairs).
 
     Raises
     ------
@@ -379,7 +385,7 @@ def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
     """
 
 def resonance(m: float, c: float, k: float, alpha: float, *,
-              response: str = "displacement") -> Optional[dict]:
+              response: str = "displacement", digits: Optional[int] = None) -> Optional[dict]:
     """The interior maximum of ``|H|``, ``|i omega H|`` or ``|omega^2 H|``.
 
     Parameters
@@ -388,17 +394,25 @@ def resonance(m: float, c: float, k: float, alpha: float, *,
         The oscillator, ``0 < alpha < 2``, ``c > 0`` where ``k > 0``.
     response : {"displacement", "velocity", "acceleration"}
         Which modulus.
+    digits : int, optional
+        ``None`` or ``<= 15``: f64. ``16..=1000``: every value verified to that many
+        significant digits (``fracosc frf --resonance --digits``), roots bracketed with
+        certain signs.
 
     Returns
     -------
     dict or None
         ``omega_peak``, ``abs_peak``, ``half_power_low``, ``half_power_high``, ``zeta_eq``
-        (``None`` where undefined), or ``None`` when there is no interior maximum.
+        (``None`` where undefined), or ``None`` when there is no interior maximum. With
+        ``digits > 15`` the values are ``mpmath.mpf`` (or decimal strings).
 
     Raises
     ------
     ValueError
-        Invalid parameters or ``response``; ``c = 0`` with ``k > 0`` (an unbounded peak).
+        Invalid parameters, ``response`` or ``digits``; ``c = 0`` with ``k > 0`` (an
+        unbounded peak).
+    ComputationError
+        With ``digits``: a sign that cannot be decided (a peak that nearly vanishes).
 
     Examples
     --------
@@ -409,7 +423,7 @@ def resonance(m: float, c: float, k: float, alpha: float, *,
     """
 
 def random_stationary(m: float, c: float, k: float, alpha: float,
-                      psd: Any) -> Tuple[float, float]:
+                      psd: Any, *, digits: Optional[int] = None) -> Tuple[Any, Any]:
     """Stationary variances ``(sigma2_y, sigma2_ydot)`` under a random force.
 
     Parameters
@@ -419,18 +433,23 @@ def random_stationary(m: float, c: float, k: float, alpha: float,
     psd : tuple
         ``("white", S0)`` or ``("kanai-tajimi", S0, omega_g, zeta_g)``: the two-sided PSD
         of the force (``-m`` times the Kanai-Tajimi ground acceleration).
+    digits : int, optional
+        ``None`` or ``<= 15``: f64. ``16..=200``: both variances verified to that many
+        significant digits by a tanh-sinh quadrature in arbitrary precision
+        (``fracosc random --digits``).
 
     Returns
     -------
     tuple of float
         ``sigma2_y = int |H|^2 S d omega`` and ``sigma2_ydot = int omega^2 |H|^2 S d omega``
-        over the whole real line.
+        over the whole real line; with ``digits > 15`` two ``mpmath.mpf`` (or decimal
+        strings).
 
     Raises
     ------
     ValueError
-        Invalid parameters or PSD, or a variance that diverges (``c = 0``; ``k = 0`` with
-        ``alpha >= 1/2`` for white noise).
+        Invalid parameters or PSD, ``digits > 200``, or a variance that diverges (``c = 0``;
+        ``k = 0`` with ``alpha >= 1/2`` for white noise).
     ComputationError
         A quadrature that did not reach its tolerance.
 
