@@ -1,6 +1,9 @@
 """Speed and accuracy of the Python module against its baselines, in one run.
 
-    python python/bench.py          (after `pip install ./python`; pymittagleffler optional)
+    python python/bench.py [green ml scipy]   (after `pip install ./python`; default: all;
+                                               pymittagleffler and scipy optional)
+
+Not run in CI: scipy and pymittagleffler are no dependencies of the package or its tests.
 
 1. `fracosc.green` on 10^6 times against the Rust batch call `fracosc::green` on the same
    times, timed inside Rust in the same process (target: at most 1.2x).
@@ -9,7 +12,13 @@
    against `pymittagleffler` (Garrappa's method, in Rust) on the same numpy array
    (target: at least 2x faster), and both against the 25-digit mpmath references of
    tests/reference/mittag_leffler.json (beta = 1): relative error |E - Et| / |Et|.
-Times are the best of several repetitions.
+3. `fracosc.green` on 10^4 seeded t in [0.01, 50] (the paper's oscillator m = 1, c = 20,
+   k = 400, alpha = pi/4) against scipy: the poles + branch-cut implementation of
+   crates/fracosc-cli/bench/green_scipy.py (scipy.optimize.root for the zero,
+   scipy.integrate.quad for the cut), imported from that file; wall and CPU time (fracosc
+   uses every core, scipy one), and the largest difference relative to max|G|
+   (target: at least 20x faster).
+Times are the best of several repetitions (scipy: one run, it takes seconds).
 """
 
 import json
@@ -93,7 +102,42 @@ def ml():
         print(line)
 
 
+def scipy_green():
+    try:
+        import scipy
+    except ImportError:
+        print("scipy is not installed: the scipy comparison is skipped")
+        return
+    import importlib.util
+
+    path = ROOT / "crates" / "fracosc-cli" / "bench" / "green_scipy.py"
+    spec = importlib.util.spec_from_file_location("green_scipy", path)
+    baseline = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(baseline)
+    osc = (1.0, 20.0, 400.0, math.pi / 4)
+    t = np.sort(np.random.default_rng(1).uniform(0.01, 50.0, 10_000))
+    fracosc.green(*osc, t[:100])  # warm-up: pool threads
+
+    def timed(f):
+        w, c = time.perf_counter(), time.process_time()
+        v = f()
+        return v, time.perf_counter() - w, time.process_time() - c
+
+    runs = [timed(lambda: fracosc.green(*osc, t)) for _ in range(REPEAT)]
+    g, fw, fc = runs[0][0], min(r[1] for r in runs), min(r[2] for r in runs)
+    gs, sw, sc = timed(lambda: baseline.green(*osc, t))
+    scale = np.max(np.abs(gs))
+    diff = np.max(np.abs(g - gs))
+    print(f"green vs scipy {scipy.__version__} (poles + quad), 1e4 t in [0.01, 50]: "
+          f"fracosc {fw:.4f} s wall / {fc:.4f} s CPU, scipy {sw:.3f} s wall / {sc:.3f} s CPU; "
+          f"speed-up {sw / fw:.0f}x wall, {sc / fc:.0f}x CPU"
+          f"\n   max |G - G_scipy| = {diff:.2e} = {diff / scale:.2e} of max|G| ({scale:.4e})")
+
+
 if __name__ == "__main__":
+    import sys
+
+    parts = sys.argv[1:] or ["green", "ml", "scipy"]
     print(f"fracosc {fracosc.__version__}, {os.cpu_count()} cores, best of {REPEAT}")
-    green()
-    ml()
+    for name in parts:
+        {"green": green, "ml": ml, "scipy": scipy_green}[name]()
