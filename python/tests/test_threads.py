@@ -5,14 +5,24 @@ import threading
 import time
 
 import numpy as np
+import pytest
 
 import fracosc
 
 OSC = (1.0, 20.0, 400.0, math.pi / 4)
 
 
-def test_python_runs_while_green_computes():
-    t = np.linspace(0.0, 10.0, 1_000_000)
+MODEL = {"alpha": 0.5, "M": [[1, 0], [0, 2]], "C": [[0.4, 0], [0, 0]],
+         "K": [[2, -1], [-1, 1]]}
+CALLS = {
+    "green": lambda: fracosc.green(*OSC, np.linspace(0.0, 10.0, 1_000_000)),
+    "mdof_green": lambda: fracosc.mdof_green(MODEL, np.linspace(0.0, 20.0, 40_000)),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CALLS))
+def test_python_runs_while_rust_computes(name):
+    call = CALLS[name]
     done = threading.Event()
     started = threading.Event()
     out = {}
@@ -20,7 +30,7 @@ def test_python_runs_while_green_computes():
     def work():
         started.set()
         t0 = time.perf_counter()
-        out["g"] = fracosc.green(*OSC, t)
+        out["g"] = call()
         out["seconds"] = time.perf_counter() - t0
         done.set()
 
@@ -40,7 +50,7 @@ def test_python_runs_while_green_computes():
     assert out["seconds"] > 0.05, "the call is too short to show anything"
     assert len(gaps) > 20
     assert max(gaps) < 0.5 * out["seconds"], (max(gaps), out["seconds"])
-    assert np.array_equal(out["g"], fracosc.green(*OSC, t))
+    assert np.array_equal(out["g"], call())
 
 
 def test_two_threads_compute_concurrently_and_agree():
