@@ -27,6 +27,10 @@ PROPORTIONAL = {"alpha": "pi/4", "M": np.diag([1.0, 1.5, 0.5]),
                 "y0": np.array([0.1, 0.0, -0.2]), "derivative": "caputo",
                 "force": [{"expr": "t*exp(-t)"}, None, {"exp": [math.e, -2.0, 0.0]}]}
 
+# alpha > 1, Caputo with y1 (the H2 kernel), a formula force (stepped) and an exponential one
+STEPPED = dict(COUPLED, alpha=1.5, derivative="caputo", y1=[0.3, -0.2],
+               force=[{"expr": "t*exp(-t)"}, {"exp": [2.0, -1.0, 0.0]}])
+
 
 def run_cli(model, *args, tmp_path):
     path = tmp_path / "model.json"
@@ -42,8 +46,8 @@ def same(got, want):
     return got.shape == want.shape and got.tobytes() == want.tobytes()
 
 
-@pytest.mark.parametrize("model,method", [(COUPLED, "auto"), (PROPORTIONAL, "auto"),
-                                          (PROPORTIONAL, "matrix")])
+@pytest.mark.parametrize("model,method", [(COUPLED, "auto"), (STEPPED, "auto"),
+                                          (PROPORTIONAL, "auto"), (PROPORTIONAL, "matrix")])
 def test_solve_equals_the_cli(model, method, tmp_path):
     want = run_cli(model, "--method", method, "--t", ",".join(map(repr, T)), tmp_path=tmp_path)
     r = fracosc.mdof_solve(model, T, method=method)
@@ -54,7 +58,7 @@ def test_solve_equals_the_cli(model, method, tmp_path):
 
 
 def test_modes_equal_the_cli(tmp_path):
-    for model in (COUPLED, PROPORTIONAL):
+    for model in (COUPLED, STEPPED, PROPORTIONAL):
         want = run_cli(model, "--modes", tmp_path=tmp_path)
         got = fracosc.mdof_modes(model)
         for name in ("omega", "shapes", "modal_c"):
@@ -122,6 +126,7 @@ def test_sampled_forces_match_a_formula():
     ({"y0": [1, 2, 3]}, "y0 has 3 entries, expected 2"),
     ({"force": [{"csv": "f.csv"}, None]}, "{\"samples\": [t, f]}"),
     ({"spring": 1}, "unknown key \"spring\""),
+    ({"K": np.array([[2, np.nan], [np.nan, 1]])}, "K[1][2]: invalid number \"nan\""),
 ])
 def test_bad_models_are_value_errors(change, words):
     with pytest.raises(ValueError) as e:
