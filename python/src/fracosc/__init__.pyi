@@ -349,7 +349,8 @@ def sweep(m: _Real, c: _Real, k: _Real, alpha: _Real, t: _Real, *,
     (2, 11)
     """
 
-def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
+def frf(m: float, c: float, k: float, alpha: float, omega: _Real, *,
+        digits: Optional[int] = None) -> Any:
     """Receptance ``H(i omega) = 1/(k - m omega^2 + c (i omega)^alpha)``.
 
     Parameters
@@ -358,11 +359,16 @@ def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
         The oscillator (as :class:`Oscillator`), ``0 < alpha < 2``.
     omega : float or array_like
         Frequencies ``omega >= 0`` (rad per unit time), any shape.
+    digits : int, optional
+        ``None`` or ``<= 15``: f64. ``16..=1000``: each of the real and imaginary parts
+        verified to that many significant digits (``fracosc frf --digits``), by two working
+        precisions.
 
     Returns
     -------
     numpy.ndarray or complex
-        complex128 in the shape of ``omega`` (within a few ulps, as ``fracosc frf``).
+        complex128 in the shape of ``omega`` (within a few ulps, as ``fracosc frf``); with
+        ``digits > 15`` an object array of ``mpmath.mpc`` (or ``(re, im)`` string pairs).
 
     Raises
     ------
@@ -379,7 +385,7 @@ def frf(m: float, c: float, k: float, alpha: float, omega: _Real) -> Any:
     """
 
 def resonance(m: float, c: float, k: float, alpha: float, *,
-              response: str = "displacement") -> Optional[dict]:
+              response: str = "displacement", digits: Optional[int] = None) -> Optional[dict]:
     """The interior maximum of ``|H|``, ``|i omega H|`` or ``|omega^2 H|``.
 
     Parameters
@@ -388,17 +394,25 @@ def resonance(m: float, c: float, k: float, alpha: float, *,
         The oscillator, ``0 < alpha < 2``, ``c > 0`` where ``k > 0``.
     response : {"displacement", "velocity", "acceleration"}
         Which modulus.
+    digits : int, optional
+        ``None`` or ``<= 15``: f64. ``16..=1000``: every value verified to that many
+        significant digits (``fracosc frf --resonance --digits``), roots bracketed with
+        certain signs.
 
     Returns
     -------
     dict or None
         ``omega_peak``, ``abs_peak``, ``half_power_low``, ``half_power_high``, ``zeta_eq``
-        (``None`` where undefined), or ``None`` when there is no interior maximum.
+        (``None`` where undefined), or ``None`` when there is no interior maximum. With
+        ``digits > 15`` the values are ``mpmath.mpf`` (or decimal strings).
 
     Raises
     ------
     ValueError
-        Invalid parameters or ``response``; ``c = 0`` with ``k > 0`` (an unbounded peak).
+        Invalid parameters, ``response`` or ``digits``; ``c = 0`` with ``k > 0`` (an
+        unbounded peak).
+    ComputationError
+        With ``digits``: a sign that cannot be decided (a peak that nearly vanishes).
 
     Examples
     --------
@@ -409,7 +423,7 @@ def resonance(m: float, c: float, k: float, alpha: float, *,
     """
 
 def random_stationary(m: float, c: float, k: float, alpha: float,
-                      psd: Any) -> Tuple[float, float]:
+                      psd: Any, *, digits: Optional[int] = None) -> Tuple[Any, Any]:
     """Stationary variances ``(sigma2_y, sigma2_ydot)`` under a random force.
 
     Parameters
@@ -419,18 +433,23 @@ def random_stationary(m: float, c: float, k: float, alpha: float,
     psd : tuple
         ``("white", S0)`` or ``("kanai-tajimi", S0, omega_g, zeta_g)``: the two-sided PSD
         of the force (``-m`` times the Kanai-Tajimi ground acceleration).
+    digits : int, optional
+        ``None`` or ``<= 15``: f64. ``16..=200``: both variances verified to that many
+        significant digits by a tanh-sinh quadrature in arbitrary precision
+        (``fracosc random --digits``).
 
     Returns
     -------
     tuple of float
         ``sigma2_y = int |H|^2 S d omega`` and ``sigma2_ydot = int omega^2 |H|^2 S d omega``
-        over the whole real line.
+        over the whole real line; with ``digits > 15`` two ``mpmath.mpf`` (or decimal
+        strings).
 
     Raises
     ------
     ValueError
-        Invalid parameters or PSD, or a variance that diverges (``c = 0``; ``k = 0`` with
-        ``alpha >= 1/2`` for white noise).
+        Invalid parameters or PSD, ``digits > 200``, or a variance that diverges (``c = 0``;
+        ``k = 0`` with ``alpha >= 1/2`` for white noise).
     ComputationError
         A quadrature that did not reach its tolerance.
 
@@ -440,6 +459,209 @@ def random_stationary(m: float, c: float, k: float, alpha: float,
     >>> s2y, s2v = fracosc.random_stationary(1.0, 0.2, 1.0, 1.0, ("white", 1.0))
     >>> round(s2y / (math.pi / (0.2 * 1.0)), 12)   # classical: pi S0 / (c k)
     1.0
+    """
+
+_Model = Union[dict, str]
+_MdofMethod = Literal["auto", "modal", "matrix"]
+
+class MdofSolution:
+    """The response of :func:`mdof_solve`.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The times (float64).
+    y, ydot : numpy.ndarray
+        Displacements and velocities, shape ``(n,) + t.shape``: ``y[i]`` is degree of
+        freedom ``i + 1``.
+    y_error, ydot_error : numpy.ndarray
+        Estimated absolute errors, same shape.
+    method : str
+        The route taken: ``"modal"`` or ``"matrix"``.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    ydot: np.ndarray
+    y_error: np.ndarray
+    ydot_error: np.ndarray
+    method: str
+
+def mdof_model_json(model: _Model) -> str:
+    """The JSON text of a model, as ``fracosc mdof --model FILE`` reads it.
+
+    Every float (numpy arrays included) is written as its shortest round-trip decimal
+    string, which the model reader takes exactly; integers and strings are written as
+    given. ``{"samples": [t, f]}`` forces become ``{"csv": "#i"}`` placeholders (the command
+    line needs a CSV file there).
+
+    Parameters
+    ----------
+    model : dict or str
+        A model (see :func:`mdof_solve`) or its JSON text (returned unchanged).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> fracosc.mdof_model_json({"alpha": 0.5, "M": [[1]], "C": [[0.1]], "K": [[4]]})
+    '{"alpha": "0.5", "M": [[1]], "C": [["0.1"]], "K": [[4]]}'
+    """
+
+def mdof_solve(model: _Model, t: _Real, *, method: _MdofMethod = "auto") -> MdofSolution:
+    """Responses of ``M y'' + C D^alpha y + K y = F(t)``, ``y(0) = y0``, ``y'(0) = y1``.
+
+    As ``fracosc mdof --model FILE``, bit for bit.
+
+    Parameters
+    ----------
+    model : dict or str
+        The model, in the schema of the command line's model file (or its JSON text)::
+
+            {"alpha": 0.5,                          # 0 < alpha < 2 (number or "pi/4")
+             "M": [[1, 0], [0, 1]],                 # symmetric positive definite
+             "C": [[0.2, 0], [0, 0]],               # symmetric positive semidefinite
+             "K": [[2, -1], [-1, 1]],               # symmetric positive semidefinite
+             "y0": [1, 0], "y1": [0, 0],            # optional, default zeros
+             "derivative": "rl",                    # or "caputo"; optional
+             "force": [None,                        # one entry per degree of freedom
+                       {"harmonic": ["sin", 2, 1]}]}
+
+        ``M``, ``C``, ``K`` may be 2-D numpy arrays and the vectors 1-D arrays; numbers may
+        be floats, ints or strings in the number grammar (``"pi/4"``, ``"7/10"``). A force
+        entry is ``None``, ``{"expr": "t*exp(-t)"}`` (or the bare string),
+        ``{"exp": [H, V, THETA]}`` (``H^(V t + THETA)``),
+        ``{"harmonic": ["sin"|"cos", OMEGA, A]}`` or ``{"samples": [t, f]}`` (two arrays;
+        the command line's ``{"csv": FILE}`` is not read here). Unknown keys are refused.
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+    method : {"auto", "modal", "matrix"}
+        ``"modal"``: uncoupled modes (proportional damping only); ``"matrix"``: the matrix
+        Green's function (any damping); ``"auto"``: modal when the damping is proportional.
+
+    Returns
+    -------
+    MdofSolution
+        ``y``, ``ydot``, their error estimates (shape ``(n,) + t.shape``) and the route.
+
+    Raises
+    ------
+    ValueError
+        A bad model (the message names the matrix, entry or force: ``matrix K is not
+        symmetric: entry [1][2] = ...``), a negative time, ``method="modal"`` on
+        non-proportional damping.
+    ComputationError
+        The zeros of ``det P`` could not be certified, a quadrature did not converge.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> model = {"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0.4, 0], [0, 0]],
+    ...          "K": [[2, -1], [-1, 1]], "y0": [1, 0]}
+    >>> r = fracosc.mdof_solve(model, [0.0, 1.0, 2.0])
+    >>> r.method, r.y.shape, float(r.y[0, 0])
+    ('matrix', (2, 3), 1.0)
+    """
+
+def mdof_modes(model: _Model) -> dict:
+    """The undamped modes ``K phi = omega^2 M phi`` and the modal damping.
+
+    As ``fracosc mdof --modes``, bit for bit.
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+
+    Returns
+    -------
+    dict
+        ``omega`` (float64, ascending), ``shapes`` (``shapes[i]`` is mode ``i + 1``,
+        ``Phi^T M Phi = I``), ``modal_c`` (diagonal of ``Phi^T C Phi``), ``proportional``
+        (bool: ``Phi^T C Phi`` diagonal to 1e-12), ``coupling`` (its largest off-diagonal
+        entry relative to the diagonal), ``zeros`` (per mode, the complex128 zeros of
+        ``s^2 + c_i s^alpha + omega_i^2`` on the principal sheet).
+
+    Raises
+    ------
+    ValueError
+        A bad model.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> d = fracosc.mdof_modes({"alpha": 0.5, "M": [[1, 0], [0, 1]], "C": [[0, 0], [0, 0]],
+    ...                         "K": [[2, -1], [-1, 2]]})
+    >>> [round(float(w) ** 2, 12) for w in d["omega"]], d["proportional"]
+    ([1.0, 3.0], True)
+    """
+
+def mdof_green(model: _Model, t: _Real, *, deriv: int = 0) -> np.ndarray:
+    """The matrix Green's function ``G(t) = L^-1[(M s^2 + C s^alpha + K)^-1]``.
+
+    By poles and branch cut (any damping); ``deriv=0`` as ``fracosc mdof --green``, bit for
+    bit.
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+    deriv : {0, 1, 2}
+        ``G``, ``G'`` or ``G''`` (without the ``M^-1 delta(t)`` term).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64 of shape ``t.shape + (n, n)``.
+
+    Raises
+    ------
+    ValueError
+        A bad model, a negative time, ``deriv`` not in 0..=2.
+    ComputationError
+        The zeros of ``det P`` could not be certified; ``G''(0)`` for ``1 < alpha < 2``.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> model = {"alpha": 0.5, "M": [[2]], "C": [[0.1]], "K": [[4]]}
+    >>> fracosc.mdof_green(model, [0.0], deriv=1).tolist()   # G'(0) = M^-1
+    [[[0.5]]]
+    """
+
+def mdof_frf(model: _Model, omega: _Real) -> np.ndarray:
+    """The matrix receptance ``H(i omega) = (K - omega^2 M + (i omega)^alpha C)^-1``.
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+    omega : float or array_like
+        Frequencies ``omega >= 0``, any shape.
+
+    Returns
+    -------
+    numpy.ndarray
+        complex128 of shape ``omega.shape + (n, n)`` (one partial-pivoting LU per
+        frequency: about ``cond * eps`` relative).
+
+    Raises
+    ------
+    ValueError
+        A bad model, a negative or non-finite frequency.
+    ComputationError
+        The matrix is singular at a frequency (an undamped resonance).
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> complex(fracosc.mdof_frf({"alpha": 1, "M": [[1]], "C": [[0.5]], "K": [[4]]}, 2.0)[0, 0])
+    -1j
     """
 
 def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",
