@@ -181,3 +181,21 @@ fn alpha_and_forces_are_checked() {
     .expect_err("refused");
     assert!(matches!(e, Error::Syntax(_)), "{e}");
 }
+
+#[test]
+fn json_numbers_are_read_correctly_rounded() {
+    // 17 significant digits: without correctly rounded parsing some land 1 ulp off
+    let mut state = 0x0123_4567_89AB_CDEFu64;
+    for _ in 0..200 {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let k = 1.0 + (state >> 11) as f64 / (1u64 << 53) as f64;
+        let text = format!(
+            r#"{{"alpha": 0.5, "M": [[1]], "C": [[0.25]], "K": [[{}]]}}"#,
+            format!("{k:.16e}")
+        );
+        let m = read(&text).expect("valid");
+        assert_eq!(m.system().k()[(0, 0)].to_bits(), k.to_bits(), "{text}");
+    }
+}
