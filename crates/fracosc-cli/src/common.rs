@@ -453,54 +453,91 @@ pub fn push_exp(out: &mut Vec<u8>, x: f64) {
     }
     let mut buf = zmij::Buffer::new();
     let s = buf.format_finite(x).as_bytes();
-    if let Some(p) = s.iter().rev().take(6).position(|&c| c == b'e') {
-        // the scientific form `d.ddde±x` (at most `e-324` at the end) is that of core::fmt
-        // without the `+` of a positive exponent
-        let at = s.len() - 1 - p;
-        out.extend_from_slice(&s[..=at]);
-        let rest = &s[at + 1..];
-        out.extend_from_slice(rest.strip_prefix(b"+").unwrap_or(rest));
-        return;
-    }
-    let (neg, s) = match s.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        _ => (false, s),
-    };
-    if neg {
-        out.push(b'-');
-    }
-    // the decimal forms: `0.000ddd` or `ddd.ddd` (`ddd.0` for an integer)
-    let point = s.iter().position(|&c| c == b'.').unwrap_or(s.len());
-    let (int, frac) = (&s[..point], s.get(point + 1..).unwrap_or(&[]));
-    if int == b"0" {
-        let zeros = frac.iter().take_while(|&&c| c == b'0').count();
-        let d = &frac[zeros..];
-        out.push(d[0]);
-        if d.len() > 1 {
-            out.push(b'.');
-            out.extend_from_slice(&d[1..]);
-        }
-        out.push(b'e');
-        push_i32(out, -(zeros as i32) - 1);
+    // the text is assembled in a stack buffer and appended once
+    let mut src = [b'0'; 32];
+    copy_short(&mut src, 0, s);
+    let len = s.len();
+    let mut o = [0u8; 40];
+    let (mut n, start) = if src[0] == b'-' {
+        o[0] = b'-';
+        (1, 1)
     } else {
-        let frac = if frac == b"0" { &[][..] } else { frac };
-        // significant digits: int then frac, trailing zeros dropped
-        let mut digits = [0u8; 40];
-        let n = int.len() + frac.len();
-        digits[..int.len()].copy_from_slice(int);
-        digits[int.len()..n].copy_from_slice(frac);
-        let mut n = n;
-        while n > 1 && digits[n - 1] == b'0' {
-            n -= 1;
+        (0, 0)
+    };
+    let e_at = (len.saturating_sub(6)..len).find(|&i| src[i] == b'e');
+    let exp10 = if let Some(at) = e_at {
+        // the scientific form `d.ddde±x` is that of core::fmt without the `+`
+        let plus = usize::from(src[at + 1] == b'+');
+        copy_short(&mut o, n, &src[start..=at]);
+        n += at + 1 - start;
+        copy_short(&mut o, n, &src[at + 1 + plus..len]);
+        n += len - at - 1 - plus;
+        out.extend_from_slice(&o[..n]);
+        return;
+    } else if src[start] == b'0' {
+        // `0.000ddd`
+        let mut i = start + 2;
+        while src[i] == b'0' {
+            i += 1;
         }
-        out.push(digits[0]);
-        if n > 1 {
-            out.push(b'.');
-            out.extend_from_slice(&digits[1..n]);
+        o[n] = src[i];
+        n += 1;
+        if i + 1 < len {
+            o[n] = b'.';
+            copy_short(&mut o, n + 1, &src[i + 1..len]);
+            n += len - i;
         }
-        out.push(b'e');
-        push_i32(out, int.len() as i32 - 1);
+        (start + 1) as i32 - i as i32
+    } else {
+        // `iii.fff` (`iii.0` for an integer): the digits without the point, trailing zeros
+        // dropped
+        let point = (start..len).find(|&i| src[i] == b'.').unwrap_or(len);
+        let mut d = [0u8; 40];
+        let ni = point - start;
+        copy_short(&mut d, 0, &src[start..point]);
+        let mut k = ni;
+        if point + 1 < len {
+            copy_short(&mut d, ni, &src[point + 1..len]);
+            k += len - point - 1;
+        }
+        while k > 1 && d[k - 1] == b'0' {
+            k -= 1;
+        }
+        o[n] = d[0];
+        n += 1;
+        if k > 1 {
+            o[n] = b'.';
+            copy_short(&mut o, n + 1, &d[1..k]);
+            n += k;
+        }
+        ni as i32 - 1
+    };
+    o[n] = b'e';
+    n += 1;
+    let mut e = exp10;
+    if e < 0 {
+        o[n] = b'-';
+        n += 1;
+        e = -e;
     }
+    let e = e as u32;
+    if e >= 100 {
+        o[n] = b'0' + (e / 100) as u8;
+        n += 1;
+    }
+    if e >= 10 {
+        o[n] = b'0' + (e / 10 % 10) as u8;
+        n += 1;
+    }
+    o[n] = b'0' + (e % 10) as u8;
+    n += 1;
+    out.extend_from_slice(&o[..n]);
+}
+
+/// `dst[at..at + src.len()] = src`.
+#[inline(always)]
+fn copy_short<const N: usize>(dst: &mut [u8; N], at: usize, src: &[u8]) {
+    dst[at..at + src.len()].copy_from_slice(src);
 }
 
 /// Whether the exact decimal value of `x` has at most 18 significant digits, or `x` is an
@@ -528,25 +565,6 @@ fn may_tie(x: f64) -> bool {
     // x = m·5^(−e)·10^e: its significant digits are those of m·5^(−e)
     let j = e.unsigned_abs();
     j <= 27 && u128::from(m) * 5u128.pow(j) < 1_000_000_000_000_000_000u128
-}
-
-/// Appends the decimal digits of `v` (the exponent).
-fn push_i32(out: &mut Vec<u8>, v: i32) {
-    if v < 0 {
-        out.push(b'-');
-    }
-    let mut buf = [0u8; 10];
-    let mut u = v.unsigned_abs();
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (u % 10) as u8;
-        u /= 10;
-        if u == 0 {
-            break;
-        }
-    }
-    out.extend_from_slice(&buf[i..]);
 }
 
 #[cfg(test)]

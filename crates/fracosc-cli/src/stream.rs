@@ -45,6 +45,15 @@ impl Out {
 
     /// Appends bytes, writing to stdout when the buffer is full.
     pub fn put(&mut self, bytes: &[u8]) -> CliResult<()> {
+        if self.streaming && bytes.len() >= FLUSH_BYTES {
+            // a large piece goes out directly, after what is buffered
+            self.drain()?;
+            let mut stdout = std::io::stdout().lock();
+            return stdout
+                .write_all(bytes)
+                .and_then(|()| stdout.flush())
+                .map_err(|_| CliError::Closed);
+        }
         self.buf.extend_from_slice(bytes);
         let limit = if self.streaming {
             FLUSH_BYTES

@@ -441,20 +441,29 @@ fn row_f64(frf: &Frf, fo: &FreqOsc, om: &Omegas, i: usize) -> CliResult<[Option<
     Ok(row)
 }
 
-/// The rows of `range`, computed in parallel; the first error in row order.
+/// The rows of `range`, computed in parallel into `rows` (cleared first, its allocation
+/// kept from chunk to chunk); the first error in row order.
 fn chunk_f64(
     frf: &Frf,
     fo: &FreqOsc,
     om: &Omegas,
     range: std::ops::Range<usize>,
-) -> CliResult<Vec<[Option<f64>; 8]>> {
+    rows: &mut Vec<[Option<f64>; 8]>,
+) -> CliResult<()> {
     use rayon::prelude::*;
-    let rows: Vec<CliResult<[Option<f64>; 8]>> = range
-        .into_par_iter()
-        .with_min_len(512)
-        .map(|i| row_f64(frf, fo, om, i))
-        .collect();
-    rows.into_iter().collect()
+    rows.clear();
+    let start = range.start;
+    rows.par_extend(
+        range
+            .into_par_iter()
+            .with_min_len(512)
+            .map(|i| row_f64(frf, fo, om, i).unwrap_or([None; 8])),
+    );
+    // a failed row was left empty: recompute the first one for its error, in row order
+    if let Some(i) = rows.iter().position(|r| r[0].is_none()) {
+        row_f64(frf, fo, om, start + i)?;
+    }
+    Ok(())
 }
 
 /// Appends an f64 cell as [`fmt_f64`] formats it.
@@ -498,8 +507,9 @@ fn stream_f64(fo: &FreqOsc, om: &Omegas, format: Format, base: Value) -> CliResu
     let r = match format {
         Format::Csv => (|| {
             csv_row(&mut out, &FRF_HEADER)?;
+            let mut rows = Vec::with_capacity(crate::stream::CHUNK);
             chunks(n, &progress, |range| {
-                let rows = chunk_f64(&frf, fo, om, range)?;
+                chunk_f64(&frf, fo, om, range, &mut rows)?;
                 for piece in csv_text(&rows) {
                     out.put(&piece)?;
                 }
@@ -509,8 +519,10 @@ fn stream_f64(fo: &FreqOsc, om: &Omegas, format: Format, base: Value) -> CliResu
         })(),
         Format::Json => (|| {
             let mut rows = Vec::with_capacity(n);
+            let mut chunk = Vec::with_capacity(crate::stream::CHUNK);
             chunks(n, &progress, |range| {
-                rows.extend(chunk_f64(&frf, fo, om, range)?);
+                chunk_f64(&frf, fo, om, range, &mut chunk)?;
+                rows.extend_from_slice(&chunk);
                 Ok(())
             })?;
             let mut js = Json::begin(&mut out)?;
