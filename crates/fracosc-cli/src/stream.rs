@@ -13,6 +13,11 @@ use std::io::{IsTerminal, Write};
 /// Points computed (in parallel) and written per chunk.
 pub const CHUNK: usize = 4096;
 
+/// Inputs with fewer points than this are computed on the calling thread: a few thousand
+/// cheap points take milliseconds, and waking the pool's workers costs more CPU than they save
+/// (the output is the same either way).
+pub const PARALLEL_FROM: usize = 4096;
+
 /// Output held back until success; beyond it the output is streamed.
 pub const HOLD_BYTES: usize = 4 << 20;
 

@@ -222,7 +222,7 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
     let r = match format {
         Format::Csv => (|| {
             csv_row(&mut out, &header)?;
-            let mut line = String::with_capacity(128);
+            let mut line: Vec<u8> = Vec::with_capacity(128);
             chunks(n, &progress, |range| {
                 // f64 points at the default digits: the f64 functions called directly (the
                 // calls `ml_to` makes) and each row formatted straight into one buffer (the
@@ -234,12 +234,12 @@ pub fn run(a: &MlArgs, format: Format) -> CliResult<String> {
                             line.clear();
                             for (k, x) in [z.re, z.im, re, im].into_iter().enumerate() {
                                 if k > 0 {
-                                    line.push(',');
+                                    line.push(b',');
                                 }
                                 push_f64(&mut line, x);
                             }
-                            line.push('\n');
-                            out.put(line.as_bytes())?;
+                            line.push(b'\n');
+                            out.put(&line)?;
                             out.row_done();
                         }
                         return Ok(());
@@ -292,27 +292,29 @@ fn direct_f64(p: &MlParams, zs: &[Complex64]) -> Option<Vec<(f64, f64)>> {
     use rayon::prelude::*;
     let (a, b, j) = (p.alpha.to_f64(), p.beta.to_f64(), p.deriv);
     let g = p.gamma.as_ref().map(Real::to_f64);
-    zs.par_iter()
-        .with_min_len(16)
-        .map(|&z| {
-            let v = match g {
-                None => special::ml_deriv(a, b, j, z),
-                Some(g) => special::prabhakar_deriv(a, b, g, j, z),
-            }
-            .ok()?;
-            (v.re.is_finite() && v.im.is_finite()).then_some((v.re, v.im))
-        })
-        .collect()
+    let one = |&z: &Complex64| {
+        let v = match g {
+            None => special::ml_deriv(a, b, j, z),
+            Some(g) => special::prabhakar_deriv(a, b, g, j, z),
+        }
+        .ok()?;
+        (v.re.is_finite() && v.im.is_finite()).then_some((v.re, v.im))
+    };
+    if zs.len() < crate::stream::PARALLEL_FROM {
+        // a few thousand points take milliseconds: waking the pool's workers costs more
+        // CPU than they save
+        return zs.iter().map(one).collect();
+    }
+    zs.par_iter().with_min_len(16).map(one).collect()
 }
 
 /// Appends the cell [`fmt_f64`] gives for a finite `x` (`0e0` for ±0, else the shortest
 /// round-trip form with an exponent).
-fn push_f64(s: &mut String, x: f64) {
-    use std::fmt::Write;
+fn push_f64(s: &mut Vec<u8>, x: f64) {
     if x == 0.0 {
-        s.push_str("0e0");
+        s.extend_from_slice(b"0e0");
     } else {
-        let _ = write!(s, "{x:e}");
+        crate::common::push_exp(s, x);
     }
 }
 
