@@ -391,7 +391,7 @@ mod tests {
     #[test]
     fn the_direct_cells_are_the_cells_of_fmt_f64() {
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut s = String::new();
+        let mut s: Vec<u8> = Vec::new();
         for k in 0..20_000 {
             seed ^= seed << 13;
             seed ^= seed >> 7;
@@ -407,8 +407,9 @@ mod tests {
             }
             s.clear();
             push_f64(&mut s, x);
-            assert_eq!(s, fmt_f64(x), "{x:?}");
-            assert_eq!(s.parse::<f64>().map(f64::abs), Ok(x.abs()), "{x:?}");
+            let text = std::str::from_utf8(&s).expect("ASCII");
+            assert_eq!(text, fmt_f64(x), "{x:?}");
+            assert_eq!(text.parse::<f64>().map(f64::abs), Ok(x.abs()), "{x:?}");
         }
     }
 
