@@ -152,3 +152,26 @@ def test_an_undamped_resonance_is_a_computation_error():
     model = {"alpha": 0.5, "M": [[1]], "C": [[0]], "K": [[4]]}
     with pytest.raises(fracosc.ComputationError, match="singular at omega = 2"):
         fracosc.mdof_frf(model, [1.0, 2.0])
+
+
+def test_covariance_equals_the_cli(tmp_path):
+    for model in (COUPLED, PROPORTIONAL):
+        want = run_cli(model, "--covariance", "--psd", "white,0.7", tmp_path=tmp_path)
+        got = fracosc.mdof_covariance(model, 0.7)
+        for name, key in (("y", "cov_y"), ("ydot", "cov_ydot"), ("y_error", "cov_y_error"),
+                          ("ydot_error", "cov_ydot_error")):
+            assert same(got[name], want[key]), name
+    # white noise on the second degree of freedom only: a vector, a matrix, --dof 2
+    want = run_cli(COUPLED, "--covariance", "--psd", "white,0.7", "--dof", "2",
+                   tmp_path=tmp_path)
+    for s0 in ([0.0, 0.7], np.diag([0.0, 0.7])):
+        assert same(fracosc.mdof_covariance(COUPLED, s0)["y"], want["cov_y"])
+
+
+def test_covariance_of_one_viscous_degree_of_freedom():
+    # alpha = 1: sigma_y^2 = pi S0 / (c k), sigma_ydot^2 = pi S0 / (c m)
+    r = fracosc.mdof_covariance({"alpha": 1, "M": [[2]], "C": [[0.4]], "K": [[3]]}, 0.5)
+    assert abs(r["y"][0, 0] / (math.pi * 0.5 / (0.4 * 3)) - 1) < 1e-13
+    assert abs(r["ydot"][0, 0] / (math.pi * 0.5 / (0.4 * 2)) - 1) < 1e-13
+    with pytest.raises(ValueError):
+        fracosc.mdof_covariance(COUPLED, [[1.0, 2.0], [0.0, 1.0]])  # not symmetric

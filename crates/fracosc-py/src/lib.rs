@@ -19,6 +19,7 @@
 //! | `mdof_modes(model)` | [`fracosc::mdof::Modes`] |
 //! | `mdof_green(model, t, deriv=)` | [`fracosc::mdof::MatrixGreen`] |
 //! | `mdof_frf(model, omega)` | [`fracosc::mdof::receptance`] |
+//! | `mdof_covariance(model, s0)` | [`fracosc::mdof::stationary_covariance`] |
 //! | `coiflet_filter`, `coiflet_table` | [`fracosc::coiflet`] |
 //!
 //! The module is built with maturin from `python/pyproject.toml`, which turns on the
@@ -214,6 +215,7 @@ fn _fracosc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mdof::py_mdof_modes, m)?)?;
     m.add_function(wrap_pyfunction!(mdof::py_mdof_green, m)?)?;
     m.add_function(wrap_pyfunction!(mdof::py_mdof_frf, m)?)?;
+    m.add_function(wrap_pyfunction!(mdof::py_mdof_covariance, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_filter, m)?)?;
     m.add_function(wrap_pyfunction!(coiflet::py_coiflet_table, m)?)?;
     m.add_class::<solve::PyOscillator>()?;

@@ -209,3 +209,32 @@ pub fn py_mdof_frf<'py>(
     shape.extend([n, n]);
     output(py, &shape, v.concat())
 }
+
+/// The stationary covariances of `y` and `ẏ` under white noise of two-sided PSD matrix
+/// `s0` (`n × n`, symmetric positive semidefinite): a dict of `y`, `ydot`, `y_error`,
+/// `ydot_error`, each `n × n`.
+#[pyfunction(name = "mdof_covariance")]
+#[pyo3(signature = (model_json, samples, s0))]
+pub fn py_mdof_covariance<'py>(
+    py: Python<'py>,
+    model_json: &str,
+    samples: Vec<(Vec<f64>, Vec<f64>)>,
+    s0: Vec<Vec<f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let model = model(model_json, samples)?;
+    let sys = model.system();
+    let c = py
+        .detach(|| mdof::stationary_covariance(sys, &s0))
+        .map_err(to_py)?;
+    let n = sys.n();
+    let d = PyDict::new(py);
+    for (key, m) in [
+        ("y", &c.y),
+        ("ydot", &c.ydot),
+        ("y_error", &c.y_error),
+        ("ydot_error", &c.ydot_error),
+    ] {
+        d.set_item(key, output(py, &[n, n], m.concat())?)?;
+    }
+    Ok(d)
+}

@@ -30,6 +30,7 @@ __all__ = [
     "coiflet_table",
     "frf",
     "green",
+    "mdof_covariance",
     "mdof_frf",
     "mdof_green",
     "mdof_model_json",
@@ -281,6 +282,23 @@ def mdof_green(model, t, *, deriv=0):
 def mdof_frf(model, omega):
     text, samples = _mdof_model(model)
     return _fracosc.mdof_frf(text, samples, omega)
+
+
+def mdof_covariance(model, s0):
+    import json
+
+    text, samples = _mdof_model(model)
+    try:
+        n = max(len(json.loads(text).get("M", [])), 1)
+    except (ValueError, TypeError, AttributeError):
+        n = 1  # the model reader reports what is wrong
+    a = np.asarray(s0, dtype=float)
+    if a.ndim == 0:
+        a = np.diag(np.full(n, float(a)))
+    elif a.ndim == 1:
+        a = np.diag(a)
+    r = _fracosc.mdof_covariance(text, samples, a.tolist())
+    return {k: np.asarray(v) for k, v in r.items()}
 
 
 def coiflet_filter(n, *, family="standard", digits=None):

@@ -12,7 +12,7 @@ Bad input raises ``ValueError`` with the message of the Rust error; a valid requ
 cannot reach its accuracy target raises :class:`ComputationError`.
 """
 
-from typing import Any, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -662,6 +662,42 @@ def mdof_frf(model: _Model, omega: _Real) -> np.ndarray:
     >>> import fracosc
     >>> complex(fracosc.mdof_frf({"alpha": 1, "M": [[1]], "C": [[0.5]], "K": [[4]]}, 2.0)[0, 0])
     -1j
+    """
+
+def mdof_covariance(model: _Model, s0: Union[float, _Real]) -> Dict[str, np.ndarray]:
+    """Stationary covariances of ``y`` and ``ydot`` under white noise.
+
+    ``Sigma_y = 2 pi int_0^inf G(t) S0 G(t)^T dt`` and the same with ``G'`` for ``ydot``,
+    summed in closed form over the exponentials of the matrix Green's function (as
+    ``fracosc mdof --covariance --psd white,S0``).
+
+    Parameters
+    ----------
+    model : dict or str
+        As for :func:`mdof_solve` (forces and initial values are not used).
+    s0 : float or array_like
+        Two-sided PSD of the force: a number (independent white noises of that PSD on every
+        degree of freedom), a vector (the diagonal) or an ``n x n`` symmetric positive
+        semidefinite matrix.
+
+    Returns
+    -------
+    dict
+        ``"y"``, ``"ydot"``, ``"y_error"``, ``"ydot_error"``: arrays of shape ``(n, n)``.
+
+    Raises
+    ------
+    ValueError
+        A bad model or PSD matrix; a singular K or an undamped mode (infinite variance).
+    ComputationError
+        The matrix Green's function could not be certified.
+
+    Examples
+    --------
+    >>> import fracosc, math
+    >>> r = fracosc.mdof_covariance({"alpha": 1, "M": [[1]], "C": [[0.4]], "K": [[2]]}, 0.5)
+    >>> bool(abs(r["y"][0, 0] / (math.pi * 0.5 / (0.4 * 2)) - 1) < 1e-13)
+    True
     """
 
 def coiflet_filter(n: int, *, family: Literal["standard", "paper"] = "standard",

@@ -182,6 +182,12 @@ fn map_err(e: response::Error) -> CliError {
 /// message about a parameter or a time names its flag.
 fn map_err_at(e: response::Error, tflag: &str) -> CliError {
     use response::Error as E;
+    // the Green's function's own errors keep its classes (a zero that cannot be certified is
+    // a computation that failed, exit 1, as for `fracosc green`)
+    let e = match e {
+        E::Green(g) => return crate::cmd::green::map_err_at(g, tflag),
+        e => e,
+    };
     match &e {
         E::NotConverged { .. } | E::Root { .. } => CliError::Compute(e.to_string()),
         E::Coiflet(_) | E::Overflow { .. } => CliError::Compute(e.to_string()),
