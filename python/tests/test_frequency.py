@@ -150,3 +150,18 @@ def test_digits_agree_with_the_f64_values():
     # at most 200 digits for the variances
     with pytest.raises(ValueError, match="200"):
         fracosc.random_stationary(*args, ("white", 2.0), digits=201)
+
+
+def test_random_from_rest_equals_the_cli():
+    t = np.array([[0.0, 0.3], [2.0, 25.0]])
+    y, yd = fracosc.random_from_rest(1.0, 20.0, 400.0, math.pi / 4, 0.7, t)
+    assert y.shape == t.shape and yd.shape == t.shape
+    head, rows = cli("random", "--m", "1", "--c", "20", "--k", "400", "--alpha", repr(math.pi / 4),
+                     "--psd", "white,0.7", "--t", ",".join(repr(float(x)) for x in t.ravel()))
+    assert head == ["t", "sigma2_y", "sigma2_ydot"]
+    assert [float(r[1]) for r in rows] == y.ravel().tolist()
+    assert [float(r[2]) for r in rows] == yd.ravel().tolist()
+    # the variance grows from 0 toward the stationary value
+    assert y.ravel()[0] == 0.0 and np.all(np.diff(y.ravel()) > 0)
+    with pytest.raises(ValueError, match="t"):
+        fracosc.random_from_rest(1.0, 20.0, 400.0, 0.5, 0.7, [-1.0])

@@ -209,3 +209,26 @@ pub fn py_random_stationary<'py>(
     let s = py.detach(|| freq::stationary(&osc, &spec)).map_err(to_py)?;
     Ok((s.sigma2_y, s.sigma2_ydot).into_pyobject(py)?.into_any())
 }
+
+/// The variances from rest under white noise of two-sided PSD `s0` switched on at `t = 0`:
+/// `(σ_y²(t), σ_ẏ²(t))` as two arrays of t's shape.
+#[pyfunction(name = "random_from_rest")]
+#[pyo3(signature = (m, c, k, alpha, s0, t))]
+#[allow(clippy::too_many_arguments)]
+pub fn py_random_from_rest<'py>(
+    py: Python<'py>,
+    m: f64,
+    c: f64,
+    k: f64,
+    alpha: f64,
+    s0: f64,
+    t: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let osc = oscillator(m, c, k, alpha)?;
+    let t = input(&t)?;
+    let ts: &[f64] = &t.data;
+    let r = py.detach(|| freq::from_rest(&osc, s0, ts)).map_err(to_py)?;
+    let y = r.iter().map(|p| p.sigma2_y).collect();
+    let yd = r.iter().map(|p| p.sigma2_ydot).collect();
+    Ok((output(py, &t.shape, y)?, output(py, &t.shape, yd)?))
+}

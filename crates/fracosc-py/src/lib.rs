@@ -19,6 +19,7 @@
 //! | `mdof_modes(model)` | [`fracosc::mdof::Modes`] |
 //! | `mdof_green(model, t, deriv=)` | [`fracosc::mdof::MatrixGreen`] |
 //! | `mdof_frf(model, omega)` | [`fracosc::mdof::receptance`] |
+//! | `random_from_rest(m, c, k, alpha, s0, t)` | [`fracosc::frequency::from_rest`] |
 //! | `mdof_covariance(model, s0)` | [`fracosc::mdof::stationary_covariance`] |
 //! | `coiflet_filter`, `coiflet_table` | [`fracosc::coiflet`] |
 //!
@@ -211,6 +212,7 @@ fn _fracosc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(frequency::py_frf, m)?)?;
     m.add_function(wrap_pyfunction!(frequency::py_resonance, m)?)?;
     m.add_function(wrap_pyfunction!(frequency::py_random_stationary, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency::py_random_from_rest, m)?)?;
     m.add_function(wrap_pyfunction!(mdof::py_mdof_solve, m)?)?;
     m.add_function(wrap_pyfunction!(mdof::py_mdof_modes, m)?)?;
     m.add_function(wrap_pyfunction!(mdof::py_mdof_green, m)?)?;

@@ -37,6 +37,7 @@ __all__ = [
     "mdof_modes",
     "mdof_solve",
     "ml",
+    "random_from_rest",
     "random_stationary",
     "resonance",
     "solve",
@@ -189,6 +190,10 @@ def random_stationary(m, c, k, alpha, psd, *, digits=None):
     if isinstance(r[0], str):
         r = tuple(_decimal(v, digits) for v in r)
     return r
+
+
+def random_from_rest(m, c, k, alpha, s0, t):
+    return _fracosc.random_from_rest(m, c, k, alpha, s0, t)
 
 
 def _json_value(v):

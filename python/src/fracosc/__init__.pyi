@@ -422,6 +422,43 @@ def resonance(m: float, c: float, k: float, alpha: float, *,
     0.997496867163
     """
 
+def random_from_rest(m: float, c: float, k: float, alpha: float, s0: float,
+                     t: _Real) -> Tuple[np.ndarray, np.ndarray]:
+    """Variances from rest under white noise switched on at ``t = 0``.
+
+    ``sigma_y^2(t) = 2 pi S0 int_0^t G(tau)^2 dtau`` and ``sigma_ydot^2(t) = 2 pi S0
+    int_0^t G'(tau)^2 dtau`` (as ``fracosc random --psd white,S0 --t ...``): graded
+    Gauss-Legendre panels of the Green's function, <= 1e-12 relative.
+
+    Parameters
+    ----------
+    m, c, k, alpha : float
+        The oscillator, ``0 < alpha < 2``.
+    s0 : float
+        Two-sided PSD of the force, ``>= 0``.
+    t : float or array_like
+        Times ``t >= 0``, any shape.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        ``sigma_y^2`` and ``sigma_ydot^2``, each of t's shape.
+
+    Raises
+    ------
+    ValueError
+        A bad parameter, PSD or time.
+    ComputationError
+        The Green's function could not meet its accuracy target.
+
+    Examples
+    --------
+    >>> import fracosc
+    >>> y, yd = fracosc.random_from_rest(1.0, 1.0, 4.0, 0.5, 1.0, [0.0, 40.0])
+    >>> float(y[0]), bool(abs(y[1] / fracosc.random_stationary(1, 1, 4, 0.5, ("white", 1.0))[0] - 1) < 1e-3)
+    (0.0, True)
+    """
+
 def random_stationary(m: float, c: float, k: float, alpha: float,
                       psd: Any, *, digits: Optional[int] = None) -> Tuple[Any, Any]:
     """Stationary variances ``(sigma2_y, sigma2_ydot)`` under a random force.
