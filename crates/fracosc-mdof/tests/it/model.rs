@@ -191,10 +191,7 @@ fn json_numbers_are_read_correctly_rounded() {
         state ^= state >> 7;
         state ^= state << 17;
         let k = 1.0 + (state >> 11) as f64 / (1u64 << 53) as f64;
-        let text = format!(
-            r#"{{"alpha": 0.5, "M": [[1]], "C": [[0.25]], "K": [[{}]]}}"#,
-            format!("{k:.16e}")
-        );
+        let text = format!(r#"{{"alpha": 0.5, "M": [[1]], "C": [[0.25]], "K": [[{k:.16e}]]}}"#);
         let m = read(&text).expect("valid");
         assert_eq!(m.system().k()[(0, 0)].to_bits(), k.to_bits(), "{text}");
     }
