@@ -124,16 +124,13 @@ pub fn solve(
             ),
         });
     }
-    let nosc = units.oscillator(osc)?;
-    // normalised time τ = t / T (exact: T is a power of two)
-    let tau: Vec<f64> = t.iter().map(|&x| scale2(x, -units.nt)).collect();
-    let horizon = tau.iter().copied().fold(0.0, f64::max);
-    let es = ExpSum::new(&nosc, horizon)?;
-    let sf = Scaled {
-        force,
-        t: scale2(1.0, units.nt),
-        k: scale2(1.0, units.nk),
-    };
+    let Normalised {
+        nosc,
+        tau,
+        horizon,
+        es,
+        sf,
+    } = units.normalise(osc, force, t)?;
     let t_in = t;
     let t = &tau[..];
     // forced part
@@ -148,17 +145,7 @@ pub fn solve(
                         force.describe()
                     ),
                 })?;
-            // beyond |λ t| = 2^52 the f64 phase of e^{λt} has no correct digit left
-            for &(_, lambda) in &exps {
-                for (&ti, &orig) in t.iter().zip(t_in) {
-                    if lambda.im.abs() * ti > MAX_PHASE {
-                        return Err(Error::Time {
-                            value: orig,
-                            allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase)",
-                        });
-                    }
-                }
-            }
+            check_phase(&exps, t, t_in)?;
             let rows = map_points(t, par, |ti| Ok(closed_form_point(&es, &exps, ti)))?;
             let n = es.modes() * t.len();
             let (a, b, c, d) = unzip4(rows);
@@ -291,6 +278,36 @@ pub fn solve(
     })
 }
 
+/// The problem in the oscillator's units ([`Units`]).
+struct Normalised<'a> {
+    /// the oscillator in these units
+    nosc: Oscillator,
+    /// normalised times `τ = t / T` (exact: `T` is a power of two)
+    tau: Vec<f64>,
+    /// the largest `τ`
+    horizon: f64,
+    /// the exponential sum of `G` on `[0, horizon]`
+    es: ExpSum,
+    /// the force in these units
+    sf: Scaled<'a>,
+}
+
+/// Beyond `|λ t| = 2^52` the f64 phase of `e^{λt}` has no correct digit left: refused, naming
+/// the caller's time.
+fn check_phase(exps: &[(Complex64, Complex64)], tau: &[f64], t: &[f64]) -> Result<(), Error> {
+    for &(_, lambda) in exps {
+        for (&ti, &orig) in tau.iter().zip(t) {
+            if lambda.im.abs() * ti > MAX_PHASE {
+                return Err(Error::Time {
+                    value: orig,
+                    allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase)",
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Largest phase `|Im λ| t` of a closed-form force (`2^52`: the rounding of `λ t` reaches
 /// one radian there).
 const MAX_PHASE: f64 = 4_503_599_627_370_496.0;
@@ -369,6 +386,31 @@ impl Units {
 
     fn scaled(&self) -> bool {
         self.nt != 0 || self.nk != 0
+    }
+
+    /// The oscillator, the times, the exponential sum and the force in these units.
+    fn normalise<'a>(
+        &self,
+        osc: &Oscillator,
+        force: &'a Force,
+        t: &[f64],
+    ) -> Result<Normalised<'a>, Error> {
+        let nosc = self.oscillator(osc)?;
+        let tau: Vec<f64> = t.iter().map(|&x| scale2(x, -self.nt)).collect();
+        let horizon = tau.iter().copied().fold(0.0, f64::max);
+        let es = ExpSum::new(&nosc, horizon)?;
+        let sf = Scaled {
+            force,
+            t: scale2(1.0, self.nt),
+            k: scale2(1.0, self.nk),
+        };
+        Ok(Normalised {
+            nosc,
+            tau,
+            horizon,
+            es,
+            sf,
+        })
     }
 
     /// The oscillator in these units.
@@ -620,32 +662,14 @@ pub(crate) fn harmonic_split(
     t: &[f64],
     par: Parallelism,
 ) -> Result<[Vec<f64>; 4], Error> {
-    let units = Units::of(osc)?;
-    let nosc = units.oscillator(osc)?;
-    let tau: Vec<f64> = t.iter().map(|&x| scale2(x, -units.nt)).collect();
-    let horizon = tau.iter().copied().fold(0.0, f64::max);
-    let es = ExpSum::new(&nosc, horizon)?;
-    let sf = Scaled {
-        force,
-        t: scale2(1.0, units.nt),
-        k: scale2(1.0, units.nk),
-    };
+    let Normalised { tau, es, sf, .. } = Units::of(osc)?.normalise(osc, force, t)?;
     let exps = sf
         .exponentials()
         .ok_or_else(|| Error::MethodNotApplicable {
             method: "closed-form",
             reason: format!("force '{}' is not harmonic", force.describe()),
         })?;
-    for &(_, lambda) in &exps {
-        for (&ti, &orig) in tau.iter().zip(t) {
-            if lambda.im.abs() * ti > MAX_PHASE {
-                return Err(Error::Time {
-                    value: orig,
-                    allowed: "|omega t| <= 2^52 for a harmonic force (beyond it f64 keeps no digit of the phase)",
-                });
-            }
-        }
-    }
+    check_phase(&exps, &tau, t)?;
     // the steady factors H(λ) = Σ_modes w/(λ − μ), with Σ|terms| and the representation's
     // part of the bound
     let factors: Vec<(Complex64, f64)> = exps
