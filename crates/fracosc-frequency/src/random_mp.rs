@@ -233,12 +233,9 @@ fn moments(e: &crate::mp::Exact, psd: &PsdMp, bp: &[f64], prec: u32) -> Result<[
     let b0 = Float::with_val(wp, bp[0]);
     if from_zero && bp[0] > 0.0 {
         let cell = cell_of(0.5 * bp[0]);
-        add(tanh_sinh(
-            &mut rule,
-            &Float::with_val(wp, 0),
-            &b0,
-            |x, _| integrand(x, cell),
-        )?);
+        add(tanh_sinh(&mut rule, &Float::with_val(wp, 0), &b0, |x| {
+            integrand(x, cell)
+        })?);
     }
     for w in bp.windows(2) {
         let cell = cell_of(0.5 * (w[0] + w[1]));
@@ -246,7 +243,7 @@ fn moments(e: &crate::mp::Exact, psd: &PsdMp, bp: &[f64], prec: u32) -> Result<[
             &mut rule,
             &Float::with_val(wp, w[0]),
             &Float::with_val(wp, w[1]),
-            |x, _| integrand(x, cell),
+            |x| integrand(x, cell),
         )?);
     }
     if !bounded {
@@ -256,7 +253,7 @@ fn moments(e: &crate::mp::Exact, psd: &PsdMp, bp: &[f64], prec: u32) -> Result<[
             &mut rule,
             &Float::with_val(wp, 0),
             &Float::with_val(wp, 1),
-            |_, u| {
+            |u| {
                 if u.is_zero() {
                     return [Float::with_val(wp, 0), Float::with_val(wp, 0)];
                 }
@@ -309,14 +306,14 @@ impl Rule {
     }
 }
 
-/// `∫_a^b f` (two integrands at once) by tanh-sinh at the rule's precision; `f(x, δ)` gets
-/// the node `x` and its distance `δ = x − a` from the left end (computed without
-/// cancellation). The levels halve the step from 1/2 until Bailey's estimate
+/// `∫_a^b f` (two integrands at once) by tanh-sinh at the rule's precision. The node is
+/// formed as `a + δ` with its distance `δ` from the left end computed without cancellation,
+/// so at `a = 0` (the only end where an integrand here is singular) it is exact. The levels halve the step from 1/2 until Bailey's estimate
 /// `max(d₁²/d₂, 2d₁)` (`dᵢ` the log-differences to the previous two levels) is below
 /// `2^{12−prec}` of the value, the extent of the nodes set by the terms' decay at level 0.
 fn tanh_sinh<F>(rule: &mut Rule, a: &Float, b: &Float, f: F) -> Result<[Float; 2], Error>
 where
-    F: Fn(&Float, &Float) -> [Float; 2],
+    F: Fn(&Float) -> [Float; 2],
 {
     let prec = rule.prec;
     let len = Float::with_val(prec, b - a);
@@ -327,7 +324,7 @@ where
         let left = Float::with_val(prec, &len * if key >= 0 { xi } else { eta });
         let x = Float::with_val(prec, a + &left);
         let wl = Float::with_val(prec, w * &len);
-        let [p, q] = f(&x, &left);
+        let [p, q] = f(&x);
         [p * &wl, q * &wl]
     };
     let negligible = |t: &[Float; 2], sum: &[Float; 2]| {

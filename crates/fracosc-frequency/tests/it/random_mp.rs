@@ -98,32 +98,28 @@ fn viscous_closed_forms_to_40_digits() {
     }
 }
 
-#[test]
-fn agrees_with_f64_and_with_itself_at_more_digits() {
-    // seeded oscillators over 0 < α < 2, every PSD kind
-    let mut state = 0x2545_F491_4F6C_DD1Du64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    for i in 0..6 {
-        let (m, c, k) = (
-            10f64.powf(next() - 0.5),
-            10f64.powf(2.0 * next() - 1.0),
-            10f64.powf(2.0 * next() - 1.0),
-        );
-        let alpha = 0.1 + 1.8 * next();
-        let (psd, psd_mp) = match i % 3 {
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 10,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(7),
+        ..Default::default()
+    })]
+
+    /// Over the accepted range (0 < α < 2, c > 0, k ≥ 0, every PSD kind): 20 digits agree
+    /// with 32, and with the f64 path; where the f64 path refuses an infinite variance the
+    /// rug path refuses it too.
+    #[test]
+    fn agrees_with_f64_and_with_itself_at_more_digits(
+        lm in -1.0f64..1.0, lc in -2.0f64..2.0, lk in -2.0f64..2.0, free in 0u8..4,
+        alpha in 0.02f64..1.98, kind in 0u8..3,
+    ) {
+        let (m, c) = (10f64.powf(lm), 10f64.powf(lc));
+        let k = if free == 0 { 0.0 } else { 10f64.powf(lk) };
+        let (psd, psd_mp) = match kind {
             0 => (Psd::white(1.5).unwrap(), PsdMp::White { s0: f(1.5) }),
             1 => (
                 Psd::kanai_tajimi(0.3, 12.0, 0.4).unwrap(),
-                PsdMp::KanaiTajimi {
-                    s0: f(0.3),
-                    omega_g: f(12.0),
-                    zeta_g: f(0.4),
-                },
+                PsdMp::KanaiTajimi { s0: f(0.3), omega_g: f(12.0), zeta_g: f(0.4) },
             ),
             _ => {
                 let w = vec![0.0, 0.5, 1.0, 3.0, 8.0];
@@ -139,17 +135,25 @@ fn agrees_with_f64_and_with_itself_at_more_digits() {
         };
         let o64 = Oscillator::new(m, c, k, alpha).unwrap();
         let o = OscillatorMp::new(f(m), f(c), f(k), f(alpha)).unwrap();
-        let lo = stationary_mp(&o, &psd_mp, 20).expect("20 digits");
-        let hi = stationary_mp(&o, &psd_mp, 32).expect("32 digits");
-        assert!(rel(&lo.sigma2_y, &hi.sigma2_y) < 1e-19, "{o64:?}");
-        assert!(rel(&lo.sigma2_ydot, &hi.sigma2_ydot) < 1e-19, "{o64:?}");
-        let r = stationary(&o64, &psd).expect("f64");
-        assert!(
-            rel(&hi.sigma2_y, &f(r.sigma2_y)) < 1e-12,
-            "{o64:?}: f64 {}",
-            r.sigma2_y
-        );
-        assert!(rel(&hi.sigma2_ydot, &f(r.sigma2_ydot)) < 1e-12, "{o64:?}");
+        match stationary(&o64, &psd) {
+            Err(Error::Unbounded { .. }) => {
+                let e = stationary_mp(&o, &psd_mp, 20).unwrap_err();
+                proptest::prop_assert!(matches!(e, Error::Unbounded { .. }), "{e}");
+            }
+            r => {
+                let lo = stationary_mp(&o, &psd_mp, 20).expect("20 digits");
+                let hi = stationary_mp(&o, &psd_mp, 32).expect("32 digits");
+                proptest::prop_assert!(rel(&lo.sigma2_y, &hi.sigma2_y) < 1e-19, "{o64:?}");
+                proptest::prop_assert!(rel(&lo.sigma2_ydot, &hi.sigma2_ydot) < 1e-19, "{o64:?}");
+                // the f64 path may exhaust its budget at the smallest α (documented refusal)
+                if let Ok(r) = r {
+                    proptest::prop_assert!(rel(&hi.sigma2_y, &f(r.sigma2_y)) < 1e-12,
+                        "{o64:?}: f64 {} vs {}", r.sigma2_y, hi.sigma2_y);
+                    proptest::prop_assert!(rel(&hi.sigma2_ydot, &f(r.sigma2_ydot)) < 1e-12,
+                        "{o64:?}");
+                }
+            }
+        }
     }
 }
 

@@ -188,3 +188,55 @@ fn refused_where_there_is_no_steady_state() {
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 48, ..Default::default() })]
+
+    /// Over the accepted range (0 < α < 2, c > 0; k = 0 only with α ≤ 1): the steady state is
+    /// `Re/Im[A e^{iωt}/P(iω)]` computed here from its definition, the two parts add up to y,
+    /// each within its error column.
+    #[test]
+    fn split_over_the_accepted_range(
+        lm in -1.0f64..1.0, lc in -2.0f64..2.0, lk in -2.0f64..2.0, free in 0u8..5,
+        alpha in 0.02f64..1.98, lw in -1.0f64..1.0, cos in proptest::bool::ANY,
+        t in proptest::collection::vec(0.0f64..60.0, 1..6),
+    ) {
+        let (m, c) = (10f64.powf(lm), 10f64.powf(lc));
+        // k = 0 sometimes (then α ≤ 1: beyond it the response drifts and is refused)
+        let (k, alpha) = if free == 0 { (0.0, alpha.min(1.0)) } else { (10f64.powf(lk), alpha) };
+        let w = 10f64.powf(lw);
+        let osc = Oscillator::new(m, c, k, alpha).unwrap();
+        let kind = if cos { HarmonicKind::Cos } else { HarmonicKind::Sin };
+        let f = Force::harmonic(kind, w, 1.5).unwrap();
+        let out = match solve_outputs(&osc, &InitialConditions::rest(), &f, &Method::Auto, &t,
+            Parallelism::Sequential, &[Output::Y, Output::Steady, Output::Transient]) {
+            Ok(o) => o,
+            // a parameter set the kernel refuses (damping ratio outside its contract) is
+            // refused for y too: nothing is printed
+            Err(e) => {
+                proptest::prop_assert!(!matches!(e, Error::OutputNotSupported { .. }), "{e}");
+                return Ok(());
+            }
+        };
+        let (ss, ess) = out.get(Output::Steady).unwrap();
+        let (tr, etr) = out.get(Output::Transient).unwrap();
+        let (y, ey) = out.get(Output::Y).unwrap();
+        // H(iω) = 1/(k − mω² + c ω^α e^{iαπ/2})
+        let (s, co) = (alpha * std::f64::consts::FRAC_PI_2).sin_cos();
+        let d = c * w.powf(alpha);
+        let (pr, pi) = (k - m * w * w + d * co, d * s);
+        let q = pr * pr + pi * pi;
+        let (hr, hi) = (pr / q, -pi / q);
+        let hmax = 1.5 / q.sqrt();
+        for i in 0..t.len() {
+            let (sn, cs) = (w * t[i]).sin_cos();
+            // A e^{iωt} H: real part for cos, imaginary part for sin
+            let exact = if cos { 1.5 * (cs * hr - sn * hi) } else { 1.5 * (sn * hr + cs * hi) };
+            proptest::prop_assert!(ss[i].is_finite() && tr[i].is_finite());
+            proptest::prop_assert!((ss[i] - exact).abs() <= ess[i] + 1e-14 * hmax,
+                "t = {}: steady {} vs {exact} (estimate {})", t[i], ss[i], ess[i]);
+            proptest::prop_assert!((ss[i] + tr[i] - y[i]).abs() <= ess[i] + etr[i] + ey[i],
+                "t = {}: {} + {} vs {}", t[i], ss[i], tr[i], y[i]);
+        }
+    }
+}
