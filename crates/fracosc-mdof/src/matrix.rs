@@ -61,11 +61,16 @@ pub const MAX_CUT_NODES: usize = 200_000;
 /// to the largest entry of `G` at the probe times).
 pub const CUT_RTOL: f64 = 1e-15;
 
-/// One node of the cut rule: `r`, the weight `h r / π`, `Im P⁻¹` and `Re P⁻¹` at `r e^{−iπ}`.
+/// One node of the cut rule: `x = ln r`, `r`, the weight `h r / π` and its logarithm, `Im P⁻¹`
+/// and `Re P⁻¹` at `r e^{−iπ}`. The logarithms carry the nodes where `r` underflows (the
+/// Caputo kernels' `r^{α−1}` integrand at small `α` reaches `r = e^{−900}` and below).
 #[derive(Debug, Clone)]
 struct Node {
+    x: f64,
     r: f64,
     w: f64,
+    /// `ln w = ln(h/π) + x`
+    ln_w: f64,
     /// row-major `n²`
     im: Vec<f64>,
     /// row-major `n²`
@@ -97,6 +102,11 @@ pub struct MatrixGreen {
     nodes: Vec<Node>,
     minv: Mat<f64>,
     minv_c_minv: Mat<f64>,
+    /// `K⁻¹`, row-major: the Caputo kernels' leading small-`s` term `s^d K⁻¹` is taken out of
+    /// the cut integrand and added back in closed form
+    kinv: Vec<f64>,
+    /// damping scale `σ` of that subtraction (the inverse of the smallest zero's modulus)
+    sigma: f64,
     cut_error: f64,
     t_max: f64,
     caputo: bool,
@@ -132,12 +142,13 @@ impl MatrixGreen {
     }
 
     /// As [`MatrixGreen::new`]; `caputo` also prepares the Caputo kernels
-    /// [`MatrixKernel::CaputoH`] and [`MatrixKernel::CaputoH2`] (their cut integrands decay
-    /// as `r^α` and `r^{α−1}` at `r = 0`, so the rule reaches further toward `r = 0`).
+    /// [`MatrixKernel::CaputoH`] and [`MatrixKernel::CaputoH2`] (their cut integrands, less
+    /// their leading term `s^d K⁻¹` which is added back in closed form, decay as `r^{2α}` and
+    /// `r^{2α−1}` at `r = 0`, so the rule reaches further toward `r = 0`).
     ///
     /// # Errors
     /// As [`MatrixGreen::new`]; with `caputo`, [`Error::MethodNotApplicable`] when `α` is so
-    /// close to 0 (or to 1 from above) that the rule cannot reach the small-`r` decay.
+    /// close to 0 (below about 0.0075) that the rule cannot reach the small-`r` decay.
     ///
     /// # Accuracy
     /// As [`MatrixGreen::new`].
@@ -176,6 +187,19 @@ impl MatrixGreen {
         }
         let minv = inverse_real(sys.m());
         let minv_c_minv = &minv * sys.c() * &minv;
+        let kinv_m = inverse_real(sys.k());
+        let kinv: Vec<f64> = (0..n * n)
+            .map(|q| 0.5 * (kinv_m[(q / n, q % n)] + kinv_m[(q % n, q / n)]))
+            .collect();
+        let sigma = z
+            .iter()
+            .map(|zp| (-zp.re).exp())
+            .fold(f64::NEG_INFINITY, f64::max);
+        let sigma = if sigma.is_finite() && sigma > 0.0 {
+            sigma
+        } else {
+            1.0
+        };
         let t_pos = t
             .iter()
             .copied()
@@ -192,6 +216,8 @@ impl MatrixGreen {
             nodes: Vec::new(),
             minv,
             minv_c_minv,
+            kinv,
+            sigma,
             cut_error: 0.0,
             t_max,
             caputo,
@@ -240,26 +266,35 @@ impl MatrixGreen {
                 (a.min(z.re), b.max(z.re))
             });
         let (lo, hi) = if lo.is_finite() { (lo, hi) } else { (0.0, 0.0) };
-        // small-r decay exponent β of the integrand in x = ln r (G: 1+α; H: α; H₂: α−1)
+        // small-r decay exponent β of the integrand in x = ln r (G: 1+α; H: α and H₂: α−1,
+        // 2α and 2α−1 once their leading term s^d K⁻¹ is taken out, see eval_flat)
         let beta = if caputo {
-            if alpha < 1.0 { alpha } else { alpha - 1.0 }
+            if alpha < 1.0 {
+                2.0 * alpha
+            } else {
+                2.0 * alpha - 1.0
+            }
         } else {
             1.0 + alpha
         };
         let x_lo = lo + (1e-18f64 * beta).ln() / beta;
-        if x_lo < -690.0 {
-            return Err(Error::MethodNotApplicable {
-                method: "matrix",
-                reason: format!(
-                    "with the Caputo derivative and alpha = {alpha} the branch-cut integrand decays as r^{beta:.3} at r = 0, \
-                     too slowly for the cut rule (it needs alpha above about 0.06, or above about 1.06 for 1 < alpha < 2, \
-                     depending on the scale of the zeros); use derivative rl, or the modal method for proportional damping"
-                ),
-            });
-        }
         // large r: e^{−r t_pos} for the kernels at t ≥ t_pos, and the algebraic decay
         // r^{α−4} of Im P⁻¹ (relative to the zeros' scale) for the convolutions' mass near 0
         let x_hi = (60.0 / t_pos).ln().max(hi + 23.0);
+        // the first rule has step 1/4 and the rule settles after a few halvings: refuse a
+        // range that would exhaust the node budget before the first halvings
+        if (x_hi - x_lo) * 4.0 * 16.0 > MAX_CUT_NODES as f64 {
+            return Err(Error::MethodNotApplicable {
+                method: "matrix",
+                reason: format!(
+                    "with the Caputo derivative and alpha = {alpha} the branch-cut integrand decays as r^{beta:.4} at r = 0, \
+                     too slowly for the cut rule (its range in ln r would be {:.0} wide; the rule takes up to {}); \
+                     use derivative rl, or the modal method for proportional damping",
+                    x_hi - x_lo,
+                    MAX_CUT_NODES / 64
+                ),
+            });
+        }
         // probe times: up to 6 of the requested positive times, spread over the range
         let mut pos: Vec<f64> = t.iter().copied().filter(|&x| x > 0.0).collect();
         pos.sort_by(f64::total_cmp);
@@ -279,8 +314,9 @@ impl MatrixGreen {
             h *= 0.5;
             for nd in &mut all {
                 nd.w *= 0.5;
+                nd.ln_w -= std::f64::consts::LN_2;
             }
-            all.sort_by(|a, b| a.r.total_cmp(&b.r));
+            all.sort_by(|a, b| a.x.total_cmp(&b.x));
             let (cur, abs_sum) = cut_sums(&all, &probes, self.n);
             // scale: the pole part at the probes plus the cut part
             let mut scale = 0.0f64;
@@ -352,8 +388,10 @@ impl MatrixGreen {
                     })
                     .collect();
                 Node {
+                    x,
                     r,
                     w: step * r / PI,
+                    ln_w: (step / PI).ln() + x,
                     im,
                     re,
                 }
@@ -440,17 +478,41 @@ impl MatrixGreen {
                 }
             }
             None => {
+                // (1/π) ∫ e^{−rt} Im[(r e^{−iπ})^d (P⁻¹ − K⁻¹ D(r))] dr on the nodes, with
+                // D(r) = e^{−σr}(1 + σr) = 1 + O(r²): the integrand then decays as
+                // r^{d+1+min(α, 2)} at r = 0 instead of r^{d+1}; the part taken out,
+                // (1/π) ∫ e^{−rt} (−sin πd) r^d D(r) dr K⁻¹, is Σ_l σ^l/l! Γ(d+l+1) (t+σ)^{−d−l−1}
+                // times −sin(πd)/π K⁻¹
                 let d = kernel.exponent(alpha);
                 let theta = -PI * d;
                 let (st, ct) = theta.sin_cos();
+                let sig = self.sigma;
                 for nd in &self.nodes {
-                    let f = nd.w * (-nd.r * t).exp() * nd.r.powf(d);
+                    // w r^d e^{−rt} in logarithms: r^d overflows where r underflows
+                    let f = (nd.ln_w + d * nd.x - nd.r * t).exp();
                     if f == 0.0 {
                         continue;
                     }
-                    for ((o, re), im) in out.iter_mut().zip(&nd.re).zip(&nd.im) {
-                        *o += f * (st * re + ct * im);
+                    let sr = sig * nd.r;
+                    let damp = (-sr).exp() * (1.0 + sr);
+                    for (((o, re), im), ki) in
+                        out.iter_mut().zip(&nd.re).zip(&nd.im).zip(&self.kinv)
+                    {
+                        *o += f * (st * (re - ki * damp) + ct * im);
                     }
+                }
+                let ts = t + sig;
+                let gamma = |x: f64| {
+                    fracosc_special::gamma(x).map_err(|e| Error::NotConverged {
+                        what: "the Caputo kernels' closed-form part",
+                        detail: e.to_string(),
+                    })
+                };
+                let g1 = gamma(d + 1.0)?;
+                let g2 = gamma(d + 2.0)?;
+                let closed = st / PI * (g1 * ts.powf(-d - 1.0) + sig * g2 * ts.powf(-d - 2.0));
+                for (o, ki) in out.iter_mut().zip(&self.kinv) {
+                    *o += closed * ki;
                 }
             }
         }

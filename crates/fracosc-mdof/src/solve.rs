@@ -922,6 +922,15 @@ fn matrix_core(
         };
         match (derivative, has_y0 || has_y1) {
             (_, false) => {}
+            // at t = 0 the initial values themselves, as the single-oscillator solver and the
+            // modal route give them (for Riemann–Liouville and α ≥ 1 the limit of ẏ at 0+
+            // differs: −M⁻¹C y0 more at α = 1, infinite for 1 < α < 2)
+            _ if tk == 0.0 => {
+                for i in 0..n {
+                    y[i] += y0[i];
+                    yd[i] += y1[i];
+                }
+            }
             (Derivative::RiemannLiouville, true) => {
                 apply(MatrixKernel::DG, &my0, 1.0, &mut y, &mut ya)?;
                 apply(MatrixKernel::G, &my1, 1.0, &mut y, &mut ya)?;

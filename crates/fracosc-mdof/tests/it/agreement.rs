@@ -218,7 +218,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
     #[test]
     fn routes_agree_on_random_proportional_systems(
-        n in 1usize..=4, seed in 0u64..1_000_000, alpha in 0.1f64..0.95,
+        n in 1usize..=4, seed in 0u64..1_000_000, alpha in 0.02f64..1.98,
         a in 0.0f64..0.5, b in 0.0f64..0.2, caputo in proptest::bool::ANY, forced in proptest::bool::ANY,
     ) {
         prop_assume!(a + b > 1e-3);
@@ -268,4 +268,46 @@ fn uniform_grid_recurrence_matches_direct_exponentials() {
             worst / scale
         );
     }
+}
+
+/// Caputo initial conditions where the cut integrand of `H` (or `H₂`) decays slowly at
+/// `r = 0` (`r^α`, `r^{α−1}`; `r^{2α}`, `r^{2α−1}` after the leading term is taken out): the
+/// rule reaches `r = e^{−2000}` and below; the matrix route against the modal one (each mode
+/// by the single-oscillator solver).
+#[test]
+fn caputo_routes_agree_at_small_orders() {
+    for (n, seed, alpha) in [
+        (2, 30, 0.01),
+        (2, 31, 0.02),
+        (3, 32, 0.05),
+        (2, 37, 1.001),
+        (2, 33, 0.08),
+        (2, 34, 1.02),
+        (3, 35, 1.05),
+        (2, 36, 1.98),
+    ] {
+        let text = proportional(n, seed, alpha, 0.1, 0.05, "caputo", false);
+        let rel = compare(&text);
+        assert!(
+            rel <= MODAL_VS_MATRIX,
+            "n = {n}, alpha = {alpha}: {rel:e} of max|y|"
+        );
+    }
+}
+
+/// Below the cut rule's reach (`α` under about 0.0075 with Caputo initial values) the matrix
+/// route refuses by name; the modal route still answers.
+#[test]
+fn caputo_below_the_rules_reach_is_refused() {
+    let text = proportional(2, 38, 0.004, 0.1, 0.05, "caputo", false);
+    let m = model(&text);
+    let t = times();
+    match solve(&m, MdofMethod::Matrix, &t, Parallelism::Sequential) {
+        Err(fracosc_mdof::Error::MethodNotApplicable { method, reason }) => {
+            assert_eq!(method, "matrix");
+            assert!(reason.contains("alpha = 0.004"), "{reason}");
+        }
+        other => panic!("expected a refusal, got {other:?}"),
+    }
+    assert!(solve(&m, MdofMethod::Modal, &t, Parallelism::Sequential).is_ok());
 }
