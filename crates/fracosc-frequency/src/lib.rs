@@ -42,6 +42,7 @@
 
 mod error;
 mod frf;
+mod from_rest_mp;
 pub mod mp;
 mod psd;
 mod quad;

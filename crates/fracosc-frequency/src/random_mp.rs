@@ -10,6 +10,9 @@
 //! at `u = 0`; the distance of each node from its endpoint is computed directly, so nodes
 //! next to `ω = 0` keep their digits.
 
+pub use crate::from_rest_mp::{
+    FromRestMp, MAX_FROM_REST_DIGITS, MAX_FROM_REST_PANELS, from_rest_mp,
+};
 use crate::mp::{check_digits, verified};
 use crate::random::{breakpoints, finite};
 use crate::{Error, Oscillator, OscillatorMp, Psd};

@@ -7,7 +7,9 @@ use crate::common::{
 };
 use crate::error::{CliError, CliResult};
 use clap::Args;
-use fracosc::frequency::random_mp::{MAX_RANDOM_DIGITS, PsdMp, stationary_mp};
+use fracosc::frequency::random_mp::{
+    MAX_FROM_REST_DIGITS, MAX_RANDOM_DIGITS, PsdMp, from_rest_mp, stationary_mp,
+};
 use fracosc::frequency::{self as freq, Psd};
 use rug::Float;
 use serde_json::{Value, json};
@@ -29,9 +31,9 @@ pub struct RandomArgs {
     /// zero outside).
     #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     psd: String,
-    /// Correct significant digits wanted; above 15 the stationary variances come from the
-    /// verified arbitrary-precision quadrature (at most 200 digits; the variances from rest are
-    /// f64 only).
+    /// Correct significant digits wanted; above 15 the variances come from the verified
+    /// arbitrary-precision quadratures (at most 200 digits for the stationary variances, 60
+    /// for the variances from rest).
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
     /// Times for the variances from rest (white noise only): `--t`, `--t-range` or `--t-file`.
@@ -192,12 +194,40 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
                 "the variances from rest (--t, --t-range) are computed for white noise only",
             ));
         };
-        if digits > 15 {
+        if digits > MAX_FROM_REST_DIGITS {
             return Err(CliError::flag(
                 "--digits",
                 &digits.to_string(),
-                "the variances from rest (--t, --t-range, --t-file) are computed in f64 only (digits <= 15, relative error <= 1e-12); more digits are available for the stationary variances (no --t)",
+                format!(
+                    "the variances from rest (--t, --t-range, --t-file) are computed to at most {MAX_FROM_REST_DIGITS} digits"
+                ),
             ));
+        }
+        if digits > 15 {
+            let times = a.times.read_for(digits)?;
+            let prec = flag_precision(digits);
+            let tm = times.mp(prec)?;
+            let PsdMp::White { s0: s0_mp } = psd_mp(&spec, &a.psd, prec)? else {
+                return Err(CliError::flag("--psd", &a.psd, "white noise only"));
+            };
+            let r = from_rest_mp(&fo.mp(prec)?, &s0_mp, &tm, digits).map_err(map_err)?;
+            let rows: Vec<Vec<Option<String>>> = r
+                .iter()
+                .zip(&times.f)
+                .map(|(p, t)| {
+                    vec![
+                        Some(fmt_f64(*t)),
+                        Some(fmt_mp(&p.sigma2_y, digits)),
+                        Some(fmt_mp(&p.sigma2_ydot, digits)),
+                    ]
+                })
+                .collect();
+            if let Value::Object(map) = &mut js {
+                map.insert("t".into(), json!(times.f));
+                map.insert("sigma2_y".into(), column(&rows, 1));
+                map.insert("sigma2_ydot".into(), column(&rows, 2));
+            }
+            return render_cells(format, &["t", "sigma2_y", "sigma2_ydot"], &rows, js);
         }
         let times = a.times.read()?;
         let r = freq::from_rest(&fo.osc, s0, &times.f).map_err(map_err)?;

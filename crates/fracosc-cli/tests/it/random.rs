@@ -177,8 +177,8 @@ fn bad_input_names_the_flag() {
     );
     bad(&with(&["--psd", "white,1", "--t", "-1"]), &["--t"]);
     bad(
-        &with(&["--psd", "white,1", "--digits", "30", "--t", "1"]),
-        &["--digits", "f64 only"],
+        &with(&["--psd", "white,1", "--digits", "61", "--t", "1"]),
+        &["--digits", "at most 60"],
     );
     bad(
         &with(&["--psd", "white,1", "--digits", "201"]),
@@ -215,4 +215,21 @@ fn thirty_digits_meet_the_viscous_closed_forms() {
     // 0.3π/1.25 and 0.3π/0.5 to 30 digits (π = 3.14159265358979323846264338327950288…)
     assert_eq!(row[0], "7.53982236861550377231034411987e-1");
     assert_eq!(row[1], "1.88495559215387594307758602997e0");
+}
+
+#[test]
+fn twenty_digits_from_rest_meet_mpmath() {
+    // mpmath's quadrature of its own G at 20 digits (crates/fracosc-frequency/tests/data/
+    // reference.py): 1.8613984214753940761437569942175763e-1, 1.9029134869003854898...
+    let out = ok(&[
+        "random", "--m", "1", "--c", "1", "--k", "4", "--alpha", "1/2", "--psd", "white,1", "--t",
+        "0,0.5", "--digits", "20",
+    ]);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "t,sigma2_y,sigma2_ydot");
+    assert_eq!(lines[1], "0e0,0e0,0e0");
+    assert_eq!(
+        lines[2],
+        "5e-1,1.8613984214753940761e-1,1.9029134869003854898e0"
+    );
 }

@@ -4,6 +4,7 @@
 
 mod differential;
 mod errors;
+mod from_rest_mp;
 mod random;
 mod random_mp;
 mod reference;
