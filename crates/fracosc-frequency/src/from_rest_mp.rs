@@ -3,10 +3,10 @@
 //! function ([`fracosc_green::mp::eval`], each value verified by it to more digits than
 //! asked), integrated by Chebyshev interpolation on panels.
 //!
-//! Panels: uniform of length `≤ 4/|s₁|` (`s₁` the largest principal zero of `P`), and toward
+//! Panels: uniform of length `≤ 12/|s₁|` (`s₁` the largest principal zero of `P`), and toward
 //! `τ = 0`, where `G'²` has a `τ^{2−α}` term, graded by factors of 4 down to a `b` where the
-//! innermost piece `[0, b]` may take the leading terms `b³/(3m²)`, `b/m²`
-//! (`G = τ/m + O(τ^{3−α})`): `b^{1+(2−α)}(1 + c/m + k/m) ≤ 10^{−D−6} t_min`. On each
+//! innermost piece `[0, b]` may take the first two terms `G ≈ τ/m − c τ^{3−α}/(m²Γ(4−α))`
+//! (integrated in closed form): `b^{1+min(2(2−α), 2)}(1 + (c/m)² + k/m) ≤ 10^{−D−6} t_min`. On each
 //! panel the squares are sampled at `N + 1` Chebyshev points (`N = 16, 32, …, 256`, the
 //! points nested), the indefinite integral of the interpolant is summed by Clenshaw's
 //! recurrence at the requested times inside the panel and at its end, and `N` is doubled
@@ -25,9 +25,23 @@ use rug::float::Constant;
 /// Largest number of digits [`from_rest_mp`] accepts.
 pub const MAX_FROM_REST_DIGITS: u32 = 60;
 
-/// Largest number of uniform panels (each `≤ 4/|s₁|` long) [`from_rest_mp`] integrates:
-/// `t_max |s₁| ≤ 4·MAX_FROM_REST_PANELS`.
+/// Largest number of uniform panels (each `≤ 12/|s₁|` long) [`from_rest_mp`] integrates:
+/// `t_max |s₁| ≤ 12·MAX_FROM_REST_PANELS`.
 pub const MAX_FROM_REST_PANELS: usize = 400;
+
+/// Length of the uniform panels times `|s₁|` (`G²` oscillates like `e^{2i Im s₁ τ}`: a panel
+/// holds about two of its periods).
+const PANEL: f64 = 12.0;
+
+/// Work allowed for one call: the modelled single-core time of its Green's-function
+/// evaluations ([`gmp::Diagnostics::cost`]), in seconds. A call whose least work (every panel
+/// at its first two degrees, priced by evaluations at the smallest panel's end and at the
+/// largest time) exceeds it is refused before the panels are integrated; one that exceeds it
+/// while integrating stops there. Both with [`Error::NotConverged`].
+pub const FROM_REST_COST_BUDGET: f64 = 30.0;
+
+/// Samples of `G` (and of `G'`) a panel takes at least: its first two nested Chebyshev grids.
+const LEAST_SAMPLES: f64 = 33.0;
 
 /// Chebyshev degrees tried on a panel.
 const DEGREES: [usize; 5] = [16, 32, 64, 128, 256];
@@ -52,7 +66,7 @@ pub struct FromRestMp {
 /// # Errors
 /// [`Error::InvalidDigits`] outside `1..=`[`MAX_FROM_REST_DIGITS`]; [`Error::InvalidPsd`] for
 /// `s0` not positive and finite; [`Error::InvalidTime`] for a negative or non-finite time;
-/// [`Error::NotConverged`] when `t_max |s₁|` exceeds `4·`[`MAX_FROM_REST_PANELS`] (the
+/// [`Error::NotConverged`] when `t_max |s₁|` exceeds `12·`[`MAX_FROM_REST_PANELS`] (the
 /// message gives the largest time that fits) or a panel does not settle; the Green's
 /// function's own errors (e.g. its work budget at large `t`).
 ///
@@ -126,28 +140,28 @@ pub fn from_rest_mp(
         .iter()
         .map(|z| z.norm())
         .fold(0.0, f64::max);
-    let ell = if s1 > 0.0 { 4.0 / s1 } else { t_max / 8.0 };
+    let ell = if s1 > 0.0 { PANEL / s1 } else { t_max / 8.0 };
     let uniform = (t_max / ell).ceil();
     if uniform > MAX_FROM_REST_PANELS as f64 {
         return Err(Error::NotConverged {
             what: "the variances from rest",
             detail: format!(
-                "t = {t_max} needs {uniform} panels of length 4/|s1| = {ell:.3e}; the arbitrary-precision path integrates at most {MAX_FROM_REST_PANELS} (t up to {:.6e} here; use --digits 15 or fewer for longer times)",
+                "t = {t_max} needs {uniform} panels of length 12/|s1| = {ell:.3e}; the arbitrary-precision path integrates at most {MAX_FROM_REST_PANELS} (t up to {:.6e} here; use --digits 15 or fewer for longer times)",
                 ell * MAX_FROM_REST_PANELS as f64
             ),
         });
     }
     // panel ends: the graded ones toward 0, then uniform ones
     let b0 = ell.min(t_max);
-    // the innermost piece [0, b] takes the leading terms, whose relative error there is
-    // about (c/m) b^{2−α} + (k/m) b²; it is a fraction ≈ b/t_min of the integrals at the
-    // smallest time: b (b^{2−α} c/m + b² k/m + b^{2−α}) ≤ 10^{−D−6} t_min
+    // the innermost piece [0, b] takes the first two terms of G = τ/m − c τ^{3−α}/(m²Γ(4−α))
+    // + …, whose relative error there is about (c/m)² b^{2(2−α)} + (k/m) b²; it is a
+    // fraction ≈ b/t_min of the integrals at the smallest time
     let (mf, cf, kf) = (ap.m(), ap.c(), ap.k());
-    let beta = (2.0 - ap.alpha()).min(2.0);
-    let coef = 1.0 + cf / mf + kf / mf;
+    let gamma_exp = (2.0 * (2.0 - ap.alpha())).min(2.0);
+    let coef = 1.0 + (cf / mf).powi(2) + kf / mf;
     let target = 10f64.powf(-f64::from(digits) - 6.0) * b0.min(t_min);
     let mut inner = b0.min(t_min);
-    while inner * inner.powf(beta) * coef > target && inner > 0.0 {
+    while inner * inner.powf(gamma_exp) * coef > target && inner > 0.0 {
         inner /= 4.0;
     }
     let mut ends: Vec<Float> = Vec::new();
@@ -193,21 +207,25 @@ pub fn from_rest_mp(
     }
     let gdigits = digits + 6;
     let tol = 10f64.powf(-f64::from(digits) - 2.0);
+    // the least work, priced before integrating
+    let small = probe_cost(osc, &ap, &ends[0], gdigits)?;
+    let large = probe_cost(osc, &ap, &tm, gdigits)?;
+    let least = LEAST_SAMPLES * ends.len() as f64 * small.min(large);
+    if least > FROM_REST_COST_BUDGET {
+        return Err(over_budget(digits, least, "at least"));
+    }
+    let work = Work(std::sync::atomic::AtomicU64::new(0));
     let panels: Vec<Vec<[Float; 2]>> = starts
         .par_iter()
         .zip(ends.par_iter())
         .zip(inside.par_iter())
         .map(|((a, b), ins)| {
             let pts: Vec<Float> = ins.iter().map(|&i| Float::with_val(prec, &t[i])).collect();
-            panel(osc, a, b, &pts, gdigits, tol, prec, 0)
+            panel(osc, a, b, &pts, gdigits, tol, prec, 0, &work)
         })
         .collect::<Result<_, _>>()?;
     // cumulative sums
-    let m = Float::with_val(prec, osc.m());
-    let m2 = Float::with_val(prec, m.square_ref());
-    let f3 = Float::with_val(prec, first.square_ref()) * &first;
-    let mut acc_y = f3 / Float::with_val(prec, &m2 * 3u32);
-    let mut acc_d = Float::with_val(prec, &first / &m2);
+    let (mut acc_y, mut acc_d) = innermost(osc, &first, prec);
     let scale = Float::with_val(prec, Constant::Pi) * 2u32 * Float::with_val(prec, s0);
     let mut out: Vec<Option<FromRestMp>> = vec![None; t.len()];
     for (i, x) in t.iter().enumerate() {
@@ -245,6 +263,92 @@ pub fn from_rest_mp(
         .collect()
 }
 
+/// The modelled time spent so far ([`gmp::Diagnostics::cost`], in nanoseconds), shared by the
+/// panels.
+struct Work(std::sync::atomic::AtomicU64);
+
+impl Work {
+    /// Adds the cost of `values` and fails beyond [`FROM_REST_COST_BUDGET`].
+    fn add<'a>(
+        &self,
+        values: impl Iterator<Item = &'a gmp::MpValue>,
+        digits: u32,
+    ) -> Result<(), Error> {
+        let w: f64 = values.map(|v| v.diagnostics.cost).sum();
+        let ns = (w * 1e9) as u64;
+        let before = self.0.fetch_add(ns, std::sync::atomic::Ordering::Relaxed);
+        let total = (before + ns) as f64 * 1e-9;
+        if total > FROM_REST_COST_BUDGET {
+            return Err(over_budget(digits, total, "spent"));
+        }
+        Ok(())
+    }
+}
+
+/// The refusal beyond [`FROM_REST_COST_BUDGET`].
+fn over_budget(digits: u32, seconds: f64, how: &str) -> Error {
+    Error::NotConverged {
+        what: "the variances from rest",
+        detail: format!(
+            "the Green's-function evaluations at {digits} digits exceed the work budget ({how} {seconds:.0} s of modelled single-core time > {FROM_REST_COST_BUDGET} s): ask for fewer digits or shorter times, or --digits 15 or fewer (f64)"
+        ),
+    }
+}
+
+/// The evaluation method on a panel ending at `b`: near `τ = 0` the double series converges
+/// in a few rows whatever `α` (its rows shrink like `((c/m) τ^{2−α})^j` and `(k/m) τ²`); the
+/// automatic choice takes poles + cut above `α = 3/2`, whose rule needs nodes up to
+/// `r ≈ 1/τ`.
+fn method_for(osc: &Oscillator, b: f64) -> Method {
+    let (m, c, k, al) = (osc.m(), osc.c(), osc.k(), osc.alpha());
+    if (c / m) * b.powf(2.0 - al) <= 0.25 && (k / m) * b * b <= 0.25 {
+        Method::Series
+    } else {
+        Method::Auto
+    }
+}
+
+/// The modelled time of `G` and `G'` at `tau` (one evaluation of each).
+fn probe_cost(
+    osc: &OscillatorMp,
+    ap: &Oscillator,
+    tau: &Float,
+    gdigits: u32,
+) -> Result<f64, Error> {
+    let method = method_for(ap, tau.to_f64());
+    let u = gmp::eval(osc, tau, Kernel::G, gdigits, method)?;
+    let v = gmp::eval(osc, tau, Kernel::DG, gdigits, method)?;
+    Ok(u.diagnostics.cost + v.diagnostics.cost)
+}
+
+/// `[∫_0^b G², ∫_0^b G'²]` from `G ≈ Aτ − Bτ^e`, `G' ≈ A − B e τ^{e−1}`, `A = 1/m`,
+/// `B = c/(m² Γ(4−α))`, `e = 3 − α`.
+fn innermost(osc: &OscillatorMp, b: &Float, prec: u32) -> (Float, Float) {
+    let fl = |x: &Float| Float::with_val(prec, x);
+    let m = fl(osc.m());
+    let a = Float::with_val(prec, 1u32) / &m;
+    let e = Float::with_val(prec, 3u32 - osc.alpha());
+    let g4 = Float::with_val(prec, Float::with_val(prec, &e + 1u32).gamma_ref());
+    let bb = fl(osc.c()) / Float::with_val(prec, m.square_ref()) / g4;
+    let pw = |x: &Float| Float::with_val(prec, rug::ops::Pow::pow(b, x));
+    let a2 = Float::with_val(prec, a.square_ref());
+    let b2 = Float::with_val(prec, bb.square_ref());
+    let ab = Float::with_val(prec, &a * &bb);
+    // ∫ (Aτ − Bτ^e)² = A² b³/3 − 2AB b^{e+2}/(e+2) + B² b^{2e+1}/(2e+1)
+    let e2 = Float::with_val(prec, &e + 2u32);
+    let e21 = Float::with_val(prec, &e * 2u32) + 1u32;
+    let b3 = Float::with_val(prec, b.square_ref()) * b;
+    let y = Float::with_val(prec, &a2 * &b3) / 3u32
+        - Float::with_val(prec, &ab * pw(&e2)) * 2u32 / &e2
+        + Float::with_val(prec, &b2 * pw(&e21)) / &e21;
+    // ∫ (A − Beτ^{e−1})² = A² b − 2AB b^e + B² e² b^{2e−1}/(2e−1)
+    let e2m1 = Float::with_val(prec, &e * 2u32) - 1u32;
+    let esq = Float::with_val(prec, e.square_ref());
+    let d = Float::with_val(prec, &a2 * b) - Float::with_val(prec, &ab * pw(&e)) * 2u32
+        + Float::with_val(prec, &b2 * &esq) * pw(&e2m1) / &e2m1;
+    (y, d)
+}
+
 /// `[∫_a^x G², ∫_a^x G'²]` at every `x` of `pts` (inside `(a, b]`), then at `b` (last).
 #[allow(clippy::too_many_arguments)]
 fn panel(
@@ -256,6 +360,7 @@ fn panel(
     tol: f64,
     prec: u32,
     depth: u32,
+    work: &Work,
 ) -> Result<Vec<[Float; 2]>, Error> {
     let mid = Float::with_val(prec, a + b) / 2u32;
     let half = Float::with_val(prec, b - a) / 2u32;
@@ -266,6 +371,15 @@ fn panel(
         .collect();
     xs.push(Float::with_val(prec, 1));
     let pi = Float::with_val(prec, Constant::Pi);
+    let method = method_for(
+        &Oscillator::new(
+            osc.m().to_f64(),
+            osc.c().to_f64(),
+            osc.k().to_f64(),
+            osc.alpha().to_f64(),
+        )?,
+        b.to_f64(),
+    );
     let mut samples: Vec<[Float; 2]> = Vec::new(); // at cos(jπ/N), j = 0..=N, current N
     let mut prev: Option<Vec<[Float; 2]>> = None;
     let mut n_prev = 0usize;
@@ -284,22 +398,15 @@ fn panel(
                 Float::with_val(prec, &mid + Float::with_val(prec, &half * &x))
             })
             .collect();
-        let g = gmp::eval_batch(
-            osc,
-            &taus,
-            Kernel::G,
-            gdigits,
-            Method::Auto,
-            fracosc_green::Parallelism::Sequential,
-        )?;
-        let dg = gmp::eval_batch(
-            osc,
-            &taus,
-            Kernel::DG,
-            gdigits,
-            Method::Auto,
-            fracosc_green::Parallelism::Sequential,
-        )?;
+        let mut g = Vec::with_capacity(taus.len());
+        let mut dg = Vec::with_capacity(taus.len());
+        for tau in &taus {
+            let u = gmp::eval(osc, tau, Kernel::G, gdigits, method)?;
+            let v = gmp::eval(osc, tau, Kernel::DG, gdigits, method)?;
+            work.add([&u, &v].into_iter(), gdigits)?;
+            g.push(u);
+            dg.push(v);
+        }
         let fresh: Vec<[Float; 2]> = g
             .iter()
             .zip(&dg)
@@ -376,8 +483,18 @@ fn panel(
     // halve the panel
     let (left_pts, right_pts): (Vec<Float>, Vec<Float>) =
         pts.iter().cloned().partition(|x| *x <= mid);
-    let left = panel(osc, a, &mid, &left_pts, gdigits, tol, prec, depth + 1)?;
-    let right = panel(osc, &mid, b, &right_pts, gdigits, tol, prec, depth + 1)?;
+    let left = panel(osc, a, &mid, &left_pts, gdigits, tol, prec, depth + 1, work)?;
+    let right = panel(
+        osc,
+        &mid,
+        b,
+        &right_pts,
+        gdigits,
+        tol,
+        prec,
+        depth + 1,
+        work,
+    )?;
     let lt = left[left.len() - 1].clone();
     let mut out: Vec<[Float; 2]> = left[..left.len() - 1].to_vec();
     for v in right {

@@ -11,7 +11,7 @@
 //! next to `ω = 0` keep their digits.
 
 pub use crate::from_rest_mp::{
-    FromRestMp, MAX_FROM_REST_DIGITS, MAX_FROM_REST_PANELS, from_rest_mp,
+    FROM_REST_COST_BUDGET, FromRestMp, MAX_FROM_REST_DIGITS, MAX_FROM_REST_PANELS, from_rest_mp,
 };
 use crate::mp::{check_digits, verified};
 use crate::random::{breakpoints, finite};

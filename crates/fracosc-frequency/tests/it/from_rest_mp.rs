@@ -5,7 +5,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-use fracosc_frequency::random_mp::{MAX_FROM_REST_DIGITS, from_rest_mp};
+use fracosc_frequency::random_mp::{FromRestMp, MAX_FROM_REST_DIGITS, from_rest_mp};
 use fracosc_frequency::{Error, Oscillator, OscillatorMp, from_rest};
 use proptest::prelude::*;
 use rug::{Complex, Float};
@@ -122,6 +122,16 @@ fn refusals_name_what_is_allowed() {
         }
         other => panic!("{other:?}"),
     }
+    // α near 2 with k = 0: the graded panels toward 0 need more work than the budget; priced
+    // and refused before integrating
+    let hard = OscillatorMp::new(f(0.5), f(1.0), f(0.0), f(1.98)).expect("valid");
+    match from_rest_mp(&hard, &f(1.0), &[f(0.5), f(3.0)], 16) {
+        Err(e @ Error::NotConverged { .. }) => {
+            assert!(!e.is_bad_input());
+            assert!(e.to_string().contains("work budget"), "{e}");
+        }
+        other => panic!("{other:?}"),
+    }
     // t = 0 only: zero
     let r = from_rest_mp(&osc, &f(1.0), &[f(0.0)], 20).expect("zero");
     assert!(r[0].sigma2_y.is_zero() && r[0].sigma2_ydot.is_zero());
@@ -131,14 +141,25 @@ fn cases() -> u32 {
     if std::env::var_os("FRACOSC_EXTENSIVE").is_some() {
         48
     } else {
-        2
+        4
+    }
+}
+
+/// `from_rest_mp` at `digits`, `None` when it stops at its work budget (not bad input).
+fn within_budget(osc: &OscillatorMp, t: &[Float], digits: u32) -> Option<Vec<FromRestMp>> {
+    match from_rest_mp(osc, &f(1.0), t, digits) {
+        Ok(r) => Some(r),
+        Err(e @ Error::NotConverged { .. }) if e.to_string().contains("work budget") => None,
+        Err(e) => panic!("{digits} digits: {e}"),
     }
 }
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
-    /// Over the accepted range (0 < α < 2, k = 0 included): 12 digits against 18 digits
-    /// (agree to 1e-12), and against the f64 path (≤ 1e-12).
+    /// Over the accepted range (0 < α < 2, k = 0 included): 16 digits against 20 digits
+    /// (agree to 1e-16), and against the f64 path (≤ 1e-12); a request may stop at the work
+    /// budget (α near 2 with large c/m), never with another error, and then the one with
+    /// more digits stops too.
     #[test]
     fn agrees_with_itself_and_with_f64(
         m in 0.5f64..2.0, c in 0.05f64..3.0, k in prop_oneof![Just(0.0), 0.5f64..10.0],
@@ -147,12 +168,17 @@ proptest! {
         let osc = OscillatorMp::new(f(m), f(c), f(k), f(alpha)).expect("valid");
         let ts = [t1, t2];
         let t: Vec<Float> = ts.iter().map(|&x| f(x)).collect();
-        let a = from_rest_mp(&osc, &f(1.0), &t, 12).expect("12 digits");
-        let b = from_rest_mp(&osc, &f(1.0), &t, 18).expect("18 digits");
+        let Some(a) = within_budget(&osc, &t, 16) else {
+            prop_assert!(within_budget(&osc, &t, 20).is_none());
+            return Ok(());
+        };
+        let Some(b) = within_budget(&osc, &t, 20) else {
+            return Ok(());
+        };
         let lo = from_rest(&Oscillator::new(m, c, k, alpha).expect("valid"), 1.0, &ts).expect("f64");
         for ((x, y), z) in a.iter().zip(&b).zip(&lo) {
-            prop_assert!(rel(&x.sigma2_y, &y.sigma2_y) < 1e-12, "{} vs {}", x.sigma2_y, y.sigma2_y);
-            prop_assert!(rel(&x.sigma2_ydot, &y.sigma2_ydot) < 1e-12);
+            prop_assert!(rel(&x.sigma2_y, &y.sigma2_y) < 1e-16, "{} vs {}", x.sigma2_y, y.sigma2_y);
+            prop_assert!(rel(&x.sigma2_ydot, &y.sigma2_ydot) < 1e-16);
             prop_assert!(rel(&f(z.sigma2_y), &y.sigma2_y) < 1e-12, "f64 {} vs {}", z.sigma2_y, y.sigma2_y);
             prop_assert!(rel(&f(z.sigma2_ydot), &y.sigma2_ydot) < 1e-12);
         }

@@ -54,6 +54,12 @@ pub struct Diagnostics {
     pub digits_lost: f64,
     /// Attempts made (the precision is raised until the estimate meets the target).
     pub attempts: u32,
+    /// Modelled single-core time of every attempt, in seconds on the reference machine
+    /// (`1.5·10⁻⁴ s` per attempt, plus for the series `3.5·10⁻⁸ s` per term × limbs², for the
+    /// cut rule `(0.52 + 0.021 S)·10⁻⁶ s` per node × limbs², `S` the subtracted small-`r`
+    /// terms; calibrated at 100–400 bits, within a factor 2 there). Deterministic, so callers
+    /// can bound the work of many evaluations.
+    pub cost: f64,
 }
 
 /// A value with the method that produced it and its diagnostics.
@@ -165,6 +171,7 @@ pub fn eval(
             error_estimate: 0.0,
             digits_lost: 0.0,
             attempts: 1,
+            cost: 0.0,
         },
     };
     if t.is_zero() {
@@ -206,6 +213,7 @@ pub fn eval(
                     error_estimate: err,
                     digits_lost: 0.0,
                     attempts: 1,
+                    cost: 2.0 * SERIES_TERM_COST * limbs_sq(f64::from(bits)) * 40.0,
                 },
             }
         }

@@ -24,6 +24,25 @@ pub(super) fn cut_work_per_node(bits: f64) -> f64 {
     26.0 * limbs * limbs
 }
 
+/// Modelled time of one series term at one limb, in seconds (see [`Diagnostics::cost`]).
+pub(super) const SERIES_TERM_COST: f64 = 3.5e-8;
+
+/// Modelled time of one cut-rule node at one limb, in seconds, without subtracted terms.
+pub(super) const CUT_NODE_COST: f64 = 5.2e-7;
+
+/// Modelled time of one subtracted small-`r` term at one cut-rule node and one limb, in
+/// seconds.
+pub(super) const CUT_SUB_TERM_COST: f64 = 2.1e-8;
+
+/// Modelled fixed time of one attempt of either method (constants, zeros, set-up), in seconds.
+pub(super) const ATTEMPT_COST: f64 = 1.5e-4;
+
+/// `(bits/64 + 1)²`.
+pub(super) fn limbs_sq(bits: f64) -> f64 {
+    let l = bits / 64.0 + 1.0;
+    l * l
+}
+
 /// Largest number of nodes of one arbitrary-precision cut rule.
 pub(super) const MAX_CUT_NODES: f64 = 2e7;
 

@@ -29,6 +29,7 @@ pub(super) fn poles_cut_mp(
     let mut h_div = 1.0;
     let mut previous: Option<Float> = None;
     let mut spent = 0.0;
+    let mut cost = 0.0;
     let work = |dd: f64, h_div: f64| {
         let bits = bits_for(dd) as f64 + 32.0;
         cut_plan(&shape, kernel, tf, dd, strip, h_div).nf * cut_work_per_node(bits)
@@ -88,6 +89,7 @@ pub(super) fn poles_cut_mp(
             fl(prec, 0u32)
         };
         let cutv = cut_mp(p, &shape, t, kernel, prec, dd, strip, h_div)?;
+        cost += ATTEMPT_COST + cutv.cost;
         let total = fl(prec, &res + &zp) + &cutv.value;
         let scale = res_abs + zp.to_f64().abs() + cutv.abs_scale;
         let tot = total.to_f64().abs();
@@ -112,6 +114,7 @@ pub(super) fn poles_cut_mp(
                             error_estimate: rel.max(diff),
                             digits_lost: lost,
                             attempts: attempt,
+                            cost,
                         },
                     });
                 }
@@ -130,6 +133,7 @@ pub(super) fn poles_cut_mp(
                     error_estimate: rel,
                     digits_lost: lost,
                     attempts: attempt,
+                    cost,
                 },
             });
         }
@@ -258,6 +262,8 @@ pub(super) struct CutValue {
     pub(super) err: f64,
     pub(super) nodes: u64,
     pub(super) converged: bool,
+    /// Modelled time (see [`Diagnostics::cost`]).
+    pub(super) cost: f64,
 }
 
 /// The cut integral `∫_0^∞ e^{−rt} W_d(r) dr` at precision `prec`, aiming at `dd` digits:
@@ -466,6 +472,9 @@ pub(super) fn cut_mp(
         err,
         nodes: n,
         converged,
+        cost: n as f64
+            * (CUT_NODE_COST + CUT_SUB_TERM_COST * sub_count as f64)
+            * limbs_sq(f64::from(gp)),
     })
 }
 

@@ -17,12 +17,12 @@ pub(super) fn series_mp(
     // initial guess of the bits lost: Σ|terms| ≈ e^{s₊t} × (value at small t)
     let mut lost_bits = (sp * tf / LN_2).max(0.0) + 8.0;
     // truncate relative to the result: its size from the f64 evaluator, else from a first sum
-    let mut result_log2 = crate::Green::new(*ap)
-        .and_then(|g| g.eval(tf, kernel))
+    let mut result_log2 = f64_estimate(ap, tf, kernel)
         .ok()
         .filter(|v| v.is_finite() && *v != 0.0)
         .map(|v| v.abs().log2() - 12.0);
     let mut spent = 0.0;
+    let mut cost = 0.0;
     for attempt in 1..=6 {
         let prec_f = f64::from(bits_for(f64::from(digits) + 1.0)) + lost_bits.ceil() + 24.0;
         if prec_f.is_nan() || prec_f > MAX_BITS as f64 {
@@ -56,6 +56,7 @@ pub(super) fn series_mp(
         spent += work;
         let prec = prec64 as u32;
         let s = sum_series(p, t, kernel, prec, tol, result_log2)?;
+        cost += ATTEMPT_COST + s.terms as f64 * SERIES_TERM_COST * limbs_sq(f64::from(prec));
         let ratio_log2 = s.abs_sum_log2 - log2_abs(&s.sum);
         let u = 2f64.powf(-f64::from(prec));
         // rounding bound relative to the result, in log2
@@ -73,6 +74,7 @@ pub(super) fn series_mp(
                     error_estimate: rel,
                     digits_lost: (ratio_log2 / LOG2_10).max(0.0),
                     attempts: attempt,
+                    cost,
                 },
             });
         }
@@ -100,6 +102,31 @@ pub(super) fn series_mp(
     Err(Error::NotConverged {
         what: "double series",
         detail: "precision raised 6 times without meeting the target".into(),
+    })
+}
+
+/// The f64 evaluator's value at `t`, its [`crate::Green`] kept per thread for the last
+/// oscillator (building it costs far more than the series at small `t`, and batches and
+/// quadratures evaluate one oscillator many times).
+fn f64_estimate(ap: &Oscillator, t: f64, kernel: Kernel) -> Result<f64, Error> {
+    use std::cell::RefCell;
+    type Key = [u64; 4];
+    thread_local! {
+        static LAST: RefCell<Option<(Key, crate::Green)>> = const { RefCell::new(None) };
+    }
+    let key = [ap.m(), ap.c(), ap.k(), ap.alpha()].map(f64::to_bits);
+    LAST.with(|cell| {
+        let mut slot = cell.borrow_mut();
+        if slot.as_ref().is_none_or(|(k, _)| *k != key) {
+            *slot = Some((key, crate::Green::new(*ap)?));
+        }
+        match slot.as_ref() {
+            Some((_, g)) => g.eval(t, kernel),
+            None => Err(Error::NotConverged {
+                what: "the f64 estimate",
+                detail: "no evaluator".into(),
+            }),
+        }
     })
 }
 

@@ -204,6 +204,34 @@ fn the_poles_cut_cost_does_not_grow_with_t() {
 }
 
 #[test]
+fn the_modelled_cost_counts_the_work_done() {
+    // α near 2 with k = 0: the cut rule subtracts many small-r terms at raised precision; its
+    // per-node cost once went uncounted (a budget built on node counts ran 7x long)
+    let hard = OscillatorMp::new(
+        Float::with_val(64, 0.5),
+        Float::with_val(64, 1.0),
+        Float::with_val(64, 0.0),
+        Float::with_val(64, 1.98),
+    )
+    .expect("valid");
+    let t = Float::with_val(64, 1.0);
+    let cost = |p: &OscillatorMp, d: u32, m: Method| {
+        let v = mp::eval(p, &t, Kernel::G, d, m).expect("value");
+        assert!(v.diagnostics.cost > 0.0, "{v:?}");
+        (v.diagnostics.cost, v.diagnostics.terms)
+    };
+    let (hard_cost, hard_nodes) = cost(&hard, 28, Method::PolesCut);
+    let (easy_cost, easy_nodes) = cost(&paper(), 28, Method::PolesCut);
+    // comparable node counts, the subtracted terms make the hard one several times dearer
+    assert!(hard_nodes < 2 * easy_nodes, "{hard_nodes} {easy_nodes}");
+    assert!(hard_cost > 3.0 * easy_cost, "{hard_cost} {easy_cost}");
+    // more digits cost more, on either method
+    for m in [Method::Series, Method::PolesCut] {
+        assert!(cost(&paper(), 40, m).0 > cost(&paper(), 20, m).0, "{m:?}");
+    }
+}
+
+#[test]
 fn extreme_scales_give_a_typed_error_or_a_verified_value() {
     // m = 1e-140 once overflowed an integer in the precision plan (a panic)
     for (m, c, k, a) in [
