@@ -232,14 +232,14 @@ impl Frf {
         }
     }
 
+    /// The parts of `P(iω)` with `damper = c ω^α`.
     #[inline]
-    fn parts(&self, omega: f64) -> Parts {
+    fn parts(&self, omega: f64, damper: f64) -> Parts {
         // k − m ω², exactly as a double-double (hi, lo)
         let (w, dw) = two_prod(omega, omega);
         let (p, dp) = two_prod(self.m, w);
         let (s, ds) = two_sum(self.k, -p);
         let lo = ds - dp - self.m * dw;
-        let damper = self.damper(omega);
         let bc = damper * self.cos;
         let (t, dt) = two_sum(s, bc);
         Parts {
@@ -270,7 +270,43 @@ impl Frf {
     /// ```
     pub fn eval(&self, omega: f64) -> Result<Receptance, Error> {
         Self::check_omega(omega)?;
-        let Parts { a, b, damper } = self.parts(omega);
+        self.eval_with(omega, self.damper(omega))
+    }
+
+    /// [`Frf::eval`] and [`Frf::element`] at one frequency, sharing `c ω^α` (one `powf`
+    /// for both): the same values and errors as the two calls.
+    ///
+    /// # Errors
+    /// Each as its own method.
+    ///
+    /// # Examples
+    /// ```
+    /// use fracosc_frequency::{Frf, Oscillator};
+    /// let f = Frf::new(&Oscillator::new(1.0, 20.0, 400.0, std::f64::consts::FRAC_PI_4)?);
+    /// let (h, e) = f.eval_and_element(3.0);
+    /// assert_eq!(h?, f.eval(3.0)?);
+    /// assert_eq!(e?, f.element(3.0)?);
+    /// # Ok::<(), fracosc_frequency::Error>(())
+    /// ```
+    #[inline]
+    pub fn eval_and_element(
+        &self,
+        omega: f64,
+    ) -> (Result<Receptance, Error>, Result<Element, Error>) {
+        if let Err(e) = Self::check_omega(omega) {
+            return (Err(e.clone()), Err(e));
+        }
+        let damper = self.damper(omega);
+        (
+            self.eval_with(omega, damper),
+            self.element_with(omega, damper),
+        )
+    }
+
+    /// [`Frf::eval`] at a valid `omega` with `damper = c ω^α`.
+    #[inline]
+    fn eval_with(&self, omega: f64, damper: f64) -> Result<Receptance, Error> {
+        let Parts { a, b, damper } = self.parts(omega, damper);
         if !(a.is_finite() && b.is_finite() && damper.is_finite()) {
             return Err(self.out_of_range(omega));
         }
@@ -309,6 +345,7 @@ impl Frf {
         })
     }
 
+    #[cold]
     fn out_of_range(&self, omega: f64) -> Error {
         Error::OutOfRange {
             quantity: "H(i omega)",
@@ -316,6 +353,8 @@ impl Frf {
         }
     }
 
+    #[cold]
+    #[inline(never)]
     fn eval_fallback(&self, omega: f64) -> Result<Receptance, Error> {
         let osc = mp::Exact::from_f64(self.m, self.c, self.k, self.alpha);
         let w = Float::with_val(53, omega);
@@ -374,7 +413,12 @@ impl Frf {
     /// ```
     pub fn element(&self, omega: f64) -> Result<Element, Error> {
         Self::check_omega(omega)?;
-        let damper = self.damper(omega);
+        self.element_with(omega, self.damper(omega))
+    }
+
+    /// [`Frf::element`] at a valid `omega` with `damper = c ω^α`.
+    #[inline]
+    fn element_with(&self, omega: f64, damper: f64) -> Result<Element, Error> {
         if !damper.is_finite() {
             return Err(Error::OutOfRange {
                 quantity: "c omega^alpha",

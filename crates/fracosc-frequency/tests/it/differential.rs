@@ -124,6 +124,31 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(2000), rng_seed: proptest::test_runner::RngSeed::Fixed(13), ..ProptestConfig::default() })]
+
+    /// The shared `c ω^α` changes nothing: the same values bit for bit and the same errors
+    /// (ω = 0, ω < 0, beyond the f64 range and non-finite ω included).
+    #[test]
+    fn eval_and_element_is_the_two_calls(
+        o in params(),
+        r in -3.0f64..3.0,
+        special in prop_oneof![
+            6 => Just(None),
+            1 => prop_oneof![
+                Just(0.0), Just(-1.0), Just(f64::NAN), Just(f64::INFINITY), Just(1e300),
+                Just(1e-300), Just(5e-324),
+            ].prop_map(Some),
+        ],
+    ) {
+        let w = special.unwrap_or_else(|| omega_for(&o, r));
+        let f = Frf::new(&o);
+        let (h, e) = f.eval_and_element(w);
+        prop_assert_eq!(h, f.eval(w));
+        prop_assert_eq!(e, f.element(w));
+    }
+}
+
 /// The worst errors over a fixed seeded sweep (printed with `--nocapture`; asserted above).
 #[test]
 fn worst_case_sweep() {
