@@ -439,105 +439,239 @@ pub fn fmt_f64(x: f64) -> String {
     }
 }
 
+/// Bytes [`write_exp`] may write from where it starts (the text itself is at most 24).
+pub const EXP_ROOM: usize = 40;
+
 /// Appends the finite, non-zero `x` in the form of `format!("{x:e}")` (shortest round-trip
-/// digits, one before the point, `e` and the decimal exponent), with the digits from `zmij`
-/// below 1e15: several times faster than `core::fmt`, the same text (a test compares the
-/// two).
+/// digits, one before the point, `e` and the decimal exponent): [`write_exp`] into a stack
+/// buffer, appended once.
 pub fn push_exp(out: &mut Vec<u8>, x: f64) {
-    if may_tie(x) {
-        // the exact value may lie halfway between two shortest candidates, where zmij rounds
-        // to even and core::fmt does not: core::fmt decides
-        use std::io::Write;
-        let _ = write!(out, "{x:e}");
-        return;
-    }
-    let mut buf = zmij::Buffer::new();
-    let s = buf.format_finite(x).as_bytes();
-    // the text is assembled in a stack buffer and appended once
-    let mut src = [b'0'; 32];
-    copy_short(&mut src, 0, s);
-    let len = s.len();
-    let mut o = [0u8; 40];
-    let (mut n, start) = if src[0] == b'-' {
-        o[0] = b'-';
-        (1, 1)
-    } else {
-        (0, 0)
-    };
-    let e_at = (len.saturating_sub(6)..len).find(|&i| src[i] == b'e');
-    let exp10 = if let Some(at) = e_at {
-        // the scientific form `d.ddde±x` is that of core::fmt without the `+`
-        let plus = usize::from(src[at + 1] == b'+');
-        copy_short(&mut o, n, &src[start..=at]);
-        n += at + 1 - start;
-        copy_short(&mut o, n, &src[at + 1 + plus..len]);
-        n += len - at - 1 - plus;
-        out.extend_from_slice(&o[..n]);
-        return;
-    } else if src[start] == b'0' {
-        // `0.000ddd`
-        let mut i = start + 2;
-        while src[i] == b'0' {
-            i += 1;
-        }
-        o[n] = src[i];
-        n += 1;
-        if i + 1 < len {
-            o[n] = b'.';
-            copy_short(&mut o, n + 1, &src[i + 1..len]);
-            n += len - i;
-        }
-        (start + 1) as i32 - i as i32
-    } else {
-        // `iii.fff` (`iii.0` for an integer): the digits without the point, trailing zeros
-        // dropped
-        let point = (start..len).find(|&i| src[i] == b'.').unwrap_or(len);
-        let mut d = [0u8; 40];
-        let ni = point - start;
-        copy_short(&mut d, 0, &src[start..point]);
-        let mut k = ni;
-        if point + 1 < len {
-            copy_short(&mut d, ni, &src[point + 1..len]);
-            k += len - point - 1;
-        }
-        while k > 1 && d[k - 1] == b'0' {
-            k -= 1;
-        }
-        o[n] = d[0];
-        n += 1;
-        if k > 1 {
-            o[n] = b'.';
-            copy_short(&mut o, n + 1, &d[1..k]);
-            n += k;
-        }
-        ni as i32 - 1
-    };
-    o[n] = b'e';
-    n += 1;
-    let mut e = exp10;
-    if e < 0 {
-        o[n] = b'-';
-        n += 1;
-        e = -e;
-    }
-    let e = e as u32;
-    if e >= 100 {
-        o[n] = b'0' + (e / 100) as u8;
-        n += 1;
-    }
-    if e >= 10 {
-        o[n] = b'0' + (e / 10 % 10) as u8;
-        n += 1;
-    }
-    o[n] = b'0' + (e % 10) as u8;
-    n += 1;
+    let mut o = [0u8; EXP_ROOM];
+    let n = write_exp(&mut o, x);
     out.extend_from_slice(&o[..n]);
 }
 
-/// `dst[at..at + src.len()] = src`.
+/// `e` and the decimal exponent for −324 ≤ e ≤ 308 (every exponent an f64 has), padded to 7
+/// bytes, its length in the eighth: written with one 8-byte move.
+const EXPS: [[u8; 8]; 633] = {
+    let mut t = [[0u8; 8]; 633];
+    let mut i = 0;
+    while i < t.len() {
+        let e = i as i32 - 324;
+        let mut r = [0u8; 8];
+        r[0] = b'e';
+        let mut n = 1;
+        if e < 0 {
+            r[1] = b'-';
+            n = 2;
+        }
+        let u = e.unsigned_abs();
+        if u >= 100 {
+            r[n] = b'0' + (u / 100) as u8;
+            n += 1;
+        }
+        if u >= 10 {
+            r[n] = b'0' + (u / 10 % 10) as u8;
+            n += 1;
+        }
+        r[n] = b'0' + (u % 10) as u8;
+        r[7] = n as u8 + 1;
+        t[i] = r;
+        i += 1;
+    }
+    t
+};
+
+/// Writes `e` and the exponent `e10` (−324 ≤ e10 ≤ 308) at `d[at..]` (8 bytes written);
+/// returns the end of the text.
 #[inline(always)]
-fn copy_short<const N: usize>(dst: &mut [u8; N], at: usize, src: &[u8]) {
-    dst[at..at + src.len()].copy_from_slice(src);
+fn put_exp(d: &mut [u8], at: usize, e10: i32) -> usize {
+    let r = &EXPS[(e10 + 324) as usize];
+    d[at..at + 8].copy_from_slice(r);
+    at + usize::from(r[7])
+}
+
+/// `d[at..at + src.len()] = src` (`src.len() ≤ 32`) by fixed-size moves: overlapping pairs
+/// of 16, 8, 4 or 2 bytes (a copy of variable length is a call to `memmove`). `d` needs room
+/// for 16 bytes from `at`.
+#[inline(always)]
+fn copy_var(d: &mut [u8], at: usize, src: &[u8]) {
+    let n = src.len();
+    if n >= 16 {
+        d[at..at + 16].copy_from_slice(&src[..16]);
+        d[at + n - 16..at + n].copy_from_slice(&src[n - 16..]);
+    } else if n >= 8 {
+        d[at..at + 8].copy_from_slice(&src[..8]);
+        d[at + n - 8..at + n].copy_from_slice(&src[n - 8..]);
+    } else if n >= 4 {
+        d[at..at + 4].copy_from_slice(&src[..4]);
+        d[at + n - 4..at + n].copy_from_slice(&src[n - 4..]);
+    } else if n >= 2 {
+        d[at..at + 2].copy_from_slice(&src[..2]);
+        d[at + n - 2..at + n].copy_from_slice(&src[n - 2..]);
+    } else if n == 1 {
+        d[at] = src[0];
+    }
+}
+
+/// The position of the first `.` in the first 8 bytes of `s` (`s.len() ≥ 8`), if any: the
+/// lowest byte of `s ^ "........"` that is zero (a borrow marks only bytes above a true
+/// match).
+#[inline(always)]
+fn point_in_8(s: &[u8]) -> Option<usize> {
+    let w = u64::from_le_bytes([s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]]);
+    let z = w ^ 0x2e2e_2e2e_2e2e_2e2e;
+    let hit = z.wrapping_sub(0x0101_0101_0101_0101) & !z & 0x8080_8080_8080_8080;
+    (hit != 0).then(|| (hit.trailing_zeros() / 8) as usize)
+}
+
+/// Writes the `{:e}` form of the value whose `zmij` text (of its magnitude) is `s`, with a
+/// `-` first when `neg`, at the start of `o`; returns its length. Reads `s` only and writes
+/// `o` only (no byte is read back from where it was just written, except the trailing zeros
+/// of an integer).
+#[inline(always)]
+fn assemble(o: &mut [u8; EXP_ROOM], s: &[u8], neg: bool) -> usize {
+    let l = s.len();
+    o[0] = b'-';
+    let n0 = usize::from(neg);
+    let d = &mut o[n0..n0 + EXP_ROOM - 1];
+    // zmij writes `d.ddde±x` outside 1e-5 ≤ |x| < 1e16 (the `e` 3 to 5 bytes before the
+    // end), `iii.fff` or `0.000fff` inside
+    let e_at = if s[l - 3] == b'e' {
+        l - 3
+    } else if l >= 4 && s[l - 4] == b'e' {
+        l - 4
+    } else if l >= 5 && s[l - 5] == b'e' {
+        l - 5
+    } else {
+        0
+    };
+    let end = if e_at != 0 {
+        // the form of core::fmt without the `+`
+        copy_var(d, 0, s);
+        if s[e_at + 1] == b'+' {
+            d[e_at + 1] = s[e_at + 2];
+            d[e_at + 2] = s[e_at + 3];
+            if l - e_at == 5 {
+                d[e_at + 3] = s[e_at + 4];
+            }
+            l - 1
+        } else {
+            l
+        }
+    } else if s[0] != b'0' {
+        // `iii.fff` (`iii.0` for an integer), the point at `p` (1 ≤ p ≤ 16): the digits are
+        // `iiifff` (zmij's fraction has no trailing zeros; an integer's digits may)
+        let p = match (l >= 8).then(|| point_in_8(s)).flatten() {
+            Some(p) => p,
+            None => {
+                let mut p = 1;
+                while s[p] != b'.' {
+                    p += 1;
+                }
+                p
+            }
+        };
+        d[0] = s[0];
+        d[1] = b'.';
+        copy_var(d, 2, &s[1..p]);
+        let end = if l == p + 2 && s[p + 1] == b'0' {
+            let mut end = p + 1;
+            while end > 2 && d[end - 1] == b'0' {
+                end -= 1;
+            }
+            // a single digit has no point
+            if end == 2 { 1 } else { end }
+        } else {
+            copy_var(d, p + 1, &s[p + 1..]);
+            l
+        };
+        put_exp(d, end, p as i32 - 1)
+    } else {
+        // `0.000fff`: the first significant digit at `i` (2 ≤ i ≤ 6)
+        let mut i = 2;
+        while s[i] == b'0' {
+            i += 1;
+        }
+        d[0] = s[i];
+        d[1] = b'.';
+        copy_var(d, 2, &s[i + 1..]);
+        let end = if l - i > 1 { l - i + 1 } else { 1 };
+        put_exp(d, end, 1 - i as i32)
+    };
+    n0 + end
+}
+
+/// Writes the finite, non-zero `x` in the form of `format!("{x:e}")` at the start of `o` and
+/// returns its length (at most 24; the rest of `o` is scratch). The digits are `zmij`'s
+/// shortest round-trip digits (several times faster than `core::fmt`, the same text: a test
+/// compares the two), rearranged from its text by fixed-size moves; core::fmt decides the
+/// values whose exact decimal may be a tie (see [`may_tie`]).
+#[inline]
+pub fn write_exp(o: &mut [u8; EXP_ROOM], x: f64) -> usize {
+    if may_tie(x) {
+        return write_core(o, x);
+    }
+    let mut buf = zmij::Buffer::new();
+    assemble(
+        o,
+        buf.format_finite(x.abs()).as_bytes(),
+        x.is_sign_negative(),
+    )
+}
+
+/// Writes the cells of `row` separated by commas (an empty cell for `None`, `0e0` for ±0,
+/// else the text of [`write_exp`]) at the start of `out`; returns the length. `R`, the room,
+/// must be at least `N · (EXP_ROOM + 1)` (checked when compiled). The `zmij` digits of all
+/// cells come first and are rearranged after, when their stores are long done (reading a
+/// text just written by narrower stores waits for them).
+#[inline]
+pub fn write_cells<const N: usize, const R: usize>(
+    out: &mut [u8; R],
+    row: &[Option<f64>; N],
+) -> usize {
+    const { assert!(R >= N * (EXP_ROOM + 1)) };
+    let mut bufs: [zmij::Buffer; N] = std::array::from_fn(|_| zmij::Buffer::new());
+    let mut j = 0;
+    let texts: [Option<&[u8]>; N] = bufs.each_mut().map(|b| {
+        let x = row[j];
+        j += 1;
+        match x {
+            Some(x) if x != 0.0 && !may_tie(x) => Some(b.format_finite(x.abs()).as_bytes()),
+            _ => None,
+        }
+    });
+    let mut n = 0;
+    for (j, (x, text)) in row.iter().zip(texts).enumerate() {
+        if j > 0 {
+            out[n] = b',';
+            n += 1;
+        }
+        let Some(x) = *x else { continue };
+        // n ≤ j · (EXP_ROOM + 1) + 1 here, so the room is always there (R, checked above)
+        let Some(room) = out[n..].first_chunk_mut::<EXP_ROOM>() else {
+            break;
+        };
+        n += match text {
+            Some(s) => assemble(room, s, x.is_sign_negative()),
+            None if x == 0.0 => {
+                room[..3].copy_from_slice(b"0e0");
+                3
+            }
+            None => write_core(room, x),
+        };
+    }
+    n
+}
+
+/// `{x:e}` by core::fmt into `o`; its length.
+#[cold]
+fn write_core(o: &mut [u8; EXP_ROOM], x: f64) -> usize {
+    use std::io::Write;
+    let mut w: &mut [u8] = &mut o[..];
+    // at most 24 bytes: the write cannot fail
+    let _ = write!(w, "{x:e}");
+    EXP_ROOM - w.len()
 }
 
 /// Whether the exact decimal value of `x` has at most 18 significant digits, or `x` is an
@@ -630,6 +764,50 @@ mod exp_form {
                     assert_eq!(fast(v), format!("{v:e}"), "{v:?}");
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod cells {
+    use super::*;
+
+    /// The line `write_cells` writes for `row`, as text.
+    fn line(row: &[Option<f64>; 5]) -> String {
+        let mut o = [0u8; 5 * (EXP_ROOM + 1)];
+        let n = write_cells(&mut o, row);
+        String::from_utf8(o[..n].to_vec()).expect("ASCII")
+    }
+
+    #[test]
+    fn a_row_is_its_cells_by_core_fmt_joined() {
+        let cell = |x: &Option<f64>| match x {
+            None => String::new(),
+            Some(x) if *x == 0.0 => "0e0".into(),
+            Some(x) => format!("{x:e}"),
+        };
+        // random bits, values of few significant bits (the halfway cases), zeros and gaps
+        // (seeded), five to a row so that every kind meets every position
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut pool = Vec::new();
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let v = match state % 8 {
+                0 => None,
+                1 => Some(if state & 8 == 0 { 0.0 } else { -0.0 }),
+                2 => Some(((state >> 20) % 4000) as f64 * 2f64.powi((state % 180) as i32 - 90)),
+                _ => Some(f64::from_bits(state)),
+            };
+            if v.is_none_or(f64::is_finite) {
+                pool.push(v);
+            }
+        }
+        for row in pool.chunks_exact(5) {
+            let row: [Option<f64>; 5] = [row[0], row[1], row[2], row[3], row[4]];
+            let want = row.iter().map(cell).collect::<Vec<_>>().join(",");
+            assert_eq!(line(&row), want, "{row:?}");
         }
     }
 }

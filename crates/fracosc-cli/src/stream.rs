@@ -130,6 +130,65 @@ impl Write for Out {
     }
 }
 
+/// Text built in place: a buffer kept at its full length with a cursor, so every cell is
+/// formatted straight into it (no string per cell, no copy of variable length), and its
+/// allocation is reused from chunk to chunk (no page faults after the first chunk).
+#[derive(Debug, Default)]
+pub struct Text {
+    buf: Vec<u8>,
+    len: usize,
+}
+
+impl Text {
+    /// An empty text.
+    pub fn new() -> Text {
+        Text::default()
+    }
+
+    /// Empties the text, keeping its allocation.
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    /// The text so far.
+    pub fn as_bytes(&self) -> &[u8] {
+        &self.buf[..self.len]
+    }
+
+    /// Makes room for `n` more bytes.
+    #[inline]
+    pub fn reserve(&mut self, n: usize) {
+        if self.len + n > self.buf.len() {
+            self.grow(n);
+        }
+    }
+
+    #[cold]
+    fn grow(&mut self, n: usize) {
+        let want = (self.len + n).max(2 * self.buf.len()).max(1 << 12);
+        self.buf.resize(want, 0);
+    }
+
+    /// Appends one byte (after [`Text::reserve`] made room; else it grows first).
+    #[inline]
+    pub fn byte(&mut self, b: u8) {
+        self.reserve(1);
+        self.buf[self.len] = b;
+        self.len += 1;
+    }
+
+    /// Appends a CSV line: the cells of `row` as [`write_cells`](crate::common::write_cells)
+    /// writes them (`R` ≥ `N · (EXP_ROOM + 1)`, its room) and a newline.
+    #[inline]
+    pub fn csv_line<const N: usize, const R: usize>(&mut self, row: &[Option<f64>; N]) {
+        self.reserve(R + 1);
+        if let Some(room) = self.buf[self.len..].first_chunk_mut::<R>() {
+            self.len += crate::common::write_cells(room, row);
+        }
+        self.byte(b'\n');
+    }
+}
+
 /// Writes a CSV row of numeric cells (numbers never need quoting).
 pub fn csv_row<S: AsRef<str>>(out: &mut Out, cells: &[S]) -> CliResult<()> {
     for (i, c) in cells.iter().enumerate() {
@@ -199,6 +258,32 @@ impl<'o> Json<'o> {
         }
         self.first_item = false;
         self.value(v)
+    }
+
+    /// One element of the open array: the cell [`fmt_f64`](crate::common::fmt_f64) gives for
+    /// a finite `x` as a JSON string, or `null` for `None` (the bytes of
+    /// `item(&fmt_f64(x))`: the cell's characters need no escapes), without a string per
+    /// cell.
+    pub fn item_f64(&mut self, x: Option<f64>) -> CliResult<()> {
+        use crate::common::{EXP_ROOM, write_exp};
+        if !self.first_item {
+            self.out.put(b",")?;
+        }
+        self.first_item = false;
+        let Some(x) = x else {
+            return self.out.put(b"null");
+        };
+        let mut b = [b'"'; EXP_ROOM + 2];
+        let n = if x == 0.0 {
+            b[1..4].copy_from_slice(b"0e0");
+            3
+        } else if let Some(room) = b[1..].first_chunk_mut::<EXP_ROOM>() {
+            write_exp(room, x)
+        } else {
+            0
+        };
+        b[n + 1] = b'"';
+        self.out.put(&b[..n + 2])
     }
 
     /// Closes the open array.

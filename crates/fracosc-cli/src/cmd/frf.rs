@@ -4,7 +4,7 @@
 
 use crate::common::{self, Format, Num, OscArgs, check_digits, fmt_f64, fmt_mp, num_f64, num_mp};
 use crate::error::{CliError, CliResult};
-use crate::stream::{Json, Out, Progress, chunks, csv_row, expect_slow};
+use crate::stream::{Json, Out, Progress, Text, chunks, csv_row, expect_slow};
 use clap::Args;
 use fracosc::frequency::{self as freq, Frf, Oscillator, OscillatorMp, Response, mp};
 use rug::Float;
@@ -208,6 +208,7 @@ fn read_omegas(a: &FrfArgs) -> CliResult<Omegas> {
         return Err(CliError::flag(flag, src, "with --log, W0 must be > 0"));
     }
     let last = (n - 1) as f64;
+    let (l0, l1) = (w0.ln(), w1.ln());
     let f = (0..n)
         .map(|i| {
             if i == 0 {
@@ -215,7 +216,7 @@ fn read_omegas(a: &FrfArgs) -> CliResult<Omegas> {
             } else if i + 1 == n {
                 w1
             } else if a.log {
-                (w0.ln() + (w1.ln() - w0.ln()) * (i as f64) / last).exp()
+                (l0 + (l1 - l0) * (i as f64) / last).exp()
             } else {
                 w0 + (w1 - w0) * (i as f64) / last
             }
@@ -392,29 +393,36 @@ fn unbounded_at(flag: &str, w: &str, e: freq::Error) -> CliError {
     }
 }
 
+/// `re, im, abs, phase` at the frequency `i` beyond the f64 range of an intermediate: the
+/// verified rug path at 17 digits, rounded to f64.
+#[cold]
+#[inline(never)]
+fn h_mp(fo: &FreqOsc, om: &Omegas, i: usize) -> CliResult<[f64; 4]> {
+    let prec = common::flag_precision(17);
+    let wm = om.mp_at(i, prec)?;
+    let r = mp::receptance(&fo.mp(prec)?, &wm, 17).map_err(map_err)?;
+    let abs = r.abs.to_f64();
+    if !(abs.is_normal()) {
+        return Err(CliError::Compute(format!(
+            "|H| at omega = {} is outside the f64 range; --digits 16 or more prints it",
+            fmt_f64(om.f[i])
+        )));
+    }
+    Ok([r.re, r.im, r.abs, r.phase].map(|x| x.to_f64()))
+}
+
 /// One f64 row: `omega, re, im, abs, phase, loss_factor, k_eq, c_eq` (`None`: an empty
 /// cell), every value checked finite.
+#[inline]
 fn row_f64(frf: &Frf, fo: &FreqOsc, om: &Omegas, i: usize) -> CliResult<[Option<f64>; 8]> {
     let w = om.f[i];
-    let h = match frf.eval(w) {
+    let (h, e) = frf.eval_and_element(w);
+    let h = match h {
         Ok(h) => [h.re, h.im, h.abs, h.phase],
-        Err(freq::Error::OutOfRange { .. }) => {
-            // beyond the f64 range of an intermediate: the verified rug path at 17 digits
-            let prec = common::flag_precision(17);
-            let wm = om.mp_at(i, prec)?;
-            let r = mp::receptance(&fo.mp(prec)?, &wm, 17).map_err(map_err)?;
-            let abs = r.abs.to_f64();
-            if !(abs.is_normal()) {
-                return Err(CliError::Compute(format!(
-                    "|H| at omega = {} is outside the f64 range; --digits 16 or more prints it",
-                    fmt_f64(w)
-                )));
-            }
-            [r.re, r.im, r.abs, r.phase].map(|x| x.to_f64())
-        }
+        Err(freq::Error::OutOfRange { .. }) => h_mp(fo, om, i)?,
         Err(e) => return Err(unbounded_at(om.flag, &fmt_f64(w), e)),
     };
-    let e = frf.element(w).map_err(map_err)?;
+    let e = e.map_err(map_err)?;
     let [re, im, abs, phase] = h;
     let row = [
         Some(w),
@@ -441,17 +449,24 @@ fn row_f64(frf: &Frf, fo: &FreqOsc, om: &Omegas, i: usize) -> CliResult<[Option<
     Ok(row)
 }
 
-/// The rows of `range`, computed in parallel into `rows` (cleared first, its allocation
-/// kept from chunk to chunk); the first error in row order.
+/// The rows of `range`, computed in parallel (in turn when `serial`) into `rows` (cleared
+/// first, its allocation kept from chunk to chunk); the first error in row order.
 fn chunk_f64(
     frf: &Frf,
     fo: &FreqOsc,
     om: &Omegas,
     range: std::ops::Range<usize>,
     rows: &mut Vec<[Option<f64>; 8]>,
+    serial: bool,
 ) -> CliResult<()> {
     use rayon::prelude::*;
     rows.clear();
+    if serial {
+        for i in range {
+            rows.push(row_f64(frf, fo, om, i)?);
+        }
+        return Ok(());
+    }
     let start = range.start;
     rows.par_extend(
         range
@@ -466,35 +481,37 @@ fn chunk_f64(
     Ok(())
 }
 
-/// Appends an f64 cell as [`fmt_f64`] formats it.
-fn push_f64(out: &mut Vec<u8>, x: f64) {
-    if x == 0.0 {
-        out.extend_from_slice(b"0e0");
-    } else {
-        common::push_exp(out, x);
-    }
+/// Appends the CSV line of `row` (an empty cell for `None`), every cell as [`fmt_f64`]
+/// formats it.
+#[inline]
+fn csv_line(t: &mut Text, row: &[Option<f64>; 8]) {
+    t.csv_line::<8, { 8 * (common::EXP_ROOM + 1) }>(row);
 }
 
-/// The CSV text of `rows` (empty cell for `None`), formatted in parallel pieces.
-fn csv_text(rows: &[[Option<f64>; 8]]) -> Vec<Vec<u8>> {
+/// Rows computed before they are formatted, on one thread (the computations of neighbouring
+/// rows overlap in the processor, and their formatting too).
+const BATCH: usize = 64;
+
+/// Rows formatted per parallel piece of text.
+const PIECE: usize = 512;
+
+/// The CSV text of `rows` in parallel pieces of [`PIECE`] rows, into `pieces` (their
+/// allocations kept from chunk to chunk); the number of pieces used.
+fn csv_text(rows: &[[Option<f64>; 8]], pieces: &mut Vec<Text>) -> usize {
     use rayon::prelude::*;
-    rows.par_chunks(512)
-        .map(|part| {
-            let mut b = Vec::with_capacity(part.len() * 8 * 24);
+    let used = rows.len().div_ceil(PIECE);
+    if pieces.len() < used {
+        pieces.resize_with(used, Text::new);
+    }
+    rows.par_chunks(PIECE)
+        .zip(pieces.par_iter_mut())
+        .for_each(|(part, t)| {
+            t.clear();
             for row in part {
-                for (j, x) in row.iter().enumerate() {
-                    if j > 0 {
-                        b.push(b',');
-                    }
-                    if let Some(x) = x {
-                        push_f64(&mut b, *x);
-                    }
-                }
-                b.push(b'\n');
+                csv_line(t, row);
             }
-            b
-        })
-        .collect()
+        });
+    used
 }
 
 /// The f64 frequency response, streamed: CSV chunk by chunk; JSON (column-major) from the
@@ -504,14 +521,41 @@ fn stream_f64(fo: &FreqOsc, om: &Omegas, format: Format, base: Value) -> CliResu
     let n = om.f.len();
     let progress = Progress::new(n, expect_slow(n, 15));
     let mut out = Out::new();
+    // the same rows and text either way; the pool only pays for itself on several threads
+    let serial = rayon::current_num_threads() == 1 || n < crate::stream::PARALLEL_FROM;
     let r = match format {
+        Format::Csv if serial => (|| {
+            // one thread: each row computed and formatted in turn, a chunk's text written
+            // once it is whole (as the parallel path does)
+            csv_row(&mut out, &FRF_HEADER)?;
+            let mut text = Text::new();
+            let mut rows = Vec::with_capacity(BATCH);
+            chunks(n, &progress, |range| {
+                text.clear();
+                let (start, end) = (range.start, range.end);
+                for from in (start..end).step_by(BATCH) {
+                    rows.clear();
+                    for i in from..(from + BATCH).min(end) {
+                        rows.push(row_f64(&frf, fo, om, i)?);
+                    }
+                    for row in &rows {
+                        csv_line(&mut text, row);
+                    }
+                }
+                out.put(text.as_bytes())?;
+                out.rows_done(end - start);
+                Ok(())
+            })
+        })(),
         Format::Csv => (|| {
             csv_row(&mut out, &FRF_HEADER)?;
             let mut rows = Vec::with_capacity(crate::stream::CHUNK);
+            let mut pieces = Vec::new();
             chunks(n, &progress, |range| {
-                chunk_f64(&frf, fo, om, range, &mut rows)?;
-                for piece in csv_text(&rows) {
-                    out.put(&piece)?;
+                chunk_f64(&frf, fo, om, range, &mut rows, false)?;
+                let used = csv_text(&rows, &mut pieces);
+                for piece in &pieces[..used] {
+                    out.put(piece.as_bytes())?;
                 }
                 out.rows_done(rows.len());
                 Ok(())
@@ -521,7 +565,7 @@ fn stream_f64(fo: &FreqOsc, om: &Omegas, format: Format, base: Value) -> CliResu
             let mut rows = Vec::with_capacity(n);
             let mut chunk = Vec::with_capacity(crate::stream::CHUNK);
             chunks(n, &progress, |range| {
-                chunk_f64(&frf, fo, om, range, &mut chunk)?;
+                chunk_f64(&frf, fo, om, range, &mut chunk, serial)?;
                 rows.extend_from_slice(&chunk);
                 Ok(())
             })?;
@@ -539,10 +583,7 @@ fn stream_f64(fo: &FreqOsc, om: &Omegas, format: Format, base: Value) -> CliResu
             for (j, name) in FRF_HEADER.iter().enumerate().skip(1) {
                 js.open(name)?;
                 for row in &rows {
-                    match row[j] {
-                        Some(x) => js.item(&fmt_f64(x))?,
-                        None => js.item(&Value::Null)?,
-                    }
+                    js.item_f64(row[j])?;
                 }
                 js.close()?;
             }
