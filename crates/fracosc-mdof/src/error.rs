@@ -135,6 +135,47 @@ pub enum Error {
         /// Why.
         why: String,
     },
+    /// The arbitrary-precision route takes at most [`crate::mp::MAX_MP_DOF`] degrees of
+    /// freedom.
+    #[error(
+        "the arbitrary-precision matrix route takes at most {max} degrees of freedom, the system has {n} (use at most 15 digits for larger systems)"
+    )]
+    TooManyDofMp {
+        /// Degrees of freedom of the system.
+        n: usize,
+        /// [`crate::mp::MAX_MP_DOF`].
+        max: usize,
+    },
+    /// A digit count outside `1..=max`.
+    #[error(
+        "digits = {digits} is not allowed: the arbitrary-precision matrix route takes 1 to {max} digits"
+    )]
+    Digits {
+        /// Digits asked for.
+        digits: u32,
+        /// [`crate::mp::MAX_MP_DIGITS`].
+        max: u32,
+    },
+    /// The estimated work of an arbitrary-precision evaluation exceeds the budget.
+    #[error(
+        "{digits} digits would need about {estimate:.1e} work units, over the budget of {budget:.1e} (about {max_digits} digits fit here; fewer times, a larger smallest t or fewer degrees of freedom also help)"
+    )]
+    TooExpensive {
+        /// Digits asked for.
+        digits: u32,
+        /// Estimated work (multiplications × working-precision limbs²).
+        estimate: f64,
+        /// [`crate::mp::MP_WORK_BUDGET`].
+        budget: f64,
+        /// About how many digits fit the budget (0: none).
+        max_digits: u32,
+    },
+    /// A request the arbitrary-precision route does not take (what is supported is named).
+    #[error("to more than 15 digits: {reason}")]
+    NotSupportedMp {
+        /// What is not supported and what is.
+        reason: String,
+    },
     /// An error of the single-oscillator response solver.
     #[error(transparent)]
     Response(#[from] fracosc_response::Error),

@@ -19,6 +19,8 @@
 //!   and harmonic forces in closed form, formula and sampled forces by exact stepping of the
 //!   Duhamel integral over `G`'s exponentials ([`fracosc_response::step_duhamel`]);
 //!   [`receptance`]: `H(iω)`.
+//! - [`mp`]: the matrix Green's function and free vibration to `D` digits (rug) for
+//!   `n ≤ 10`, verified by a second evaluation at higher precision.
 //!
 //! # Accuracy
 //! Matrix route against mpmath (tests/data/, Talbot at 45 and 60 digits): ≤ 1.7e-15 of
@@ -55,6 +57,7 @@ mod linalg;
 mod matrix;
 mod model;
 mod modes;
+pub mod mp;
 mod random;
 mod sdof;
 mod solve;

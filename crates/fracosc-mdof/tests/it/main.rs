@@ -9,6 +9,7 @@ mod allowance;
 mod frf;
 mod model;
 mod modes;
+mod mp;
 mod random;
 mod reference;
 mod stepped;

@@ -1,0 +1,179 @@
+//! The branch-cut part `(1/π) ∫ e^{−rt} Im[(r e^{−iπ})^d P(r e^{−iπ})⁻¹] dr` by the
+//! trapezoidal rule in `x = ln r` at the working precision. Each node's matrix is
+//! independent of `t`: it is computed once (nodes in parallel, collected in order) and its
+//! contribution summed for every time; the nodes are not kept.
+
+use super::cmat::{Lu, combine, identity};
+use super::{Exponent, SystemMp};
+use crate::Error;
+use rayon::prelude::*;
+use rug::{Complex, Float};
+
+/// The t-independent constants of the node matrices.
+pub(super) struct Trig {
+    prec: u32,
+    alpha: Float,
+    /// `cos απ`, `sin απ`.
+    cos_ap: Float,
+    sin_ap: Float,
+    pi: Float,
+    /// per kernel: `cos πd`, `sin πd` (fractional d) or nothing.
+    phase: Vec<Option<(Float, Float, Float)>>,
+}
+
+impl Trig {
+    pub(super) fn new(sm: &SystemMp, exps: &[Exponent], prec: u32) -> Trig {
+        let alpha = Float::with_val(prec, &sm.alpha);
+        let cos_ap = Float::with_val(prec, alpha.cos_pi_ref());
+        let sin_ap = Float::with_val(prec, alpha.sin_pi_ref());
+        let phase = exps
+            .iter()
+            .map(|e| match e {
+                Exponent::Int(_) => None,
+                Exponent::Frac(shift) => {
+                    let d = Float::with_val(prec, &alpha - *shift);
+                    Some((
+                        Float::with_val(prec, d.cos_pi_ref()),
+                        Float::with_val(prec, d.sin_pi_ref()),
+                        d,
+                    ))
+                }
+            })
+            .collect();
+        Trig {
+            prec,
+            alpha,
+            cos_ap,
+            sin_ap,
+            pi: Float::with_val(prec, rug::float::Constant::Pi),
+            phase,
+        }
+    }
+}
+
+/// One node: `r` and, per kernel, the real matrix `(r/π) Im[(r e^{−iπ})^d P(r e^{−iπ})⁻¹]`
+/// (row-major, symmetrised).
+struct Node {
+    r: Float,
+    w: Vec<Vec<Float>>,
+}
+
+fn node(sm: &SystemMp, x: &Float, exps: &[Exponent], tr: &Trig) -> Result<Node, Error> {
+    let prec = tr.prec;
+    let n = sm.n;
+    let r = Float::with_val(prec, x.exp_ref());
+    let ra = Float::with_val(prec, Float::with_val(prec, x * &tr.alpha).exp_ref());
+    let r2 = Complex::with_val(prec, (Float::with_val(prec, r.square_ref()), 0u32));
+    let b = Complex::with_val(
+        prec,
+        (
+            Float::with_val(prec, &ra * &tr.cos_ap),
+            -Float::with_val(prec, &ra * &tr.sin_ap),
+        ),
+    );
+    let lu = Lu::new(combine(prec, &sm.m, &sm.c, &sm.k, &r2, &b), n, prec);
+    if lu.singular {
+        return Err(Error::NotConverged {
+            what: "the branch-cut rule",
+            detail: "P(r e^{-i pi}) is singular to working precision at a node".into(),
+        });
+    }
+    let mut inv = identity(n, prec);
+    lu.solve(&mut inv, n);
+    let rp = Float::with_val(prec, &r / &tr.pi);
+    let w = exps
+        .iter()
+        .zip(&tr.phase)
+        .map(|(e, ph)| {
+            let (f, cd, sd) = match (e, ph) {
+                (Exponent::Int(d), _) => {
+                    let mut f = rp.clone();
+                    for _ in 0..*d {
+                        f *= &r;
+                        f = -f;
+                    }
+                    (f, None, None)
+                }
+                (Exponent::Frac(_), Some((c, s, d))) => {
+                    let rd = Float::with_val(prec, Float::with_val(prec, x * d).exp_ref());
+                    (Float::with_val(prec, &rp * &rd), Some(c), Some(s))
+                }
+                (Exponent::Frac(_), None) => unreachable!("a fractional exponent has its phase"),
+            };
+            (0..n * n)
+                .map(|q| {
+                    let (i, j) = (q / n, q % n);
+                    let im =
+                        Float::with_val(prec, inv[i * n + j].imag() + inv[j * n + i].imag()) / 2u32;
+                    let v = match (cd, sd) {
+                        (Some(c), Some(s)) => {
+                            let re = Float::with_val(
+                                prec,
+                                inv[i * n + j].real() + inv[j * n + i].real(),
+                            ) / 2u32;
+                            Float::with_val(prec, &im * c) - Float::with_val(prec, &re * s)
+                        }
+                        _ => im,
+                    };
+                    v * &f
+                })
+                .collect()
+        })
+        .collect();
+    Ok(Node { r, w })
+}
+
+/// Per time: per kernel the sum `Σ_nodes e^{−r t} W` (row-major) and the largest sum of
+/// absolute terms (f64).
+pub(super) type Sums = Vec<(Vec<Vec<Float>>, f64)>;
+
+/// The nodes `x = x0 + j·step`, `j = 0, 1, …` up to `x1`, summed at every time.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn sums(
+    sm: &SystemMp,
+    exps: &[Exponent],
+    tr: &Trig,
+    ts: &[Float],
+    x0: &Float,
+    step: &Float,
+    count: usize,
+) -> Result<(Sums, usize), Error> {
+    let prec = tr.prec;
+    let n = sm.n;
+    let nodes: Vec<Node> = (0..count)
+        .into_par_iter()
+        .map(|j| {
+            let x = Float::with_val(prec, step * j as u64) + x0;
+            node(sm, &x, exps, tr)
+        })
+        .collect::<Result<_, _>>()?;
+    let out: Sums = ts
+        .par_iter()
+        .map(|t| {
+            let mut acc: Vec<Vec<Float>> = exps
+                .iter()
+                .map(|_| vec![Float::with_val(prec, 0u32); n * n])
+                .collect();
+            let mut abs = 0.0f64;
+            let mut abs_k = vec![0.0f64; exps.len() * n * n];
+            for nd in &nodes {
+                let e = (-Float::with_val(prec, &nd.r * t)).exp();
+                if e.is_zero() {
+                    continue;
+                }
+                for (kk, (a, w)) in acc.iter_mut().zip(&nd.w).enumerate() {
+                    for (q, (ai, wi)) in a.iter_mut().zip(w).enumerate() {
+                        let term = Float::with_val(prec, wi * &e);
+                        abs_k[kk * n * n + q] += term.to_f64().abs();
+                        *ai += term;
+                    }
+                }
+            }
+            for v in abs_k {
+                abs = abs.max(v);
+            }
+            (acc, abs)
+        })
+        .collect();
+    Ok((out, nodes.len()))
+}
