@@ -56,9 +56,51 @@ impl Trig {
 struct Node {
     r: Float,
     w: Vec<Vec<Float>>,
+    /// per force: `W_G b` (the G weight times the force vector)
+    wb: Vec<Vec<Complex>>,
 }
 
-fn node(sm: &SystemMp, x: &Float, exps: &[Exponent], tr: &Trig) -> Result<Node, Error> {
+/// A force term `Re[b e^{λt}]`: `λ` and the vector `b`.
+pub(super) type ForceTerm = (Complex, Vec<Complex>);
+
+/// `E(μ, λ, t) = ∫_0^t e^{μ(t−τ)} e^{λτ} dτ = (e^{μt} − e^{λt})/(μ − λ)` (a series where
+/// `|(μ − λ)t| < 1/2`), given `e^{μt}` and `e^{λt}`.
+pub(super) fn e_fn(
+    mu: &Complex,
+    emt: &Complex,
+    lam: &Complex,
+    elt: &Complex,
+    t: &Float,
+    prec: u32,
+) -> Complex {
+    let dm = Complex::with_val(prec, mu - lam);
+    let delta = Complex::with_val(prec, &dm * t);
+    let size = fracosc_precision::log2_abs_complex(&delta);
+    if size < -1.0 {
+        // t e^{λt} Σ δ^k/(k+1)!
+        let mut sum = Complex::with_val(prec, 1u32);
+        let mut term = Complex::with_val(prec, 1u32);
+        for k in 1..10_000u32 {
+            term *= &delta;
+            term /= k + 1;
+            sum += &term;
+            if fracosc_precision::log2_abs_complex(&term) < -f64::from(prec) - 4.0 {
+                break;
+            }
+        }
+        sum * elt * t
+    } else {
+        Complex::with_val(prec, emt - elt) / dm
+    }
+}
+
+fn node(
+    sm: &SystemMp,
+    x: &Float,
+    exps: &[Exponent],
+    forces: &[ForceTerm],
+    tr: &Trig,
+) -> Result<Node, Error> {
     let prec = tr.prec;
     let n = sm.n;
     let r = Float::with_val(prec, x.exp_ref());
@@ -119,19 +161,40 @@ fn node(sm: &SystemMp, x: &Float, exps: &[Exponent], tr: &Trig) -> Result<Node, 
                 })
                 .collect()
         })
+        .collect::<Vec<Vec<Float>>>();
+    // the G weight (r/π) Im P⁻¹ for the forces
+    let wb = forces
+        .iter()
+        .map(|(_, b)| {
+            (0..n)
+                .map(|i| {
+                    let mut acc = Complex::with_val(prec, 0u32);
+                    for j in 0..n {
+                        let im =
+                            Float::with_val(prec, inv[i * n + j].imag() + inv[j * n + i].imag())
+                                / 2u32
+                                * &rp;
+                        acc += Complex::with_val(prec, &b[j] * &im);
+                    }
+                    acc
+                })
+                .collect()
+        })
         .collect();
-    Ok(Node { r, w })
+    Ok(Node { r, w, wb })
 }
 
-/// Per time: per kernel the sum `Σ_nodes e^{−r t} W` (row-major) and the largest sum of
-/// absolute terms (f64).
-pub(super) type Sums = Vec<(Vec<Vec<Float>>, f64)>;
+/// Per time: per group (the kernels' `n²` entries, then each force's `Re`, `Im` of its
+/// `n`-vector) the sum `Σ_nodes e^{−r t} W` (resp. `Σ W_G b E(−r, λ, t)`), and per group the
+/// largest sum of absolute terms (f64).
+pub(super) type Sums = Vec<(Vec<Vec<Float>>, Vec<f64>)>;
 
-/// The nodes `x = x0 + j·step`, `j = 0, 1, …` up to `x1`, summed at every time.
+/// The nodes `x = x0 + j·step`, `j = 0, 1, …, count − 1`, summed at every time.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn sums(
     sm: &SystemMp,
     exps: &[Exponent],
+    forces: &[ForceTerm],
     tr: &Trig,
     ts: &[Float],
     x0: &Float,
@@ -144,9 +207,10 @@ pub(super) fn sums(
         .into_par_iter()
         .map(|j| {
             let x = Float::with_val(prec, step * j as u64) + x0;
-            node(sm, &x, exps, tr)
+            node(sm, &x, exps, forces, tr)
         })
         .collect::<Result<_, _>>()?;
+    let nk = exps.len();
     let out: Sums = ts
         .par_iter()
         .map(|t| {
@@ -154,23 +218,51 @@ pub(super) fn sums(
                 .iter()
                 .map(|_| vec![Float::with_val(prec, 0u32); n * n])
                 .collect();
-            let mut abs = 0.0f64;
-            let mut abs_k = vec![0.0f64; exps.len() * n * n];
+            let mut accf: Vec<Vec<Complex>> = forces
+                .iter()
+                .map(|_| vec![Complex::with_val(prec, 0u32); n])
+                .collect();
+            let elt: Vec<Complex> = forces
+                .iter()
+                .map(|(l, _)| Complex::with_val(prec, Complex::with_val(prec, l * t).exp_ref()))
+                .collect();
+            let mut abs = vec![0.0f64; nk + 2 * forces.len()];
             for nd in &nodes {
                 let e = (-Float::with_val(prec, &nd.r * t)).exp();
-                if e.is_zero() {
-                    continue;
-                }
                 for (kk, (a, w)) in acc.iter_mut().zip(&nd.w).enumerate() {
-                    for (q, (ai, wi)) in a.iter_mut().zip(w).enumerate() {
+                    if e.is_zero() {
+                        break;
+                    }
+                    let mut big = 0.0f64;
+                    for (ai, wi) in a.iter_mut().zip(w) {
                         let term = Float::with_val(prec, wi * &e);
-                        abs_k[kk * n * n + q] += term.to_f64().abs();
+                        big = big.max(term.to_f64().abs());
                         *ai += term;
+                    }
+                    abs[kk] += big;
+                }
+                if !forces.is_empty() {
+                    let mu = Complex::with_val(prec, (-nd.r.clone(), 0u32));
+                    let emt = Complex::with_val(prec, (&e, 0u32));
+                    for (j, ((lam, _), wb)) in forces.iter().zip(&nd.wb).enumerate() {
+                        let ee = e_fn(&mu, &emt, lam, &elt[j], t, prec);
+                        let mut big = 0.0f64;
+                        for (a, w) in accf[j].iter_mut().zip(wb) {
+                            let term = Complex::with_val(prec, w * &ee);
+                            big =
+                                big.max(term.real().to_f64().abs().max(term.imag().to_f64().abs()));
+                            *a += term;
+                        }
+                        abs[nk + 2 * j] += big;
+                        abs[nk + 2 * j + 1] += big;
                     }
                 }
             }
-            for v in abs_k {
-                abs = abs.max(v);
+            for a in accf {
+                let (re, im): (Vec<Float>, Vec<Float>) =
+                    a.into_iter().map(|z| z.into_real_imag()).unzip();
+                acc.push(re);
+                acc.push(im);
             }
             (acc, abs)
         })

@@ -39,7 +39,7 @@ mod cut;
 mod poles;
 mod response;
 
-pub use response::{ResponseMp, free_response};
+pub use response::{ResponseMp, response};
 
 /// Largest number of degrees of freedom of the arbitrary-precision route (refused above it
 /// with [`Error::TooManyDofMp`]).
@@ -244,6 +244,7 @@ fn plan(
     t_pos: f64,
     t_max: f64,
     dd: f64,
+    forced: bool,
 ) -> Result<Plan, Error> {
     let (lo, hi, arg) = zeros.iter().fold(
         (f64::INFINITY, f64::NEG_INFINITY, 0.0f64),
@@ -263,7 +264,11 @@ fn plan(
     }
     let tol_ln = -(dd + 5.0) * LN_10;
     let x_lo = lo.min(-t_max.max(1e-300).ln()) + (tol_ln + b.ln()) / b;
-    let x_hi = ((-tol_ln + 10.0) / t_pos).ln().max(hi + 2.0);
+    let mut x_hi = ((-tol_ln + 10.0) / t_pos).ln().max(hi + 2.0);
+    if forced {
+        // the convolutions' integrand decays only as r^{α−4} in x beyond the zeros
+        x_hi = x_hi.max(hi + 2.0 - tol_ln / (4.0 - alpha));
+    }
     let y = (0.9 * (PI - arg)).min(1.0);
     let h = PI * y / ((dd + 2.0) * LN_10 + 3.0);
     Ok(Plan { x_lo, x_hi, h })
@@ -302,11 +307,76 @@ fn max_abs(v: &[Float]) -> f64 {
     v.iter().fold(0.0f64, |m, x| m.max(x.to_f64().abs()))
 }
 
+/// A force in closed form, in exact values, on one degree of freedom (counting from 0).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum ForceMp {
+    /// `A sin ωt` (`sin`) or `A cos ωt`.
+    Harmonic {
+        /// Degree of freedom, from 0.
+        dof: usize,
+        /// `sin` (true) or `cos`.
+        sin: bool,
+        /// `ω`.
+        omega: Float,
+        /// `A`.
+        amplitude: Float,
+    },
+    /// `h^{v t + θ}`, `h > 0`.
+    Exp {
+        /// Degree of freedom, from 0.
+        dof: usize,
+        /// Base `h > 0`.
+        h: Float,
+        /// Rate `v`.
+        v: Float,
+        /// Offset `θ`.
+        theta: Float,
+    },
+}
+
+impl ForceMp {
+    fn dof(&self) -> usize {
+        match self {
+            ForceMp::Harmonic { dof, .. } | ForceMp::Exp { dof, .. } => *dof,
+        }
+    }
+    /// `(λ, b)` with `F = Re[b e^{λt}]`: `sin`: `λ = iω`, `b = −iA e_j`; `cos`: `b = A e_j`;
+    /// `h^{vt+θ}`: `λ = v ln h`, `b = h^θ e_j`.
+    fn term(&self, n: usize, prec: u32) -> cut::ForceTerm {
+        let mut b = vec![Complex::with_val(prec, 0u32); n];
+        let lam = match self {
+            ForceMp::Harmonic {
+                dof,
+                sin,
+                omega,
+                amplitude,
+            } => {
+                let a = Float::with_val(prec, amplitude);
+                b[*dof] = if *sin {
+                    Complex::with_val(prec, (0u32, -a))
+                } else {
+                    Complex::with_val(prec, (a, 0u32))
+                };
+                Complex::with_val(prec, (0u32, Float::with_val(prec, omega)))
+            }
+            ForceMp::Exp { dof, h, v, theta } => {
+                let lh = Float::with_val(prec, Float::with_val(prec, h).ln_ref());
+                let bt = Float::with_val(prec, Float::with_val(prec, &lh * theta).exp_ref());
+                b[*dof] = Complex::with_val(prec, (bt, 0u32));
+                Complex::with_val(prec, (Float::with_val(prec, &lh * v), 0u32))
+            }
+        };
+        (lam, b)
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 fn pass(
     sm: &SystemMp,
     tpos: &[Float],
     exps: &[Exponent],
+    forces: &[ForceMp],
     zeros64: &[num_complex::Complex64],
     dd: f64,
     h: f64,
@@ -317,7 +387,9 @@ fn pass(
     let prec = fracosc_precision::digits_to_bits(dd, 16) + 16;
     let n = sm.n;
     let nk = exps.len();
+    let ng = nk + 2 * forces.len();
     let ts: Vec<Float> = tpos.iter().map(|t| Float::with_val(prec, t)).collect();
+    let fterms: Vec<cut::ForceTerm> = forces.iter().map(|f| f.term(n, prec)).collect();
     let poles = poles::poles(sm, zeros64, prec)?;
     // pole part: per zero and kernel A = s^d R
     let alpha = Float::with_val(prec, &sm.alpha);
@@ -347,11 +419,29 @@ fn pass(
                 .collect()
         })
         .collect();
+    // per zero, per force: (μ, W b) for s and (unless real) its conjugate
+    let fcoef: Vec<Vec<Vec<(Complex, Vec<Complex>)>>> = poles
+        .iter()
+        .map(|p| {
+            fterms
+                .iter()
+                .map(|(_, b)| {
+                    let rb = cmat::mat_vec(&p.res, b, prec);
+                    let mut v = vec![(p.s.clone(), rb)];
+                    if !p.real {
+                        let rc: Vec<Complex> = p.res.iter().map(|x| x.clone().conj()).collect();
+                        v.push((p.s.clone().conj(), cmat::mat_vec(&rc, b, prec)));
+                    }
+                    v
+                })
+                .collect()
+        })
+        .collect();
     let pole_part: Vec<(Vec<Vec<Float>>, Vec<f64>)> = ts
         .par_iter()
         .map(|t| {
             let mut out = vec![vec![Float::with_val(prec, 0u32); n * n]; nk];
-            let mut abs = vec![0.0f64; nk];
+            let mut abs = vec![0.0f64; ng];
             for (p, cs) in poles.iter().zip(&coef) {
                 let e = Complex::with_val(prec, Complex::with_val(prec, &p.s * t).exp_ref());
                 for (kk, c) in cs.iter().enumerate() {
@@ -365,24 +455,46 @@ fn pass(
                     }
                 }
             }
+            for (j, (lam, _)) in fterms.iter().enumerate() {
+                let elt = Complex::with_val(prec, Complex::with_val(prec, lam * t).exp_ref());
+                let mut acc = vec![Complex::with_val(prec, 0u32); n];
+                for fc in &fcoef {
+                    for (mu, wb) in &fc[j] {
+                        let emt =
+                            Complex::with_val(prec, Complex::with_val(prec, mu * t).exp_ref());
+                        let ee = cut::e_fn(mu, &emt, lam, &elt, t, prec);
+                        for (a, w) in acc.iter_mut().zip(wb) {
+                            let term = Complex::with_val(prec, w * &ee);
+                            let m = term.real().to_f64().abs().max(term.imag().to_f64().abs());
+                            abs[nk + 2 * j] = abs[nk + 2 * j].max(m);
+                            abs[nk + 2 * j + 1] = abs[nk + 2 * j + 1].max(m);
+                            *a += term;
+                        }
+                    }
+                }
+                let (re, im): (Vec<Float>, Vec<Float>) =
+                    acc.into_iter().map(Complex::into_real_imag).unzip();
+                out.push(re);
+                out.push(im);
+            }
             (out, abs)
         })
         .collect();
     let finish = |cut_vals: Option<(&cut::Sums, &Float)>| -> (Vec<Vec<Vec<Float>>>, Vec<Vec<f64>>) {
-        let mut values = vec![Vec::with_capacity(ts.len()); nk];
-        let mut abs = vec![Vec::with_capacity(ts.len()); nk];
+        let mut values = vec![Vec::with_capacity(ts.len()); ng];
+        let mut abs = vec![Vec::with_capacity(ts.len()); ng];
         for (it, (pp, pa)) in pole_part.iter().enumerate() {
-            for kk in 0..nk {
-                let mut v = pp[kk].clone();
-                let mut a = pa[kk];
+            for g in 0..ng {
+                let mut v = pp[g].clone();
+                let mut a = pa[g];
                 if let Some((s, hh)) = cut_vals {
-                    for (vi, si) in v.iter_mut().zip(&s[it].0[kk]) {
+                    for (vi, si) in v.iter_mut().zip(&s[it].0[g]) {
                         *vi += Float::with_val(prec, si * hh);
                     }
-                    a += s[it].1 * hh.to_f64();
+                    a += s[it].1[g] * hh.to_f64();
                 }
-                values[kk].push(v);
-                abs[kk].push(a);
+                values[g].push(v);
+                abs[g].push(a);
             }
         }
         (values, abs)
@@ -407,6 +519,7 @@ fn pass(
     let (mut coarse, mut nodes) = cut::sums(
         sm,
         exps,
+        &fterms,
         &tr,
         &ts,
         &x0,
@@ -420,14 +533,20 @@ fn pass(
         if nodes + count > MAX_NODES {
             return Err(Error::NotConverged {
                 what: "the branch-cut rule at high precision",
-                detail: format!(
-                    "{} nodes did not settle (more than {MAX_NODES} needed)",
-                    nodes
-                ),
+                detail: format!("{nodes} nodes did not settle (more than {MAX_NODES} needed)"),
             });
         }
         let xm = Float::with_val(prec, &x0 + half);
-        let (mid, m) = cut::sums(sm, exps, &tr, &ts, &xm, &Float::with_val(prec, step), count)?;
+        let (mid, m) = cut::sums(
+            sm,
+            exps,
+            &fterms,
+            &tr,
+            &ts,
+            &xm,
+            &Float::with_val(prec, step),
+            count,
+        )?;
         nodes += m;
         let mut fine = coarse.clone();
         for (f, md) in fine.iter_mut().zip(&mid) {
@@ -436,15 +555,17 @@ fn pass(
                     *a += b;
                 }
             }
-            f.1 = f.1.max(md.1);
+            for (a, b) in f.1.iter_mut().zip(&md.1) {
+                *a += b;
+            }
         }
         let hs = Float::with_val(prec, step);
         let hf = Float::with_val(prec, half);
         let (v2, _) = finish(Some((&coarse, &hs)));
         let (v1, abs) = finish(Some((&fine, &hf)));
         let mut ok = true;
-        for kk in 0..nk {
-            for (a, b) in v1[kk].iter().zip(&v2[kk]) {
+        for g in 0..ng {
+            for (a, b) in v1[g].iter().zip(&v2[g]) {
                 let scale = max_abs(a);
                 let diff = a.iter().zip(b).fold(0.0f64, |m, (x, y)| {
                     m.max(Float::with_val(prec, x - y).to_f64().abs())
@@ -514,9 +635,18 @@ pub(crate) fn evaluate(
     sm: &SystemMp,
     t: &[Float],
     kernels: &[MatrixKernel],
+    forces: &[ForceMp],
     digits: u32,
 ) -> Result<Evaluated, Error> {
     check(sm, t, digits)?;
+    if let Some(f) = forces.iter().find(|f| f.dof() >= sm.n) {
+        return Err(Error::Size {
+            what: "force",
+            expected: sm.n,
+            got: f.dof() + 1,
+        });
+    }
+    let forced = !forces.is_empty();
     let alpha = sm.sys.alpha();
     if kernels.contains(&MatrixKernel::CaputoH2) && alpha <= 1.0 {
         return Err(Error::MethodNotApplicable {
@@ -546,7 +676,7 @@ pub(crate) fn evaluate(
     let estimate = |d: f64| -> Result<f64, Error> {
         let dd = d + extra;
         let nodes = if cut {
-            let p = plan(alpha, &z, &exps, t_pos, t_max, dd + 10.0)?;
+            let p = plan(alpha, &z, &exps, t_pos, t_max, dd + 10.0, forced)?;
             (p.x_hi - p.x_lo) / p.h
         } else {
             0.0
@@ -576,10 +706,10 @@ pub(crate) fn evaluate(
     let mut a = None;
     for _ in 0..4 {
         let dd = f64::from(digits) + extra;
-        let pl = plan(alpha, &z, &exps, t_pos, t_max, dd)?;
-        let p = pass(sm, &tpos, &exps, &z, dd, pl.h, &pl, digits, cut)?;
+        let pl = plan(alpha, &z, &exps, t_pos, t_max, dd, forced)?;
+        let p = pass(sm, &tpos, &exps, forces, &z, dd, pl.h, &pl, digits, cut)?;
         let mut short = 0.0f64;
-        for kk in 0..exps.len() {
+        for kk in 0..p.values.len() {
             for (v, ab) in p.values[kk].iter().zip(&p.abs[kk]) {
                 let scale = max_abs(v);
                 let round = ab * 2f64.powf(-f64::from(p.prec) + 12.0);
@@ -606,12 +736,13 @@ pub(crate) fn evaluate(
     };
     // second, independent evaluation: 10 more digits, the next finer rule
     let dd_b = dd + 10.0;
-    let pl_b = plan(alpha, &z, &exps, t_pos, t_max, dd_b)?;
+    let pl_b = plan(alpha, &z, &exps, t_pos, t_max, dd_b, forced)?;
     let h_b = if cut { a.h / 2.0 } else { 0.0 };
     let b = pass(
         sm,
         &tpos,
         &exps,
+        forces,
         &z,
         dd_b,
         h_b.min(pl_b.h),
@@ -621,12 +752,16 @@ pub(crate) fn evaluate(
     )?;
     let assemble = |p: &Pass| -> Result<Vec<Vec<Vec<Float>>>, Error> {
         let mut values = Vec::with_capacity(exps.len());
-        for (kk, &kernel) in kernels.iter().enumerate() {
+        for (kk, group) in p.values.iter().enumerate() {
             let mut col = Vec::with_capacity(t.len());
-            let mut next = p.values[kk].iter();
+            let mut next = group.iter();
             for ti in t {
                 if ti.is_zero() {
-                    col.push(at_zero(sm, kernel, p.prec)?);
+                    col.push(match kernels.get(kk) {
+                        Some(&kernel) => at_zero(sm, kernel, p.prec)?,
+                        // G∗F(0) = 0
+                        None => vec![Float::with_val(p.prec, 0u32); sm.n],
+                    });
                 } else {
                     col.push(next.next().cloned().unwrap_or_default());
                 }
@@ -742,7 +877,7 @@ pub fn kernels(
     kernels: &[MatrixKernel],
     digits: u32,
 ) -> Result<KernelsMp, Error> {
-    let ev = evaluate(sm, t, kernels, digits)?;
+    let ev = evaluate(sm, t, kernels, &[], digits)?;
     let agreement = verify(&ev.first, &ev.kernels.values, t, digits, &ev, &|g| {
         format!("{:?}", kernels[g])
     })?;

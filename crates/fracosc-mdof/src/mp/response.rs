@@ -1,9 +1,11 @@
-//! Free vibration to `D` digits from the verified kernels: Riemann–Liouville
+//! Responses to `D` digits from the verified kernels. Free vibration: Riemann–Liouville
 //! `y = G' M y0 + G M y1`, `ẏ = G'' M y0 + G' M y1`; Caputo
 //! `y = G' M y0 + H C y0 + G M y1 (+ H₂ C y1 for α > 1)`,
-//! `ẏ = −G K y0 + G' M y1 (+ H C y1 for α > 1)` (docs/theory.md, "Responses").
+//! `ẏ = −G K y0 + G' M y1 (+ H C y1 for α > 1)`; forces `F = Re[b e^{λt}]` (harmonic,
+//! exponential) in closed form, `G∗F = Re Σ_μ W_μ b E(μ, λ, t)` over the poles and cut nodes,
+//! `G'∗F = Re[λ Σ W b E + G(t) b]` (docs/theory.md, "Responses").
 
-use super::{SystemMp, check, evaluate, verify};
+use super::{ForceMp, SystemMp, check, evaluate, verify};
 use crate::{Error, MatrixKernel};
 use fracosc_response::Derivative;
 use rug::Float;
@@ -36,8 +38,10 @@ fn mat_vec(a: &[Float], v: &[Float], prec: u32) -> Vec<Float> {
         .collect()
 }
 
-/// Free vibration from `y(0) = y0`, `ẏ(0) = y1` at the times `t`, each time's `y` (and `ẏ`)
-/// verified to `digits` significant digits of its largest entry.
+/// The response from `y(0) = y0`, `ẏ(0) = y1` under the closed-form `forces` (at most one
+/// per degree of freedom is the model's convention; any number is accepted) at the times
+/// `t`, each time's `y` (and `ẏ`) verified to `digits` significant digits of its largest
+/// entry.
 ///
 /// # Errors
 /// [`Error::Size`] when `y0` or `y1` does not have `n` entries; as [`super::kernels`]
@@ -56,16 +60,17 @@ fn mat_vec(a: &[Float], v: &[Float], prec: u32) -> Vec<Float> {
 /// let s = System::new(0.5, &[vec![1.0]], &[vec![0.1]], &[vec![4.0]])?;
 /// let sm = mp::SystemMp::from_system(&s);
 /// let one = [Float::with_val(53, 1.0)];
-/// let r = mp::free_response(&sm, &one, &[Float::new(53)], Derivative::RiemannLiouville,
+/// let r = mp::response(&sm, &one, &[Float::new(53)], Derivative::RiemannLiouville, &[],
 ///     &[Float::new(53)], 20)?;
 /// assert_eq!(r.y[0][0], 1.0); // y(0) = y0
 /// # Ok::<(), fracosc_mdof::Error>(())
 /// ```
-pub fn free_response(
+pub fn response(
     sm: &SystemMp,
     y0: &[Float],
     y1: &[Float],
     derivative: Derivative,
+    forces: &[ForceMp],
     t: &[Float],
     digits: u32,
 ) -> Result<ResponseMp, Error> {
@@ -120,7 +125,7 @@ pub fn free_response(
     }
     terms.retain(|(_, v, _, _)| v.iter().any(|x| !x.is_zero()));
     let zeros = vec![vec![Float::new(53); t.len()]; n];
-    if terms.is_empty() {
+    if terms.is_empty() && forces.is_empty() {
         return Ok(ResponseMp {
             y: zeros.clone(),
             ydot: zeros,
@@ -134,8 +139,17 @@ pub fn free_response(
             kernels.push(*k);
         }
     }
-    let ev = evaluate(sm, t, &kernels, digits)?;
+    if !forces.is_empty() && !kernels.contains(&MatrixKernel::G) {
+        kernels.push(MatrixKernel::G);
+    }
+    let nk = kernels.len();
+    let gi = kernels
+        .iter()
+        .position(|k| *k == MatrixKernel::G)
+        .unwrap_or(0);
+    let ev = evaluate(sm, t, &kernels, forces, digits)?;
     let bits = ev.kernels.working_bits;
+    let fterms: Vec<_> = forces.iter().map(|f| f.term(n, bits + 64)).collect();
     // [y or ẏ][time][dof]
     let combine = |vals: &[Vec<Vec<Float>>]| -> Vec<Vec<Vec<Float>>> {
         let p = bits + 64;
@@ -150,6 +164,28 @@ pub fn free_response(
                     } else {
                         *o += x;
                     }
+                }
+            }
+        }
+        // forces: y += Re S, ẏ += Re[λ S + G(t) b]
+        for (j, (lam, b)) in fterms.iter().enumerate() {
+            let (re, im) = (&vals[nk + 2 * j], &vals[nk + 2 * j + 1]);
+            for it in 0..t.len() {
+                let gb: Vec<Float> = (0..n)
+                    .map(|i| {
+                        let mut s = Float::with_val(p, 0u32);
+                        for l in 0..n {
+                            s += Float::with_val(p, &vals[gi][it][i * n + l] * b[l].real());
+                        }
+                        s
+                    })
+                    .collect();
+                for i in 0..n {
+                    out[0][it][i] += &re[it][i];
+                    let d = Float::with_val(p, lam.real() * &re[it][i])
+                        - Float::with_val(p, lam.imag() * &im[it][i])
+                        + &gb[i];
+                    out[1][it][i] += d;
                 }
             }
         }

@@ -78,3 +78,67 @@ fn green_against_mpmath_to_20_digits() {
         assert!(worst <= 1e-20, "{}: {worst:e}", s["name"]);
     }
 }
+
+fn forces(s: &Value) -> Vec<mp::ForceMp> {
+    s["force"]
+        .as_array()
+        .expect("forces")
+        .iter()
+        .enumerate()
+        .filter_map(|(dof, v)| {
+            let a = v.as_array()?;
+            Some(mp::ForceMp::Harmonic {
+                dof,
+                sin: a[0] == "sin",
+                omega: f(a[1].as_str().expect("omega")),
+                amplitude: f(a[2].as_str().expect("A")),
+            })
+        })
+        .collect()
+}
+
+fn vector(v: &Value) -> Vec<Float> {
+    v.as_array()
+        .expect("vector")
+        .iter()
+        .map(|x| f(x.as_str().expect("s")))
+        .collect()
+}
+
+#[test]
+fn responses_against_mpmath_to_20_digits() {
+    use fracosc_response::Derivative;
+    for s in data()["systems"].as_array().expect("systems") {
+        let sm = system(s);
+        let t: Vec<Float> = vector(&s["t"]);
+        for (key, deriv) in [
+            ("y_rl", Derivative::RiemannLiouville),
+            ("y_caputo", Derivative::Caputo),
+        ] {
+            let start = Instant::now();
+            let r = mp::response(
+                &sm,
+                &vector(&s["y0"]),
+                &vector(&s["y1"]),
+                deriv,
+                &forces(s),
+                &t,
+                20,
+            )
+            .expect("response");
+            let reference = rows(&s[key]);
+            let mut worst = 0.0f64;
+            for (it, want) in reference.iter().enumerate() {
+                let got: Vec<Float> = r.y.iter().map(|row| row[it].clone()).collect();
+                worst = worst.max(rel_diff(&got, want));
+            }
+            eprintln!(
+                "{} {key}: max rel diff {worst:.2e}, agreement {:.1e}, {:?}",
+                s["name"],
+                r.agreement,
+                start.elapsed()
+            );
+            assert!(worst <= 1e-20, "{} {key}: {worst:e}", s["name"]);
+        }
+    }
+}
