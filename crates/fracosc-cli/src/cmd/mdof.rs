@@ -1,7 +1,9 @@
 //! `fracosc mdof`: responses, modes, the matrix Green's function and the stationary
 //! covariance under white noise of `M ÿ + C D^α y + K y = F(t)` read from a JSON model file.
 
-use crate::common::{self, Format, Table, TimeArgs, check_digits, fmt_f64, num_f64};
+use crate::common::{
+    self, Format, Table, TimeArgs, check_digits, flag_precision, fmt_f64, fmt_mp, num_f64, num_mp,
+};
 use crate::error::{CliError, CliResult};
 use clap::{Args, ValueEnum};
 use fracosc::mdof::{self, MatrixGreen, MatrixKernel, MdofMethod, Model, Modes};
@@ -52,7 +54,8 @@ pub struct MdofArgs {
     /// Route: auto (modal when the damping is proportional), modal or matrix.
     #[arg(long, value_enum)]
     method: Option<MethodArg>,
-    /// Correct significant digits wanted (at most 15: this command computes in f64).
+    /// Correct significant digits wanted; above 15 the arbitrary-precision matrix route is
+    /// used (at most 10 degrees of freedom, 60 digits; responses and --green only).
     #[arg(long, value_name = "D", default_value_t = 15)]
     digits: u32,
     #[command(flatten)]
@@ -71,7 +74,7 @@ fn map_err(e: mdof::Error) -> CliError {
     }
 }
 
-fn read_model(path: &Path) -> CliResult<Model> {
+fn read_model(path: &Path) -> CliResult<(Model, String)> {
     use std::io::Read;
     let shown = path.display().to_string();
     let bad = |why: String| CliError::BadInput(format!("--model {shown}: {why}"));
@@ -102,20 +105,34 @@ fn read_model(path: &Path) -> CliResult<Model> {
             _ => Err("not sampled data".into()),
         }
     };
-    Model::from_json(&text, &load).map_err(|e| bad(e.to_string()))
+    let model = Model::from_json(&text, &load).map_err(|e| bad(e.to_string()))?;
+    Ok((model, text))
 }
 
 /// Runs the command and returns its output.
 pub fn run(a: &MdofArgs, format: Format) -> CliResult<String> {
     let digits = check_digits(a.digits)?;
     if digits > 15 {
-        return Err(CliError::flag(
-            "--digits",
-            &digits.to_string(),
-            "mdof computes in f64: at most 15 digits are available",
-        ));
+        let f64_only = |flag: &str, value: &str| {
+            Err(CliError::flag(
+                flag,
+                value,
+                format!(
+                    "is computed in f64 (at most --digits 15); --digits {digits} takes the response or --green on the matrix route"
+                ),
+            ))
+        };
+        if a.modes {
+            return f64_only("--modes", "true");
+        }
+        if a.covariance {
+            return f64_only("--covariance", "true");
+        }
+        if a.method == Some(MethodArg::Modal) {
+            return f64_only("--method", "modal");
+        }
     }
-    let model = read_model(&a.model)?;
+    let (model, text) = read_model(&a.model)?;
     if a.modes {
         if given(&a.times) {
             return Err(CliError::BadInput(
@@ -143,7 +160,10 @@ pub fn run(a: &MdofArgs, format: Format) -> CliResult<String> {
             "one of --t, --t-range or --t-file is required (or --modes for the modes, --covariance for the covariance)".into(),
         ));
     }
-    let times = a.times.read()?;
+    let times = a.times.read_for(digits)?;
+    if digits > 15 {
+        return mp_run(&model, &text, a.green, digits, &times, format);
+    }
     if a.green {
         if a.method.is_some_and(|m| m != MethodArg::Matrix) {
             return Err(CliError::BadInput(
@@ -369,4 +389,215 @@ fn covariance(
 /// Whether any time flag was given.
 fn given(t: &TimeArgs) -> bool {
     t.t.is_some() || t.t_range.is_some() || t.t_file.is_some()
+}
+
+/// Maps an error of the arbitrary-precision route (a refusal names `--digits`).
+fn map_mp(e: mdof::Error) -> CliError {
+    use mdof::Error as E;
+    match e {
+        E::TooManyDofMp { .. }
+        | E::Digits { .. }
+        | E::TooExpensive { .. }
+        | E::NotSupportedMp { .. } => CliError::BadInput(format!("--digits: {e}")),
+        other => map_err(other),
+    }
+}
+
+/// A number of the model file at `prec` bits: a JSON number as its shortest decimal, a
+/// string in the number grammar.
+fn exact(what: &str, v: &serde_json::Value, prec: u32) -> CliResult<rug::Float> {
+    let src = match v {
+        serde_json::Value::String(s) => s.clone(),
+        serde_json::Value::Number(x) => x.to_string(),
+        other => {
+            return Err(CliError::BadInput(format!(
+                "--model: {what} = {other} is not a number"
+            )));
+        }
+    };
+    num_mp(&format!("--model ({what})"), &src, prec)
+}
+
+/// The model's numbers read exactly (as written) at `prec` bits.
+struct ExactModel {
+    sys: mdof::mp::SystemMp,
+    y0: Vec<rug::Float>,
+    y1: Vec<rug::Float>,
+    forces: Vec<mdof::mp::ForceMp>,
+}
+
+fn exact_model(model: &Model, text: &str, prec: u32, digits: u32) -> CliResult<ExactModel> {
+    use fracosc::response::HarmonicKind;
+    let v: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| CliError::BadInput(format!("--model: {e}")))?;
+    let n = model.system().n();
+    let mat = |key: &str| -> CliResult<Vec<Vec<rug::Float>>> {
+        (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| exact(&format!("{key}[{}][{}]", i + 1, j + 1), &v[key][i][j], prec))
+                    .collect()
+            })
+            .collect()
+    };
+    let vector = |key: &str| -> CliResult<Vec<rug::Float>> {
+        (0..n)
+            .map(|i| match v.get(key) {
+                None | Some(serde_json::Value::Null) => Ok(rug::Float::new(53)),
+                Some(x) => exact(&format!("{key}[{}]", i + 1), &x[i], prec),
+            })
+            .collect()
+    };
+    let alpha = exact("alpha", &v["alpha"], prec)?;
+    let sys =
+        mdof::mp::SystemMp::new(&alpha, &mat("M")?, &mat("C")?, &mat("K")?).map_err(map_err)?;
+    let mut forces = Vec::new();
+    for (dof, f) in model.forces().iter().enumerate() {
+        let entry = &v["force"][dof];
+        match f.kind() {
+            ForceKind::None => {}
+            ForceKind::Harmonic { kind, .. } => {
+                let h = &entry["harmonic"];
+                forces.push(mdof::mp::ForceMp::Harmonic {
+                    dof,
+                    sin: kind == HarmonicKind::Sin,
+                    omega: exact("harmonic omega", &h[1], prec)?,
+                    amplitude: exact("harmonic amplitude", &h[2], prec)?,
+                });
+            }
+            ForceKind::Exp { .. } => {
+                let e = &entry["exp"];
+                forces.push(mdof::mp::ForceMp::Exp {
+                    dof,
+                    h: exact("exp H", &e[0], prec)?,
+                    v: exact("exp V", &e[1], prec)?,
+                    theta: exact("exp THETA", &e[2], prec)?,
+                });
+            }
+            _ => {
+                return Err(CliError::flag(
+                    "--digits",
+                    &digits.to_string(),
+                    format!(
+                        "the force of degree of freedom {} is a formula or sampled data; above 15 digits mdof takes harmonic and exp forces only (or --digits 15)",
+                        dof + 1
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(ExactModel {
+        sys,
+        y0: vector("y0")?,
+        y1: vector("y1")?,
+        forces,
+    })
+}
+
+/// `--digits` above 15: the arbitrary-precision matrix route (`fracosc_mdof::mp`).
+fn mp_run(
+    model: &Model,
+    text: &str,
+    green: bool,
+    digits: u32,
+    times: &common::Times,
+    format: Format,
+) -> CliResult<String> {
+    let n = model.system().n();
+    if n > mdof::mp::MAX_MP_DOF {
+        return Err(map_mp(mdof::Error::TooManyDofMp {
+            n,
+            max: mdof::mp::MAX_MP_DOF,
+        }));
+    }
+    if digits > mdof::mp::MAX_MP_DIGITS {
+        return Err(map_mp(mdof::Error::Digits {
+            digits,
+            max: mdof::mp::MAX_MP_DIGITS,
+        }));
+    }
+    let prec = flag_precision(digits);
+    let em = exact_model(model, text, prec, digits)?;
+    let t = times.mp_range(0..times.len(), prec)?;
+    if green {
+        let g = mdof::mp::kernels(&em.sys, &t, &[MatrixKernel::G], digits).map_err(map_mp)?;
+        let values: Vec<Vec<String>> = g.values[0]
+            .iter()
+            .map(|m| m.iter().map(|x| fmt_mp(x, digits)).collect())
+            .collect();
+        let mut header = vec!["t".to_string()];
+        for i in 1..=n {
+            for j in 1..=n {
+                header.push(format!("g{i}{j}"));
+            }
+        }
+        let rows = times
+            .f
+            .iter()
+            .zip(&values)
+            .map(|(ti, v)| {
+                let mut row = vec![fmt_f64(*ti)];
+                row.extend(v.iter().cloned());
+                row
+            })
+            .collect();
+        let table = Table { header, rows };
+        let js = json!({
+            "t": times.f,
+            "g": values,
+            "zeros": g.zeros.iter().map(|z| json!({"re": z.real().to_f64(), "im": z.imag().to_f64()})).collect::<Vec<_>>(),
+            "zero_count": g.zero_count,
+            "digits": digits,
+        });
+        return common::render(format, &table, &js);
+    }
+    let r = mdof::mp::response(
+        &em.sys,
+        &em.y0,
+        &em.y1,
+        model.derivative(),
+        &em.forces,
+        &t,
+        digits,
+    )
+    .map_err(map_mp)?;
+    let m = times.len();
+    let fmt = |v: &[Vec<rug::Float>]| -> Vec<Vec<String>> {
+        v.iter()
+            .map(|row| row.iter().map(|x| fmt_mp(x, digits)).collect())
+            .collect()
+    };
+    let (y, yd) = (fmt(&r.y), fmt(&r.ydot));
+    // the contract: 10^-D of the largest entry at each time
+    let bound = |v: &[Vec<rug::Float>]| -> Vec<Vec<f64>> {
+        let scale: Vec<f64> = (0..m)
+            .map(|k| v.iter().fold(0.0f64, |s, row| s.max(row[k].to_f64().abs())))
+            .collect();
+        let e = 10f64.powf(-f64::from(digits));
+        v.iter()
+            .map(|_| scale.iter().map(|s| e * s).collect())
+            .collect()
+    };
+    let mut header = vec!["t".to_string()];
+    header.extend((1..=n).map(|i| format!("y{i}")));
+    header.extend((1..=n).map(|i| format!("ydot{i}")));
+    let rows = (0..m)
+        .map(|k| {
+            let mut row = vec![fmt_f64(times.f[k])];
+            row.extend((0..n).map(|i| y[i][k].clone()));
+            row.extend((0..n).map(|i| yd[i][k].clone()));
+            row
+        })
+        .collect();
+    let table = Table { header, rows };
+    let js = json!({
+        "t": times.f,
+        "y": y,
+        "ydot": yd,
+        "y_error": bound(&r.y),
+        "ydot_error": bound(&r.ydot),
+        "method": "matrix",
+        "digits": digits,
+    });
+    common::render(format, &table, &js)
 }
