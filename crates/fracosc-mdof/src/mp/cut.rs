@@ -56,6 +56,8 @@ impl Trig {
 struct Node {
     r: Float,
     w: Vec<Vec<Float>>,
+    /// per kernel: `max |W|` (f64, for the rounding estimate)
+    wmax: Vec<f64>,
     /// per force: `W_G b` (the G weight times the force vector)
     wb: Vec<Vec<Complex>>,
 }
@@ -181,7 +183,11 @@ fn node(
                 .collect()
         })
         .collect();
-    Ok(Node { r, w, wb })
+    let wmax = w
+        .iter()
+        .map(|m| m.iter().fold(0.0f64, |a, x| a.max(x.to_f64().abs())))
+        .collect();
+    Ok(Node { r, w, wmax, wb })
 }
 
 /// Per time: per group (the kernels' `n²` entries, then each force's `Re`, `Im` of its
@@ -233,13 +239,10 @@ pub(super) fn sums(
                     if e.is_zero() {
                         break;
                     }
-                    let mut big = 0.0f64;
                     for (ai, wi) in a.iter_mut().zip(w) {
-                        let term = Float::with_val(prec, wi * &e);
-                        big = big.max(term.to_f64().abs());
-                        *ai += term;
+                        *ai += wi * &e;
                     }
-                    abs[kk] += big;
+                    abs[kk] += nd.wmax[kk] * e.to_f64();
                 }
                 if !forces.is_empty() {
                     let mu = Complex::with_val(prec, (-nd.r.clone(), 0u32));

@@ -49,13 +49,14 @@ pub const MAX_MP_DOF: usize = 10;
 /// with [`Error::Digits`]).
 pub const MAX_MP_DIGITS: u32 = 60;
 
-/// Work budget of one request, in multiplications × (working-precision limbs)²: about
-/// 40 s on one core of the reference machine. Requests estimated beyond it are refused with
-/// [`Error::TooExpensive`] before computing.
-pub const MP_WORK_BUDGET: f64 = 4e9;
+/// Work budget of one request, in multiplications × (working-precision limbs)²: about 30 s
+/// on the two-core reference machine (measured: 2e-9 s per unit for 3 degrees of freedom,
+/// 1e-9 s for 10). Requests estimated beyond it are refused with [`Error::TooExpensive`]
+/// before computing.
+pub const MP_WORK_BUDGET: f64 = 1.5e10;
 
 /// Largest number of cut nodes of one rule.
-const MAX_NODES: usize = 400_000;
+const MAX_NODES: usize = 100_000;
 
 /// The system in exact rug values.
 #[derive(Debug, Clone)]
@@ -167,6 +168,8 @@ pub struct KernelsMp {
     /// The largest difference of the two evaluations relative to the kernel's largest entry
     /// at that time (`≤ 10^{−D}` when returned).
     pub agreement: f64,
+    /// The work estimated before computing, in the units of [`MP_WORK_BUDGET`].
+    pub work_estimate: f64,
 }
 
 /// The value as a decimal string with `digits` significant digits (`"0"` for zero).
@@ -564,13 +567,16 @@ fn pass(
         let (v2, _) = finish(Some((&coarse, &hs)));
         let (v1, abs) = finish(Some((&fine, &hf)));
         let mut ok = true;
+        // settled: below the target, or at the rounding level of the sums (then the
+        // caller's rounding check raises the precision)
+        let floor = 2f64.powf(-f64::from(prec) + 10.0);
         for g in 0..ng {
-            for (a, b) in v1[g].iter().zip(&v2[g]) {
+            for ((a, b), ab) in v1[g].iter().zip(&v2[g]).zip(&abs[g]) {
                 let scale = max_abs(a);
                 let diff = a.iter().zip(b).fold(0.0f64, |m, (x, y)| {
                     m.max(Float::with_val(prec, x - y).to_f64().abs())
                 });
-                if diff > tol * scale {
+                if diff > (tol * scale).max(floor * ab) {
                     ok = false;
                 }
             }
@@ -682,7 +688,14 @@ pub(crate) fn evaluate(
             0.0
         };
         let bits = f64::from(fracosc_precision::digits_to_bits(dd, 32));
-        Ok(work(n, exps.len(), pos.len(), nodes, bits, z.len()))
+        Ok(work(
+            n,
+            exps.len() + forces.len(),
+            pos.len(),
+            nodes,
+            bits,
+            z.len(),
+        ))
     };
     let est = estimate(f64::from(digits))?;
     if est > MP_WORK_BUDGET {
@@ -781,6 +794,7 @@ pub(crate) fn evaluate(
             cut_nodes: b.nodes,
             working_bits: b.prec,
             agreement: 0.0,
+            work_estimate: est,
         },
         digits_first: dd,
         digits_second: dd_b,

@@ -3,7 +3,9 @@
 //! itself at two digit counts and against the f64 route, and its refusals.
 
 use fracosc_mdof::mp::{self, SystemMp};
-use fracosc_mdof::{Error, MatrixKernel};
+use fracosc_mdof::{Error, MatrixGreen, MatrixKernel, System};
+use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use rug::Float;
 use serde_json::Value;
 use std::time::Instant;
@@ -141,4 +143,202 @@ fn responses_against_mpmath_to_20_digits() {
             assert!(worst <= 1e-20, "{} {key}: {worst:e}", s["name"]);
         }
     }
+}
+
+/// n = 1 against the single-oscillator rug path (`fracosc_green::mp::eval`), G, G' and G''
+/// to 25 digits, 0 < α < 1, α = 1 and 1 < α < 2.
+#[test]
+fn one_dof_matches_the_single_oscillator_rug_path() {
+    use fracosc_green::Kernel;
+    use fracosc_green::mp::{Method, OscillatorMp, eval};
+    let digits = 25;
+    for (m, c, k, alpha) in [
+        (1.0, 0.5, 4.0, 0.5),
+        (2.0, 1.0, 3.0, 1.5),
+        (1.0, 0.3, 2.0, 1.0),
+        (0.5, 0.2, 1.0, 0.3),
+        (1.0, 2.0, 1.0, 1.8),
+    ] {
+        let s = System::new(alpha, &[vec![m]], &[vec![c]], &[vec![k]]).expect("system");
+        let sm = SystemMp::from_system(&s);
+        let x = |v: f64| Float::with_val(P, v);
+        let p = OscillatorMp::new(x(m), x(c), x(k), x(alpha)).expect("oscillator");
+        let ts: Vec<Float> = [0.3, 2.0, 7.0]
+            .iter()
+            .map(|&x| Float::with_val(P, x))
+            .collect();
+        let kernels = [MatrixKernel::G, MatrixKernel::DG, MatrixKernel::D2G];
+        let g = mp::kernels(&sm, &ts, &kernels, digits).expect("mp kernels");
+        for (kk, kernel) in [Kernel::G, Kernel::DG, Kernel::D2G].into_iter().enumerate() {
+            for (it, t) in ts.iter().enumerate() {
+                let want = eval(&p, t, kernel, digits, Method::Auto)
+                    .expect("sdof")
+                    .value;
+                let got = &g.values[kk][it][0];
+                let rel = Float::with_val(P, got - &want).to_f64().abs() / want.to_f64().abs();
+                assert!(
+                    rel <= 2e-25,
+                    "(m, c, k, alpha) = ({m}, {c}, {k}, {alpha}), {kernel:?} at t = {t}: {rel:e}"
+                );
+            }
+        }
+    }
+}
+
+/// A random symmetric matrix `A Aᵀ + shift I` (entries of A in (−1, 1)).
+fn spd(n: usize, entries: &[f64], scale: f64, shift: f64) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    let dot: f64 = (0..n)
+                        .map(|l| entries[i * n + l] * entries[j * n + l])
+                        .sum();
+                    scale * dot + if i == j { shift } else { 0.0 }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: if std::env::var_os("FRACOSC_EXTENSIVE").is_some() { 200 } else { 10 },
+        rng_seed: RngSeed::Fixed(0x6d_6466),
+        ..ProptestConfig::default()
+    })]
+    /// Random small systems (n = 1..3, SPD M, PSD C of any rank, PD K, 0.05 < α < 1.95): the
+    /// route at 20 digits against itself at 30 digits (within 1e-20 of max) and against the
+    /// f64 matrix route (within 1e-13 of max).
+    #[test]
+    fn random_systems_agree_with_30_digits_and_with_f64(
+        n in 1usize..=3,
+        a in proptest::collection::vec(-1.0f64..1.0, 9),
+        b in proptest::collection::vec(-1.0f64..1.0, 9),
+        d in proptest::collection::vec(-1.0f64..1.0, 9),
+        rank in 0usize..=3,
+        alpha in 0.05f64..1.95,
+        c_scale in 0.05f64..2.0,
+    ) {
+        let m = spd(n, &a, 1.0, 0.5);
+        let mut bb = b.clone();
+        for i in 0..n {
+            for l in rank.min(n).max(1)..n {
+                bb[i * n + l] = 0.0;
+            }
+        }
+        let c = spd(n, &bb, c_scale, 0.0);
+        let k = spd(n, &d, 2.0, 0.5);
+        let s = System::new(alpha, &m, &c, &k).expect("valid system");
+        let times = [0.4, 3.0];
+        let g64 = MatrixGreen::new(&s, &times);
+        prop_assume!(g64.is_ok());
+        let g64 = g64.expect("f64");
+        let sm = SystemMp::from_system(&s);
+        let ts: Vec<Float> = times.iter().map(|&x| Float::with_val(53, x)).collect();
+        let kernels = [MatrixKernel::G, MatrixKernel::DG];
+        let lo = mp::kernels(&sm, &ts, &kernels, 20).expect("20 digits");
+        let hi = mp::kernels(&sm, &ts, &kernels, 30).expect("30 digits");
+        for (kk, kernel) in kernels.iter().enumerate() {
+            for (it, &t) in times.iter().enumerate() {
+                let rel = rel_diff(&lo.values[kk][it], &hi.values[kk][it]);
+                prop_assert!(rel <= 1.1e-20, "{kernel:?} at t = {t}: 20 vs 30 digits {rel:e}");
+                let f: Vec<Float> = g64.eval(t, *kernel).expect("f64 eval").into_iter().flatten()
+                    .map(|x| Float::with_val(53, x)).collect();
+                let rel = rel_diff(&f, &hi.values[kk][it]);
+                prop_assert!(rel <= 1e-13, "{kernel:?} at t = {t}: f64 vs 30 digits {rel:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn refusals_are_typed() {
+    let eye = |n: usize, x: f64| -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|i| (0..n).map(|j| if i == j { x } else { 0.0 }).collect())
+            .collect()
+    };
+    let t = [Float::with_val(53, 1.0)];
+    let big = System::new(0.5, &eye(11, 1.0), &eye(11, 0.1), &eye(11, 2.0)).expect("system");
+    let e = mp::kernels(&SystemMp::from_system(&big), &t, &[MatrixKernel::G], 20).unwrap_err();
+    assert_eq!(
+        e,
+        Error::TooManyDofMp {
+            n: 11,
+            max: mp::MAX_MP_DOF
+        }
+    );
+    assert!(
+        e.to_string().contains("at most 10 degrees of freedom"),
+        "{e}"
+    );
+    let s = SystemMp::from_system(
+        &System::new(0.5, &eye(2, 1.0), &eye(2, 0.1), &eye(2, 2.0)).expect("system"),
+    );
+    for digits in [0, mp::MAX_MP_DIGITS + 1] {
+        let e = mp::kernels(&s, &t, &[MatrixKernel::G], digits).unwrap_err();
+        assert_eq!(
+            e,
+            Error::Digits {
+                digits,
+                max: mp::MAX_MP_DIGITS
+            }
+        );
+        assert!(e.is_bad_input());
+    }
+    let e = mp::kernels(&s, &[Float::with_val(53, -1.0)], &[MatrixKernel::G], 20).unwrap_err();
+    assert!(matches!(e, Error::Time(_)), "{e}");
+    // H₂ needs 1 < α < 2
+    let e = mp::kernels(&s, &t, &[MatrixKernel::CaputoH2], 20).unwrap_err();
+    assert!(matches!(e, Error::MethodNotApplicable { .. }), "{e}");
+    // 10 degrees of freedom, 60 digits at 2000 times: far beyond the budget
+    let n: usize = 10;
+    let k: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    if i == j {
+                        2.0 + i as f64
+                    } else if i.abs_diff(j) == 1 {
+                        -1.0
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let ten =
+        SystemMp::from_system(&System::new(0.6, &eye(n, 1.0), &eye(n, 0.1), &k).expect("system"));
+    let many: Vec<Float> = (1..=2000)
+        .map(|i| Float::with_val(53, 0.01 * f64::from(i)))
+        .collect();
+    let e = mp::kernels(&ten, &many, &[MatrixKernel::G], 60).unwrap_err();
+    match e {
+        Error::TooExpensive {
+            digits,
+            estimate,
+            budget,
+            max_digits,
+        } => {
+            assert_eq!(digits, 60);
+            assert!(estimate > budget && budget == mp::MP_WORK_BUDGET);
+            assert!(max_digits < 60);
+            assert!(e.is_bad_input());
+        }
+        other => panic!("expected TooExpensive, got {other}"),
+    }
+    // a wrong initial vector
+    let e = mp::response(
+        &s,
+        &t,
+        &t,
+        fracosc_response::Derivative::RiemannLiouville,
+        &[],
+        &t,
+        20,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::Size { what: "y0", .. }), "{e}");
 }
