@@ -528,7 +528,12 @@ fn mp_run(
         let mut header = vec!["t".to_string()];
         for i in 1..=n {
             for j in 1..=n {
-                header.push(format!("g{i}{j}"));
+                // as the f64 output: g11..gNN, from 10 degrees of freedom on g1_10
+                header.push(if n < 10 {
+                    format!("g{i}{j}")
+                } else {
+                    format!("g{i}_{j}")
+                });
             }
         }
         let rows = times
@@ -547,7 +552,6 @@ fn mp_run(
             "g": values,
             "zeros": g.zeros.iter().map(|z| json!({"re": z.real().to_f64(), "im": z.imag().to_f64()})).collect::<Vec<_>>(),
             "zero_count": g.zero_count,
-            "digits": digits,
         });
         return common::render(format, &table, &js);
     }
@@ -597,7 +601,6 @@ fn mp_run(
         "y_error": bound(&r.y),
         "ydot_error": bound(&r.ydot),
         "method": "matrix",
-        "digits": digits,
     });
     common::render(format, &table, &js)
 }

@@ -9,6 +9,7 @@ mod inputs;
 mod loads;
 mod mdof;
 mod mdof_formula;
+mod mdof_mp;
 mod messages;
 mod ml;
 mod outputs;

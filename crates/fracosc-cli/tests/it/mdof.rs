@@ -219,9 +219,9 @@ fn bad_model_files_name_the_matrix_and_entry() {
             "--t",
             "1",
             "--digits",
-            "20",
+            "61",
         ],
-        &["--digits", "15"],
+        &["--digits", "60"],
     );
     bad(&["mdof", "--model", p.to_str().expect("path")], &["--t"]);
     // formula forces on non-proportional damping: the matrix method steps them (checked

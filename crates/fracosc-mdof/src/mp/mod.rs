@@ -23,8 +23,10 @@
 //!     &[vec![0.5, 0.0], vec![0.0, 0.0]], &[vec![3.0, -1.0], vec![-1.0, 1.0]])?;
 //! let sm = mp::SystemMp::from_system(&s);
 //! let g = mp::kernels(&sm, &[Float::with_val(53, 1.0)], &[MatrixKernel::G], 25)?;
-//! let f = mp::to_decimal(&g.values[0][0][1], 25);
-//! assert_eq!(f.len(), "0.0xxxxxxxxxxxxxxxxxxxxxxxxx".len() - 1);
+//! assert!(g.agreement <= 1e-25);
+//! // the f64 route agrees to its own accuracy
+//! let f = fracosc_mdof::MatrixGreen::new(&s, &[1.0])?.eval(1.0, MatrixKernel::G)?;
+//! assert!((g.values[0][0][1].to_f64() - f[0][1]).abs() < 1e-14);
 //! # Ok::<(), fracosc_mdof::Error>(())
 //! ```
 
@@ -374,6 +376,9 @@ impl ForceMp {
     }
 }
 
+/// An exponential `μ` with its vector weight `W b`.
+type Weighted = (Complex, Vec<Complex>);
+
 #[allow(clippy::too_many_arguments)]
 fn pass(
     sm: &SystemMp,
@@ -423,7 +428,7 @@ fn pass(
         })
         .collect();
     // per zero, per force: (μ, W b) for s and (unless real) its conjugate
-    let fcoef: Vec<Vec<Vec<(Complex, Vec<Complex>)>>> = poles
+    let fcoef: Vec<Vec<Vec<Weighted>>> = poles
         .iter()
         .map(|p| {
             fterms
@@ -841,7 +846,7 @@ pub(crate) fn verify(
             } else {
                 f64::INFINITY
             };
-            if !(rel <= tol) {
+            if rel.is_nan() || rel > tol {
                 return Err(Error::NotConverged {
                     what: "the arbitrary-precision matrix route",
                     detail: format!(

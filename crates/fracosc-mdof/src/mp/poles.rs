@@ -120,7 +120,7 @@ pub(super) fn poles(sm: &SystemMp, zeros: &[Complex64], prec: u32) -> Result<Vec
             prec,
             &z - &Complex::with_val(prec, (z0.re, z0.im)),
         ));
-        if !done || !(moved <= 1e-7 * (1.0 + z0.norm())) {
+        if !done || moved.is_nan() || moved > 1e-7 * (1.0 + z0.norm()) {
             return Err(Error::NotConverged {
                 what: "the zero refinement at high precision",
                 detail: format!(

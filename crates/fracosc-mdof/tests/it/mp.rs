@@ -261,7 +261,8 @@ fn refusals_are_typed() {
     };
     let t = [Float::with_val(53, 1.0)];
     let big = System::new(0.5, &eye(11, 1.0), &eye(11, 0.1), &eye(11, 2.0)).expect("system");
-    let e = mp::kernels(&SystemMp::from_system(&big), &t, &[MatrixKernel::G], 20).unwrap_err();
+    let e =
+        mp::kernels(&SystemMp::from_system(&big), &t, &[MatrixKernel::G], 20).expect_err("refused");
     assert_eq!(
         e,
         Error::TooManyDofMp {
@@ -277,7 +278,7 @@ fn refusals_are_typed() {
         &System::new(0.5, &eye(2, 1.0), &eye(2, 0.1), &eye(2, 2.0)).expect("system"),
     );
     for digits in [0, mp::MAX_MP_DIGITS + 1] {
-        let e = mp::kernels(&s, &t, &[MatrixKernel::G], digits).unwrap_err();
+        let e = mp::kernels(&s, &t, &[MatrixKernel::G], digits).expect_err("refused");
         assert_eq!(
             e,
             Error::Digits {
@@ -287,10 +288,11 @@ fn refusals_are_typed() {
         );
         assert!(e.is_bad_input());
     }
-    let e = mp::kernels(&s, &[Float::with_val(53, -1.0)], &[MatrixKernel::G], 20).unwrap_err();
+    let e =
+        mp::kernels(&s, &[Float::with_val(53, -1.0)], &[MatrixKernel::G], 20).expect_err("refused");
     assert!(matches!(e, Error::Time(_)), "{e}");
     // H₂ needs 1 < α < 2
-    let e = mp::kernels(&s, &t, &[MatrixKernel::CaputoH2], 20).unwrap_err();
+    let e = mp::kernels(&s, &t, &[MatrixKernel::CaputoH2], 20).expect_err("refused");
     assert!(matches!(e, Error::MethodNotApplicable { .. }), "{e}");
     // 10 degrees of freedom, 60 digits at 2000 times: far beyond the budget
     let n: usize = 10;
@@ -314,7 +316,7 @@ fn refusals_are_typed() {
     let many: Vec<Float> = (1..=2000)
         .map(|i| Float::with_val(53, 0.01 * f64::from(i)))
         .collect();
-    let e = mp::kernels(&ten, &many, &[MatrixKernel::G], 60).unwrap_err();
+    let e = mp::kernels(&ten, &many, &[MatrixKernel::G], 60).expect_err("refused");
     match e {
         Error::TooExpensive {
             digits,
@@ -339,6 +341,6 @@ fn refusals_are_typed() {
         &t,
         20,
     )
-    .unwrap_err();
+    .expect_err("refused");
     assert!(matches!(e, Error::Size { what: "y0", .. }), "{e}");
 }
