@@ -3,7 +3,8 @@
 //! each against a per-time baseline (everything rebuilt for each time point) in the same
 //! run; the non-proportional 20-DOF chain under the formula `sin(0.7 t)` at the top (matrix
 //! route, stepped) against the closed form of the same harmonic load. Throughput is per time point, so the ratio is the gain of sharing the exponential
-//! sums over the times.
+//! sums over the times. The 3-storey building's G at 100 times to 30 digits (`mp`, both
+//! evaluations of its check) against the f64 matrix route in the same run.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fracosc_mdof::{MatrixGreen, MatrixKernel, MdofMethod, Model, solve};
@@ -136,6 +137,46 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    g.finish();
+
+    let mut g = c.benchmark_group("building3_green_100t");
+    g.sample_size(10);
+    let building = fracosc_mdof::System::new(
+        0.6,
+        &[
+            vec![2.0, 0.0, 0.0],
+            vec![0.0, 1.5, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ],
+        &[vec![1.2, 0.0, 0.0], vec![0.0; 3], vec![0.0; 3]],
+        &[
+            vec![30.0, -12.0, 0.0],
+            vec![-12.0, 20.0, -8.0],
+            vec![0.0, -8.0, 8.0],
+        ],
+    )
+    .expect("building");
+    let t100: Vec<f64> = (1..=100).map(|i| 0.1 * f64::from(i)).collect();
+    let tmp: Vec<rug::Float> = t100.iter().map(|&x| rug::Float::with_val(53, x)).collect();
+    let sm = fracosc_mdof::mp::SystemMp::from_system(&building);
+    g.throughput(Throughput::Elements(t100.len() as u64));
+    g.bench_function("f64", |b| {
+        b.iter(|| {
+            let gr = MatrixGreen::new(&building, black_box(&t100)).expect("green");
+            let mut s = 0.0;
+            for &x in &t100 {
+                s += gr.eval(x, MatrixKernel::G).expect("eval")[0][2];
+            }
+            black_box(s)
+        })
+    });
+    g.bench_function("mp_30_digits", |b| {
+        b.iter(|| {
+            let r = fracosc_mdof::mp::kernels(&sm, black_box(&tmp), &[MatrixKernel::G], 30)
+                .expect("mp");
+            black_box(r.values[0][99][2].to_f64())
+        })
+    });
     g.finish();
 }
 

@@ -190,8 +190,15 @@ fn node(
     Ok(Node { r, w, wmax, wb })
 }
 
-/// Per time: per group (the kernels' `n²` entries, then each force's `Re`, `Im` of its
-/// `n`-vector) the sum `Σ_nodes e^{−r t} W` (resp. `Σ W_G b E(−r, λ, t)`), and per group the
+/// `Re` then `Im` of a complex vector (one group: checked against its largest entry).
+pub(super) fn split(a: Vec<Complex>) -> Vec<Float> {
+    let (mut re, im): (Vec<Float>, Vec<Float>) = a.into_iter().map(Complex::into_real_imag).unzip();
+    re.extend(im);
+    re
+}
+
+/// Per time: per group (the kernels' `n²` entries, then each force's `Re` and `Im` of its
+/// `n`-vector, `2n` entries) the sum `Σ_nodes e^{−r t} W` (resp. `Σ W_G b E(−r, λ, t)`), and per group the
 /// largest sum of absolute terms (f64).
 pub(super) type Sums = Vec<(Vec<Vec<Float>>, Vec<f64>)>;
 
@@ -232,7 +239,7 @@ pub(super) fn sums(
                 .iter()
                 .map(|(l, _)| Complex::with_val(prec, Complex::with_val(prec, l * t).exp_ref()))
                 .collect();
-            let mut abs = vec![0.0f64; nk + 2 * forces.len()];
+            let mut abs = vec![0.0f64; nk + forces.len()];
             for nd in &nodes {
                 let e = (-Float::with_val(prec, &nd.r * t)).exp();
                 for (kk, (a, w)) in acc.iter_mut().zip(&nd.w).enumerate() {
@@ -256,16 +263,12 @@ pub(super) fn sums(
                                 big.max(term.real().to_f64().abs().max(term.imag().to_f64().abs()));
                             *a += term;
                         }
-                        abs[nk + 2 * j] += big;
-                        abs[nk + 2 * j + 1] += big;
+                        abs[nk + j] += big;
                     }
                 }
             }
             for a in accf {
-                let (re, im): (Vec<Float>, Vec<Float>) =
-                    a.into_iter().map(|z| z.into_real_imag()).unzip();
-                acc.push(re);
-                acc.push(im);
+                acc.push(split(a));
             }
             (acc, abs)
         })

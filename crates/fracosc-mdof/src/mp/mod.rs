@@ -395,7 +395,7 @@ fn pass(
     let prec = fracosc_precision::digits_to_bits(dd, 16) + 16;
     let n = sm.n;
     let nk = exps.len();
-    let ng = nk + 2 * forces.len();
+    let ng = nk + forces.len();
     let ts: Vec<Float> = tpos.iter().map(|t| Float::with_val(prec, t)).collect();
     let fterms: Vec<cut::ForceTerm> = forces.iter().map(|f| f.term(n, prec)).collect();
     let poles = poles::poles(sm, zeros64, prec)?;
@@ -474,16 +474,12 @@ fn pass(
                         for (a, w) in acc.iter_mut().zip(wb) {
                             let term = Complex::with_val(prec, w * &ee);
                             let m = term.real().to_f64().abs().max(term.imag().to_f64().abs());
-                            abs[nk + 2 * j] = abs[nk + 2 * j].max(m);
-                            abs[nk + 2 * j + 1] = abs[nk + 2 * j + 1].max(m);
+                            abs[nk + j] = abs[nk + j].max(m);
                             *a += term;
                         }
                     }
                 }
-                let (re, im): (Vec<Float>, Vec<Float>) =
-                    acc.into_iter().map(Complex::into_real_imag).unzip();
-                out.push(re);
-                out.push(im);
+                out.push(cut::split(acc));
             }
             (out, abs)
         })
@@ -777,8 +773,8 @@ pub(crate) fn evaluate(
                 if ti.is_zero() {
                     col.push(match kernels.get(kk) {
                         Some(&kernel) => at_zero(sm, kernel, p.prec)?,
-                        // G∗F(0) = 0
-                        None => vec![Float::with_val(p.prec, 0u32); sm.n],
+                        // G∗F(0) = 0 (Re and Im)
+                        None => vec![Float::with_val(p.prec, 0u32); 2 * sm.n],
                     });
                 } else {
                     col.push(next.next().cloned().unwrap_or_default());

@@ -169,8 +169,9 @@ pub fn response(
         }
         // forces: y += Re S, ẏ += Re[λ S + G(t) b]
         for (j, (lam, b)) in fterms.iter().enumerate() {
-            let (re, im) = (&vals[nk + 2 * j], &vals[nk + 2 * j + 1]);
+            let sj = &vals[nk + j];
             for it in 0..t.len() {
+                let (re, im) = sj[it].split_at(n);
                 let gb: Vec<Float> = (0..n)
                     .map(|i| {
                         let mut s = Float::with_val(p, 0u32);
@@ -181,9 +182,9 @@ pub fn response(
                     })
                     .collect();
                 for i in 0..n {
-                    out[0][it][i] += &re[it][i];
-                    let d = Float::with_val(p, lam.real() * &re[it][i])
-                        - Float::with_val(p, lam.imag() * &im[it][i])
+                    out[0][it][i] += &re[i];
+                    let d = Float::with_val(p, lam.real() * &re[i])
+                        - Float::with_val(p, lam.imag() * &im[i])
                         + &gb[i];
                     out[1][it][i] += d;
                 }

@@ -344,3 +344,58 @@ fn refusals_are_typed() {
     .expect_err("refused");
     assert!(matches!(e, Error::Size { what: "y0", .. }), "{e}");
 }
+
+/// Exponential and harmonic forces, both conventions, 0 < α < 1 and 1 < α < 2: the 20-digit
+/// response against the f64 matrix route (closed forms) within 1e-13 of max|y|, max|ẏ|.
+#[test]
+fn exponential_forces_match_the_f64_route() {
+    use fracosc_mdof::{MdofMethod, Model, solve};
+    use fracosc_response::{Derivative, Parallelism};
+    for (alpha, deriv) in [(0.6, "rl"), (1.4, "caputo"), (1.0, "rl")] {
+        let text = format!(
+            r#"{{"alpha": {alpha}, "M": [[2, 0, 0], [0, 1.5, 0], [0, 0, 1]],
+            "C": [[1.25, 0, 0], [0, 0, 0], [0, 0, 0.5]], "K": [[30, -12, 0], [-12, 20, -8], [0, -8, 8]],
+            "y0": [0, 0.5, 0.125], "y1": [0.25, 0, 0], "derivative": "{deriv}",
+            "force": [{{"exp": [2, -0.25, 0.5]}}, null, {{"harmonic": ["sin", 1.5, 0.75]}}]}}"#
+        );
+        let model = Model::from_json(&text, &|_| Err("no csv".into())).expect("model");
+        let times = [0.25, 1.0, 4.0];
+        let r64 = solve(&model, MdofMethod::Matrix, &times, Parallelism::Sequential).expect("f64");
+        let sm = SystemMp::from_system(model.system());
+        let x = |v: f64| Float::with_val(53, v);
+        let forces = [
+            mp::ForceMp::Exp {
+                dof: 0,
+                h: x(2.0),
+                v: x(-0.25),
+                theta: x(0.5),
+            },
+            mp::ForceMp::Harmonic {
+                dof: 2,
+                sin: true,
+                omega: x(1.5),
+                amplitude: x(0.75),
+            },
+        ];
+        let y0: Vec<Float> = model.y0().iter().map(|&v| x(v)).collect();
+        let y1: Vec<Float> = model.y1().iter().map(|&v| x(v)).collect();
+        let d = if deriv == "rl" {
+            Derivative::RiemannLiouville
+        } else {
+            Derivative::Caputo
+        };
+        let ts: Vec<Float> = times.iter().map(|&v| x(v)).collect();
+        let r = mp::response(&sm, &y0, &y1, d, &forces, &ts, 20).expect("mp response");
+        for (it, &t) in times.iter().enumerate() {
+            for (got, want, what) in [(&r.y, &r64.y, "y"), (&r.ydot, &r64.ydot, "ydot")] {
+                let g: Vec<Float> = got.iter().map(|row| row[it].clone()).collect();
+                let w: Vec<Float> = want.iter().map(|row| x(row[it])).collect();
+                let rel = rel_diff(&w, &g);
+                assert!(
+                    rel <= 1e-13,
+                    "alpha = {alpha} {deriv}, {what} at t = {t}: {rel:e}"
+                );
+            }
+        }
+    }
+}
