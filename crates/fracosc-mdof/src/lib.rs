@@ -27,7 +27,10 @@
 //! max|y| and ≤ 1.2e-15 of max|G| on 2- and 3-DOF non-proportional systems (α = 0.5, 0.6,
 //! 1.5 and 1; allowance 1e-12); modal and matrix routes agree to ≤ 1e-12 of max|y| on
 //! proportional systems; formula forces on the matrix route (stepped) within 2.0e-15 of
-//! max|y| of mpmath and within 4.9e-15 of the closed forms of the same loads; n = 1 is fracosc-response's solver. The error estimates of
+//! max|y| of mpmath and within 4.9e-15 of the closed forms of the same loads; n = 1 is fracosc-response's solver.
+//! [`mp`] to D digits: within 4.8e-24 of max|G| and 1.7e-24 of max|y| of the same mpmath
+//! references at D = 20 (their own accuracy, ~25 digits), each result confirmed by a second
+//! evaluation at 10 more working digits. The error estimates of
 //! [`MdofResponse`] bound the measured errors on the reference systems.
 //!
 //! # Examples

@@ -399,3 +399,21 @@ fn exponential_forces_match_the_f64_route() {
         }
     }
 }
+
+/// The nodes are computed in parallel and collected in order: one thread and the default
+/// pool give identical digits.
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let s = data()["systems"][0].clone();
+    let sm = system(&s);
+    let t = vec![f("0.5"), f("3.5")];
+    let run = || mp::kernels(&sm, &t, &[MatrixKernel::G, MatrixKernel::DG], 22).expect("kernels");
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("pool")
+        .install(run);
+    let many = run();
+    assert_eq!(one.values, many.values);
+    assert_eq!(one.cut_nodes, many.cut_nodes);
+}
