@@ -224,6 +224,77 @@ pub(super) fn sums(
         })
         .collect::<Result<_, _>>()?;
     let nk = exps.len();
+    // nodes with r t_max ≤ 1/4 (the small-r tail, most of the nodes) through the
+    // t-independent moments M_k = Σ W r^k: Σ e^{−rt} W = Σ_k (−t)^k/k! M_k (kernels only;
+    // worth it when there are more times than moments)
+    let t_max = ts.iter().fold(0.0f64, |m, t| m.max(t.to_f64()));
+    let r_small = 0.25 / t_max;
+    let mut kmax = 1usize;
+    {
+        // (1/4)^K / K! below 2^{−prec−10}
+        let mut l = 0.0f64;
+        while l > -(f64::from(prec) + 10.0) {
+            kmax += 1;
+            l += (0.25f64 / kmax as f64).log2();
+        }
+    }
+    let n_small = if forces.is_empty() && ts.len() * (20 + n * n * nk) > kmax * n * n * nk {
+        nodes
+            .iter()
+            .take_while(|nd| nd.r.to_f64() <= r_small)
+            .count()
+    } else {
+        0
+    };
+    // per kernel, per k: n² entries; chunks of 64 nodes summed in order (deterministic)
+    let moments: Option<Vec<Vec<Vec<Float>>>> = (n_small > 0).then(|| {
+        let zero = || -> Vec<Vec<Vec<Float>>> {
+            (0..nk)
+                .map(|_| vec![vec![Float::with_val(prec, 0u32); n * n]; kmax + 1])
+                .collect()
+        };
+        let parts: Vec<Vec<Vec<Vec<Float>>>> = nodes[..n_small]
+            .par_chunks(64)
+            .map(|chunk| {
+                let mut m = zero();
+                for nd in chunk {
+                    for (mk, w) in m.iter_mut().zip(&nd.w) {
+                        let mut p = Float::with_val(prec, 1u32);
+                        for mkk in mk.iter_mut() {
+                            for (a, wi) in mkk.iter_mut().zip(w) {
+                                *a += wi * &p;
+                            }
+                            p *= &nd.r;
+                        }
+                    }
+                }
+                m
+            })
+            .collect();
+        let mut total = zero();
+        for part in parts {
+            for (tk, pk) in total.iter_mut().zip(part) {
+                for (tkk, pkk) in tk.iter_mut().zip(pk) {
+                    for (a, b) in tkk.iter_mut().zip(pkk) {
+                        *a += b;
+                    }
+                }
+            }
+        }
+        total
+    });
+    let moment_max: Vec<Vec<f64>> = moments
+        .as_ref()
+        .map(|m| {
+            m.iter()
+                .map(|mk| {
+                    mk.iter()
+                        .map(|v| v.iter().fold(0.0f64, |a, x| a.max(x.to_f64().abs())))
+                        .collect()
+                })
+                .collect()
+        })
+        .unwrap_or_default();
     let out: Sums = ts
         .par_iter()
         .map(|t| {
@@ -231,6 +302,24 @@ pub(super) fn sums(
                 .iter()
                 .map(|_| vec![Float::with_val(prec, 0u32); n * n])
                 .collect();
+            let mut abs = vec![0.0f64; nk + forces.len()];
+            if let Some(m) = &moments {
+                let mut c = Float::with_val(prec, 1u32);
+                for k in 0..=kmax {
+                    if k > 0 {
+                        c *= t;
+                        c /= k as u32;
+                        c = -c;
+                    }
+                    let cf = c.to_f64().abs();
+                    for (kk, a) in acc.iter_mut().enumerate() {
+                        for (ai, mi) in a.iter_mut().zip(&m[kk][k]) {
+                            *ai += mi * &c;
+                        }
+                        abs[kk] += cf * moment_max[kk][k];
+                    }
+                }
+            }
             let mut accf: Vec<Vec<Complex>> = forces
                 .iter()
                 .map(|_| vec![Complex::with_val(prec, 0u32); n])
@@ -239,8 +328,7 @@ pub(super) fn sums(
                 .iter()
                 .map(|(l, _)| Complex::with_val(prec, Complex::with_val(prec, l * t).exp_ref()))
                 .collect();
-            let mut abs = vec![0.0f64; nk + forces.len()];
-            for nd in &nodes {
+            for nd in &nodes[n_small..] {
                 let e = (-Float::with_val(prec, &nd.r * t)).exp();
                 for (kk, (a, w)) in acc.iter_mut().zip(&nd.w).enumerate() {
                     if e.is_zero() {
