@@ -19,10 +19,22 @@ pub(super) struct Trig {
     pi: Float,
     /// per kernel: `cos πd`, `sin πd` (fractional d) or nothing.
     phase: Vec<Option<(Float, Float, Float)>>,
+    /// `K⁻¹` (row-major, symmetrised): the fractional kernels' leading small-`r` term
+    /// `s^d K⁻¹ e^{−σr}(1 + σr)` is taken out of their node matrices (and added back in
+    /// closed form by the caller, [`leading_term`])
+    kinv: Vec<Float>,
+    /// the damping scale `σ` of that term
+    sigma: Float,
 }
 
 impl Trig {
-    pub(super) fn new(sm: &SystemMp, exps: &[Exponent], prec: u32) -> Trig {
+    pub(super) fn new(
+        sm: &SystemMp,
+        exps: &[Exponent],
+        prec: u32,
+        kinv: Vec<Float>,
+        sigma: Float,
+    ) -> Trig {
         let alpha = Float::with_val(prec, &sm.alpha);
         let cos_ap = Float::with_val(prec, alpha.cos_pi_ref());
         let sin_ap = Float::with_val(prec, alpha.sin_pi_ref());
@@ -47,6 +59,8 @@ impl Trig {
             sin_ap,
             pi: Float::with_val(prec, rug::float::Constant::Pi),
             phase,
+            kinv,
+            sigma,
         }
     }
 }
@@ -125,6 +139,15 @@ fn node(
     let mut inv = identity(n, prec);
     lu.solve(&mut inv, n);
     let rp = Float::with_val(prec, &r / &tr.pi);
+    // e^{−σr}(1 + σr) = 1 + O(r²), the damping of the subtracted leading term
+    let damp = {
+        let sr = Float::with_val(prec, &tr.sigma * &r);
+        let e = Float::with_val(prec, (-Float::with_val(prec, &sr)).exp_ref());
+        e * (sr + 1u32)
+    };
+    // per kernel: the values less the leading term, and the largest value before (the
+    // rounding is relative to it)
+    let mut wmax = Vec::with_capacity(exps.len());
     let w = exps
         .iter()
         .zip(&tr.phase)
@@ -144,24 +167,35 @@ fn node(
                 }
                 (Exponent::Frac(_), None) => unreachable!("a fractional exponent has its phase"),
             };
-            (0..n * n)
+            let mut big = 0.0f64;
+            let row = (0..n * n)
                 .map(|q| {
                     let (i, j) = (q / n, q % n);
                     let im =
                         Float::with_val(prec, inv[i * n + j].imag() + inv[j * n + i].imag()) / 2u32;
-                    let v = match (cd, sd) {
+                    match (cd, sd) {
                         (Some(c), Some(s)) => {
                             let re = Float::with_val(
                                 prec,
                                 inv[i * n + j].real() + inv[j * n + i].real(),
                             ) / 2u32;
-                            Float::with_val(prec, &im * c) - Float::with_val(prec, &re * s)
+                            let imc = Float::with_val(prec, &im * c);
+                            let full = Float::with_val(prec, &imc - Float::with_val(prec, &re * s));
+                            big = big.max(Float::with_val(prec, &full * &f).to_f64().abs());
+                            let lead = Float::with_val(prec, &tr.kinv[q] * &damp);
+                            (imc - Float::with_val(prec, Float::with_val(prec, &re - &lead) * s))
+                                * &f
                         }
-                        _ => im,
-                    };
-                    v * &f
+                        _ => {
+                            let v = im * &f;
+                            big = big.max(v.to_f64().abs());
+                            v
+                        }
+                    }
                 })
-                .collect()
+                .collect();
+            wmax.push(big);
+            row
         })
         .collect::<Vec<Vec<Float>>>();
     // the G weight (r/π) Im P⁻¹ for the forces
@@ -183,11 +217,23 @@ fn node(
                 .collect()
         })
         .collect();
-    let wmax = w
-        .iter()
-        .map(|m| m.iter().fold(0.0f64, |a, x| a.max(x.to_f64().abs())))
-        .collect();
     Ok(Node { r, w, wmax, wb })
+}
+
+/// The closed form of the leading term taken out of a fractional kernel's node matrices:
+/// `(1/π) ∫_0^∞ e^{−rt} (−sin πd) r^d e^{−σr}(1 + σr) dr = −(sin πd/π) [Γ(d+1) (t+σ)^{−d−1}
+/// + σ Γ(d+2) (t+σ)^{−d−2}]` (times `K⁻¹`), `d > −1`.
+pub(super) fn leading_term(d: &Float, sigma: &Float, t: &Float, prec: u32) -> Float {
+    let ts = Float::with_val(prec, t + sigma);
+    let d1 = Float::with_val(prec, d + 1u32);
+    let d2 = Float::with_val(prec, d + 2u32);
+    let g1 = Float::with_val(prec, d1.gamma_ref());
+    let g2 = Float::with_val(prec, d2.gamma_ref());
+    let p1 = Float::with_val(prec, rug::ops::Pow::pow(&ts, &Float::with_val(prec, -&d1)));
+    let p2 = Float::with_val(prec, rug::ops::Pow::pow(&ts, &Float::with_val(prec, -&d2)));
+    let sum = g1 * p1 + Float::with_val(prec, sigma * &g2) * p2;
+    let pi = Float::with_val(prec, rug::float::Constant::Pi);
+    -(sum * Float::with_val(prec, d.sin_pi_ref()) / pi)
 }
 
 /// `Re` then `Im` of a complex vector (one group: checked against its largest entry).

@@ -208,7 +208,8 @@ fn exponent(k: MatrixKernel) -> Exponent {
 fn beta(e: Exponent, alpha: f64) -> f64 {
     match e {
         Exponent::Int(d) => 1.0 + alpha + f64::from(d),
-        Exponent::Frac(s) => 1.0 + alpha - f64::from(s),
+        // less the leading term s^d K⁻¹ (see cut::leading_term): r^{d+1+α}, d = α − s
+        Exponent::Frac(s) => 1.0 + 2.0 * alpha - f64::from(s),
     }
 }
 
@@ -445,7 +446,7 @@ fn pass(
                 .collect()
         })
         .collect();
-    let pole_part: Vec<(Vec<Vec<Float>>, Vec<f64>)> = ts
+    let mut pole_part: Vec<(Vec<Vec<Float>>, Vec<f64>)> = ts
         .par_iter()
         .map(|t| {
             let mut out = vec![vec![Float::with_val(prec, 0u32); n * n]; nk];
@@ -484,6 +485,41 @@ fn pass(
             (out, abs)
         })
         .collect();
+    // K⁻¹ and σ (the inverse of the smallest zero's modulus) for the fractional kernels'
+    // leading term, taken out of the node matrices and added back here in closed form
+    let kinv: Vec<Float> = {
+        let a: Vec<Complex> = sm.k.iter().map(|x| Complex::with_val(prec, x)).collect();
+        let lu = cmat::Lu::new(a, n, prec);
+        let mut inv = cmat::identity(n, prec);
+        lu.solve(&mut inv, n);
+        (0..n * n)
+            .map(|q| {
+                let (i, j) = (q / n, q % n);
+                Float::with_val(prec, inv[i * n + j].real() + inv[j * n + i].real()) / 2u32
+            })
+            .collect()
+    };
+    let sigma = {
+        let s = zeros64
+            .iter()
+            .map(|z| (-z.re).exp())
+            .fold(f64::NEG_INFINITY, f64::max);
+        Float::with_val(prec, if s.is_finite() && s > 0.0 { s } else { 1.0 })
+    };
+    let kinv_max = kinv.iter().fold(0.0f64, |a, x| a.max(x.to_f64().abs()));
+    for (it, t) in ts.iter().enumerate().filter(|_| cut) {
+        for (kk, e) in exps.iter().enumerate() {
+            if let Exponent::Frac(sh) = e {
+                let d = Float::with_val(prec, &alpha - *sh);
+                let lt = cut::leading_term(&d, &sigma, t, prec);
+                let (vals, abs) = &mut pole_part[it];
+                abs[kk] = abs[kk].max(lt.to_f64().abs() * kinv_max);
+                for (v, ki) in vals[kk].iter_mut().zip(&kinv) {
+                    *v += Float::with_val(prec, &lt * ki);
+                }
+            }
+        }
+    }
     let finish = |cut_vals: Option<(&cut::Sums, &Float)>| -> (Vec<Vec<Vec<Float>>>, Vec<Vec<f64>>) {
         let mut values = vec![Vec::with_capacity(ts.len()); ng];
         let mut abs = vec![Vec::with_capacity(ts.len()); ng];
@@ -515,7 +551,7 @@ fn pass(
             prec,
         });
     }
-    let tr = cut::Trig::new(sm, exps, prec);
+    let tr = cut::Trig::new(sm, exps, prec, kinv, sigma);
     let x0 = Float::with_val(prec, pl.x_lo);
     let range = pl.x_hi - pl.x_lo;
     let mut step = 2.0 * h;
@@ -537,7 +573,9 @@ fn pass(
         if nodes + count > MAX_NODES {
             return Err(Error::NotConverged {
                 what: "the branch-cut rule at high precision",
-                detail: format!("{nodes} nodes did not settle (more than {MAX_NODES} needed)"),
+                detail: format!(
+                    "{nodes} nodes did not settle (more than {MAX_NODES} needed; the rule's range in ln r grows like the digits over the integrand's small-r exponent, small for alpha near 0): ask for fewer digits, or --digits 15 or fewer for the f64 route"
+                ),
             });
         }
         let xm = Float::with_val(prec, &x0 + half);

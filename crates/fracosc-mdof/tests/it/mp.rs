@@ -252,6 +252,65 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: if std::env::var_os("FRACOSC_EXTENSIVE").is_some() { 100 } else { 6 },
+        rng_seed: RngSeed::Fixed(0x6d_6467),
+        ..ProptestConfig::default()
+    })]
+    /// The Caputo kernels H (0.1 < α < 1.95) and H₂ (1 < α < 1.95, down to 1.002, where its
+    /// integrand decays as r^{α−1} until the leading term s^{α−2} K⁻¹ is taken out): 20 digits
+    /// against 28 (within 1e-20 of max) and against the f64 matrix route (within 1e-12 of
+    /// max); random systems n = 1..3.
+    #[test]
+    fn caputo_kernels_agree_with_more_digits_and_with_f64(
+        n in 1usize..=3,
+        a in proptest::collection::vec(-1.0f64..1.0, 9),
+        b in proptest::collection::vec(-1.0f64..1.0, 9),
+        d in proptest::collection::vec(-1.0f64..1.0, 9),
+        alpha in prop_oneof![0.1f64..1.95, 1.002f64..1.1],
+        c_scale in 0.05f64..2.0,
+    ) {
+        let m = spd(n, &a, 1.0, 0.5);
+        let c = spd(n, &b, c_scale, 0.0);
+        let k = spd(n, &d, 2.0, 0.5);
+        let s = System::new(alpha, &m, &c, &k).expect("valid system");
+        let times = [0.3, 2.5];
+        let g64 = MatrixGreen::with_kernels(&s, &times, true);
+        prop_assume!(g64.is_ok());
+        let g64 = g64.expect("f64");
+        let sm = SystemMp::from_system(&s);
+        let ts: Vec<Float> = times.iter().map(|&x| Float::with_val(53, x)).collect();
+        let kernels: Vec<MatrixKernel> = if alpha > 1.0 {
+            vec![MatrixKernel::CaputoH, MatrixKernel::CaputoH2]
+        } else {
+            vec![MatrixKernel::CaputoH]
+        };
+        let lo = match mp::kernels(&sm, &ts, &kernels, 20) {
+            Ok(v) => v,
+            Err(e @ Error::NotConverged { .. }) => {
+                // a zero next to the cut (an overdamped mode near α = 1) makes the rule's
+                // step small, and H₂'s range in ln r is twice G's: the rule's node limit may
+                // refuse it (exit 1), never another error
+                prop_assert!(e.to_string().contains("nodes did not settle"), "{e}");
+                return Ok(());
+            }
+            Err(e) => panic!("{e}"),
+        };
+        let hi = mp::kernels(&sm, &ts, &kernels, 28).expect("28 digits");
+        for (kk, kernel) in kernels.iter().enumerate() {
+            for (it, &t) in times.iter().enumerate() {
+                let rel = rel_diff(&lo.values[kk][it], &hi.values[kk][it]);
+                prop_assert!(rel <= 1.1e-20, "{kernel:?} at t = {t}: 20 vs 28 digits {rel:e}");
+                let f: Vec<Float> = g64.eval(t, *kernel).expect("f64 eval").into_iter().flatten()
+                    .map(|x| Float::with_val(53, x)).collect();
+                let rel = rel_diff(&f, &hi.values[kk][it]);
+                prop_assert!(rel <= 1e-12, "{kernel:?} at t = {t}: f64 vs 28 digits {rel:e}");
+            }
+        }
+    }
+}
+
 #[test]
 fn refusals_are_typed() {
     let eye = |n: usize, x: f64| -> Vec<Vec<f64>> {
