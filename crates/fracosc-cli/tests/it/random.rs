@@ -233,3 +233,18 @@ fn twenty_digits_from_rest_meet_mpmath() {
         "5e-1,1.8613984214753940761e-1,1.9029134869003854898e0"
     );
 }
+
+#[test]
+fn from_rest_digits_beyond_the_work_budget_exit_1() {
+    // α near 2, k = 0, c/m = 2: the graded panels toward 0 are priced beyond the budget
+    // before anything is integrated; a valid request that cannot reach its target: exit 1
+    let r = crate::support::fracosc(&[
+        "random", "--m", "0.5", "--c", "1", "--k", "0", "--alpha", "1.98", "--psd", "white,1",
+        "--t", "0.5,3", "--digits", "16",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stdout.is_empty(), "{}", r.stdout);
+    assert!(r.stderr.contains("work budget"), "{}", r.stderr);
+    assert!(r.stderr.contains("--digits 15"), "{}", r.stderr);
+    assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+}
