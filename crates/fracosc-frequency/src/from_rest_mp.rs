@@ -221,7 +221,7 @@ pub fn from_rest_mp(
         .zip(inside.par_iter())
         .map(|((a, b), ins)| {
             let pts: Vec<Float> = ins.iter().map(|&i| Float::with_val(prec, &t[i])).collect();
-            panel(osc, a, b, &pts, gdigits, tol, prec, 0, &work)
+            panel(osc, &ap, a, b, &pts, gdigits, tol, prec, 0, &work)
         })
         .collect::<Result<_, _>>()?;
     // cumulative sums
@@ -353,6 +353,7 @@ fn innermost(osc: &OscillatorMp, b: &Float, prec: u32) -> (Float, Float) {
 #[allow(clippy::too_many_arguments)]
 fn panel(
     osc: &OscillatorMp,
+    ap: &Oscillator,
     a: &Float,
     b: &Float,
     pts: &[Float],
@@ -371,15 +372,7 @@ fn panel(
         .collect();
     xs.push(Float::with_val(prec, 1));
     let pi = Float::with_val(prec, Constant::Pi);
-    let method = method_for(
-        &Oscillator::new(
-            osc.m().to_f64(),
-            osc.c().to_f64(),
-            osc.k().to_f64(),
-            osc.alpha().to_f64(),
-        )?,
-        b.to_f64(),
-    );
+    let method = method_for(ap, b.to_f64());
     let mut samples: Vec<[Float; 2]> = Vec::new(); // at cos(jπ/N), j = 0..=N, current N
     let mut prev: Option<Vec<[Float; 2]>> = None;
     let mut n_prev = 0usize;
@@ -483,9 +476,21 @@ fn panel(
     // halve the panel
     let (left_pts, right_pts): (Vec<Float>, Vec<Float>) =
         pts.iter().cloned().partition(|x| *x <= mid);
-    let left = panel(osc, a, &mid, &left_pts, gdigits, tol, prec, depth + 1, work)?;
+    let left = panel(
+        osc,
+        ap,
+        a,
+        &mid,
+        &left_pts,
+        gdigits,
+        tol,
+        prec,
+        depth + 1,
+        work,
+    )?;
     let right = panel(
         osc,
+        ap,
         &mid,
         b,
         &right_pts,

@@ -258,17 +258,7 @@ fn green(model: &Model, t: &[f64], format: Format) -> CliResult<String> {
         })
         .collect::<Result<_, _>>()
         .map_err(map_err)?;
-    let mut header = vec!["t".to_string()];
-    for i in 1..=n {
-        for j in 1..=n {
-            // g11..gNN; from 10 degrees of freedom on the indices are separated: g1_10
-            header.push(if n < 10 {
-                format!("g{i}{j}")
-            } else {
-                format!("g{i}_{j}")
-            });
-        }
-    }
+    let header = green_header(n);
     let rows = t
         .iter()
         .zip(&values)
@@ -525,17 +515,7 @@ fn mp_run(
             .iter()
             .map(|m| m.iter().map(|x| fmt_mp(x, digits)).collect())
             .collect();
-        let mut header = vec!["t".to_string()];
-        for i in 1..=n {
-            for j in 1..=n {
-                // as the f64 output: g11..gNN, from 10 degrees of freedom on g1_10
-                header.push(if n < 10 {
-                    format!("g{i}{j}")
-                } else {
-                    format!("g{i}_{j}")
-                });
-            }
-        }
+        let header = green_header(n);
         let rows = times
             .f
             .iter()
@@ -603,4 +583,20 @@ fn mp_run(
         "method": "matrix",
     });
     common::render(format, &table, &js)
+}
+
+/// The columns of `G(t)`: `t, g11..gNN`; from 10 degrees of freedom on the indices are
+/// separated (`g1_10`).
+fn green_header(n: usize) -> Vec<String> {
+    let mut header = vec!["t".to_string()];
+    for i in 1..=n {
+        for j in 1..=n {
+            header.push(if n < 10 {
+                format!("g{i}{j}")
+            } else {
+                format!("g{i}_{j}")
+            });
+        }
+    }
+    header
 }

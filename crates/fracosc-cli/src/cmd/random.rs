@@ -222,12 +222,7 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
                     ]
                 })
                 .collect();
-            if let Value::Object(map) = &mut js {
-                map.insert("t".into(), json!(times.f));
-                map.insert("sigma2_y".into(), column(&rows, 1));
-                map.insert("sigma2_ydot".into(), column(&rows, 2));
-            }
-            return render_cells(format, &["t", "sigma2_y", "sigma2_ydot"], &rows, js);
+            return from_rest_out(format, &times.f, &rows, js);
         }
         let times = a.times.read()?;
         let r = freq::from_rest(&fo.osc, s0, &times.f).map_err(map_err)?;
@@ -241,12 +236,7 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
                 ]
             })
             .collect();
-        if let Value::Object(map) = &mut js {
-            map.insert("t".into(), json!(times.f));
-            map.insert("sigma2_y".into(), column(&rows, 1));
-            map.insert("sigma2_ydot".into(), column(&rows, 2));
-        }
-        return render_cells(format, &["t", "sigma2_y", "sigma2_ydot"], &rows, js);
+        return from_rest_out(format, &times.f, &rows, js);
     }
     let unbounded = |e: freq::Error| match e {
         freq::Error::Unbounded { .. } => CliError::BadInput(e.to_string()),
@@ -272,4 +262,20 @@ pub fn run(a: &RandomArgs, format: Format) -> CliResult<String> {
         map.insert("sigma2_ydot".into(), column(&rows, 1)[0].clone());
     }
     render_cells(format, &["sigma2_y", "sigma2_ydot"], &rows, js)
+}
+
+/// The variances from rest as `t, sigma2_y, sigma2_ydot` (CSV rows, or JSON columns added to
+/// `js`).
+fn from_rest_out(
+    format: Format,
+    t: &[f64],
+    rows: &[Vec<Option<String>>],
+    mut js: Value,
+) -> CliResult<String> {
+    if let Value::Object(map) = &mut js {
+        map.insert("t".into(), json!(t));
+        map.insert("sigma2_y".into(), column(rows, 1));
+        map.insert("sigma2_ydot".into(), column(rows, 2));
+    }
+    render_cells(format, &["t", "sigma2_y", "sigma2_ydot"], rows, js)
 }
